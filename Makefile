@@ -1,0 +1,101 @@
+# iFACe top-level build.
+#   make               build every program in cmd/ into bin/
+#   make check         run the whole test suite (tests/run)
+#   make SAN=1 check   the same with ASan+UBSan (objects and programs in build/san/)
+#   make bench         run the benchmarks (scripts/bench)
+#   make install PREFIX=/usr/local
+#
+# Every lib/*.c (and lib/*.cpp, for C++-only libraries such as OpenImageIO)
+# goes into one static archive; programs link against it with --as-needed,
+# so each program pulls only the modules and shared libraries it uses.
+
+PREFIX  ?= /usr/local
+DESTDIR ?=
+CC      ?= cc
+CXX     ?= c++
+
+ifeq ($(SAN),1)
+BUILD   := build/san
+BIN     := build/san/bin
+SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+OPT     := -O1 -g
+else
+BUILD   := build/release
+BIN     := bin
+SANFLAGS :=
+OPT     := -O2 -g
+endif
+
+# Debian packages that provide these: see scripts/setup.
+PKGS_C   := sndfile soxr fftw3f cairo osmesa
+PKGS_CXX := OpenImageIO
+PKGCFLAGS := $(shell pkg-config --cflags $(PKGS_C) 2>/dev/null)
+PKGLIBS   := $(shell pkg-config --libs $(PKGS_C) $(PKGS_CXX) 2>/dev/null)
+MECABCFLAGS := $(shell mecab-config --cflags 2>/dev/null)
+MECABLIBS   := $(shell mecab-config --libs 2>/dev/null)
+
+WARN     := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wno-unused-parameter
+CFLAGS   ?= $(OPT)
+CXXFLAGS ?= $(OPT)
+ALL_CFLAGS   := -std=c11 -D_GNU_SOURCE $(WARN) $(CFLAGS) $(SANFLAGS) -Ilib $(PKGCFLAGS) $(MECABCFLAGS) -MMD -MP
+ALL_CXXFLAGS := -std=c++17 -Wall -Wextra $(CXXFLAGS) $(SANFLAGS) -Ilib $(shell pkg-config --cflags OpenImageIO 2>/dev/null) -MMD -MP
+LDFLAGS_ALL  := $(SANFLAGS) -Wl,--as-needed $(LDFLAGS)
+LDLIBS_ALL   := $(BUILD)/libiface.a $(PKGLIBS) $(MECABLIBS) -lstdc++ -lm $(LDLIBS)
+
+LIB_C    := $(wildcard lib/*.c)
+LIB_CXX  := $(wildcard lib/*.cpp)
+LIB_OBJ  := $(LIB_C:lib/%.c=$(BUILD)/lib/%.o) $(LIB_CXX:lib/%.cpp=$(BUILD)/lib/%.o)
+CMD_SRC  := $(wildcard cmd/*.c)
+PROGS    := $(CMD_SRC:cmd/%.c=$(BIN)/%)
+UNIT_SRC := $(wildcard tests/unit/*.c)
+UNITS    := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+SCRIPTS  := $(filter-out %.md,$(wildcard scripts/iface*))
+
+.PHONY: all check bench install models characters clean
+all: $(PROGS) $(UNITS)
+
+$(BUILD)/lib/%.o: lib/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/lib/%.o: lib/%.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(ALL_CXXFLAGS) -c -o $@ $<
+
+$(BUILD)/cmd/%.o: cmd/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/%.o: tests/unit/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/libiface.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BIN)/%: $(BUILD)/cmd/%.o $(BUILD)/libiface.a
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LDLIBS_ALL)
+
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libiface.a
+	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LDLIBS_ALL)
+
+check: all
+	IFACE_BIN=$(BIN) IFACE_UNITS=$(BUILD)/tests tests/run
+
+bench: all
+	IFACE_BIN=$(BIN) scripts/bench
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/iface
+	install -m 755 $(PROGS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+	for d in shaders characters acoustic-models; do \
+	  [ -d $$d ] && cp -R $$d $(DESTDIR)$(PREFIX)/share/iface/ || true; \
+	done
+
+clean:
+	rm -rf build bin
+
+-include $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d)

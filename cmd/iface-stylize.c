@@ -1,0 +1,109 @@
+/* iface-stylize - the cartoon look of a key stream: Cut, Power, Decay
+ * (paper §4.2-4.3).  See man/iface-stylize.1. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "audio.h"
+#include "character.h"
+#include "cli.h"
+#include "die.h"
+#include "keys.h"
+#include "output.h"
+#include "stylize.h"
+
+static const char usage[] =
+"usage: iface-stylize [--cut PCT] [--power PCT] [--decay PCT] [--wav AUDIO]\n"
+"                     [-c CHARACTER] [-o OUT] [KEYS|-]\n"
+"\n"
+"Stylize a key stream (iface-keys 1) for a cartoon character, in the order\n"
+"Cut, Power, Decay.  Defaults come from the character's character.conf,\n"
+"else the paper's Cut 10%, Power 30%, Decay 30%.\n"
+"\n"
+"  --cut PCT           remove PCT% of the inner keys, fastest mouth first\n"
+"  --power PCT         scale weights toward the voice's loudness (needs --wav)\n"
+"  --decay PCT         make each key lag toward the previous pose\n"
+"  -w, --wav AUDIO     the recording the keys were made from (for Power)\n"
+"  -c, --character DIR character folder: mouth-speed metric and defaults\n"
+"  -o, --output OUT    write to OUT (atomically) instead of stdout\n"
+"  -h, --help          show this help\n"
+"      --version       show the version\n";
+
+int main(int argc, char **argv)
+{
+	enum { OPT_CUT = 256, OPT_POWER, OPT_DECAY, OPT_VERSION };
+	static const struct option options[] = {
+		{ "cut", required_argument, 0, OPT_CUT },
+		{ "power", required_argument, 0, OPT_POWER },
+		{ "decay", required_argument, 0, OPT_DECAY },
+		{ "wav", required_argument, 0, 'w' },
+		{ "character", required_argument, 0, 'c' },
+		{ "output", required_argument, 0, 'o' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, OPT_VERSION },
+		{ 0, 0, 0, 0 },
+	};
+	double cut = NAN, power = NAN, decay = NAN;
+	const char *wav = NULL, *char_dir = NULL, *out_path = "-";
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "w:c:o:h", options, NULL)) != -1;) {
+		switch (c) {
+		case OPT_CUT: cut = cli_percent("--cut", optarg); break;
+		case OPT_POWER: power = cli_percent("--power", optarg); break;
+		case OPT_DECAY: decay = cli_percent("--decay", optarg); break;
+		case 'w': wav = optarg; break;
+		case 'c': char_dir = optarg; break;
+		case 'o': out_path = optarg; break;
+		case 'h': cli_help(usage);
+		case OPT_VERSION: cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	const char *in_path = cli_one_input(argc, argv);
+	bool power_given = !isnan(power);
+
+	struct key_seq keys;
+	keys_read(&keys, in_path);
+
+	struct stylize_params p = { .nvertices = 1 };
+	struct character ch;
+	double gram[MAX_SHAPES * MAX_SHAPES];
+	if (char_dir) {
+		character_load(&ch, char_dir);
+		character_gram(&ch, &keys, gram);
+		p.gram = gram;
+		p.nvertices = (double)ch.neutral.npositions;
+		if (isnan(cut)) cut = ch.cut / 100;
+		if (isnan(power)) power = ch.power / 100;
+		if (isnan(decay)) decay = ch.decay / 100;
+	}
+	p.cut = isnan(cut) ? 0.10 : cut;
+	p.power = isnan(power) ? 0.30 : power;
+	p.decay = isnan(decay) ? 0.30 : decay;
+
+	struct audio audio;
+	if (wav) {
+		audio_read(&audio, wav, 0);
+		p.audio = &audio;
+	} else if (p.power > 0) {
+		if (power_given)
+			die_usage("--power needs the recording: give it with --wav AUDIO");
+		warn("no --wav: Power is not applied (give the recording, or --power 0 to silence this)");
+		p.power = 0;
+	}
+
+	stylize(&keys, &p);
+	keys_add_meta(&keys, "cut=%.0f power=%.0f decay=%.0f character=%s",
+	              100 * p.cut, 100 * p.power, 100 * p.decay, char_dir ? ch.name : "-");
+
+	struct output out;
+	output_open(&out, out_path);
+	keys_write(out.mem, &keys);
+	output_commit(&out);
+
+	if (wav)
+		audio_free(&audio);
+	if (char_dir)
+		character_free(&ch);
+	keys_free(&keys);
+	return 0;
+}

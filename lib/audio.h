@@ -1,0 +1,33 @@
+/* audio.h - audio in and out.  Input: any file libsndfile reads (WAV, FLAC,
+ * OGG, AIFF, ...), any rate and channel count, from a path or a pipe;
+ * channels are averaged to mono and the rate converted with libsoxr.
+ * Output: a complete 16-bit PCM WAV, written only once it is whole.
+ */
+#ifndef IFACE_AUDIO_H
+#define IFACE_AUDIO_H
+
+#include <stddef.h>
+
+struct audio {
+	float *samples;      /* mono, nominally in [-1, 1] */
+	size_t count;
+	int rate;            /* Hz */
+	int source_rate;     /* rate of the file before conversion */
+	int source_channels;
+};
+
+/* Read path ("-" is standard input) as mono at rate Hz (0 keeps the file's
+ * rate).  Unreadable or non-audio input dies with "prog: path: why" (exit 2).
+ * Samples that are NaN or infinite are an error too. */
+void audio_read(struct audio *a, const char *path, int rate);
+/* Convert a to a new rate in place (libsoxr, high quality). */
+void audio_resample(struct audio *a, int rate);
+/* Write a as 16-bit PCM WAV to path ("-" is standard output), atomically. */
+void audio_write_wav(const struct audio *a, const char *path);
+void audio_free(struct audio *a);
+
+/* Root-mean-square amplitude of samples [from, to) (clamped to the audio). */
+double audio_rms(const struct audio *a, double from_seconds, double to_seconds);
+double audio_duration(const struct audio *a);
+
+#endif

@@ -1,0 +1,28 @@
+/* cli.h - what every command line shares: --help and --version, numeric
+ * option values checked with a clear message, and the "one input, one
+ * output" convention ([FILE|-] in, -o FILE or stdout out).
+ */
+#ifndef IFACE_CLI_H
+#define IFACE_CLI_H
+
+#include <getopt.h>
+
+#define IFACE_VERSION "0.1.0"
+
+/* Call first: sets the program name for messages. */
+void cli_start(int argc, char **argv);
+/* Print usage to stdout and exit 0 (--help). */
+_Noreturn void cli_help(const char *usage);
+/* Print "prog (iFACe) VERSION" and exit 0 (--version). */
+_Noreturn void cli_version(void);
+/* The error for an option getopt rejected: "prog: ... (see --help)", exit 2. */
+_Noreturn void cli_bad_option(char **argv);
+/* A number in [min, max], or die naming the option. */
+double cli_number(const char *option, const char *arg, double min, double max);
+/* A percentage 0-100 ("30" or "30%"), returned as a fraction in [0,1]. */
+double cli_percent(const char *option, const char *arg);
+/* The single optional input operand after the options ("-" when absent);
+ * dies if there are more. */
+const char *cli_one_input(int argc, char **argv);
+
+#endif

@@ -1,0 +1,187 @@
+/* phonemes.c - reading and writing phoneme streams (see phonemes.h). */
+#include "phonemes.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "die.h"
+#include "textin.h"
+
+static enum phone_format last_format;
+
+enum phone_format phonemes_last_format(void) { return last_format; }
+
+void phonemes_init(struct phone_seq *seq) { memset(seq, 0, sizeof *seq); }
+
+void phonemes_add(struct phone_seq *seq, double start, double end, const char *name)
+{
+	GROW(seq->phones, seq->cap, seq->count + 1);
+	struct phone *p = &seq->phones[seq->count++];
+	memset(p, 0, sizeof *p);
+	p->start = start;
+	p->end = end;
+	snprintf(p->name, sizeof p->name, "%s", name);
+}
+
+void phonemes_add_meta(struct phone_seq *seq, const char *fmt, ...)
+{
+	char buf[1024];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	GROW(seq->meta, seq->meta_cap, seq->meta_count + 1);
+	seq->meta[seq->meta_count++] = xstrdup(buf);
+}
+
+void phonemes_free(struct phone_seq *seq)
+{
+	for (size_t i = 0; i < seq->meta_count; i++)
+		free(seq->meta[i]);
+	free(seq->meta);
+	free(seq->phones);
+	free(seq->source);
+	memset(seq, 0, sizeof *seq);
+}
+
+/* A "# key=value ..." line: provenance worth carrying along. */
+bool is_meta_comment(const char *line)
+{
+	const char *p = line + 1;
+	while (*p == ' ')
+		p++;
+	size_t word = strcspn(p, " \t");
+	const char *eq = memchr(p, '=', word);
+	return eq && eq > p;
+}
+
+static bool is_integer_token(const char *t)
+{
+	if (*t == '-' || *t == '+')
+		t++;
+	if (!*t)
+		return false;
+	for (; *t; t++)
+		if (*t < '0' || *t > '9')
+			return false;
+	return true;
+}
+
+struct raw_line { double start, end; char *name; double score; bool has_score; long line; bool integers; };
+
+void phonemes_read(struct phone_seq *seq, const char *path)
+{
+	struct textin in;
+	textin_open(&in, path);
+	phonemes_init(seq);
+	seq->source = xstrdup(in.name);
+
+	struct raw_line *raw = NULL;
+	size_t nraw = 0, rawcap = 0;
+	bool native = false, first = true, tabs = false, all_integers = true;
+	char *line;
+	while ((line = textin_next(&in))) {
+		if (first && !is_blank(line)) {
+			first = false;
+			if (line[0] == '#') {
+				char *t = trim(line + 1);
+				if (!strncmp(t, "iface-phonemes", 14)) {
+					if (strcmp(t, "iface-phonemes 1"))
+						die_input(in.name, in.line, "unsupported stream version '%s' (this program reads iface-phonemes 1)", t);
+					native = true;
+					continue;
+				}
+				if (!strncmp(t, "iface-", 6))
+					die_input(in.name, in.line, "this is a '%s' stream, not a phoneme stream", t);
+			}
+		}
+		if (line[0] == '#') {
+			if (native && is_meta_comment(line))
+				phonemes_add_meta(seq, "%s", trim(line + 1));
+			continue;
+		}
+		if (is_blank(line))
+			continue;
+		if (line[0] == '\\')          /* Audacity spectral-selection line */
+			continue;
+		if (strchr(line, '\t'))
+			tabs = true;
+		char *f[5];
+		int n = split_fields(line, f, 4);
+		if (n < 3)
+			die_input(in.name, in.line, "expected 'start end phone', got %d field%s", n, n == 1 ? "" : "s");
+		if (n > (native ? 4 : 3) && !(tabs && !native))
+			die_input(in.name, in.line, "too many fields (expected 'start end phone%s')", native ? " [score]" : "");
+		struct raw_line r = { .line = in.line };
+		if (!parse_double(f[0], &r.start))
+			die_input(in.name, in.line, "start time '%s' is not a number", f[0]);
+		if (!parse_double(f[1], &r.end))
+			die_input(in.name, in.line, "end time '%s' is not a number", f[1]);
+		r.integers = is_integer_token(f[0]) && is_integer_token(f[1]);
+		if (!r.integers)
+			all_integers = false;
+		if (strlen(f[2]) >= PHONE_NAME_MAX)
+			die_input(in.name, in.line, "phone name '%.20s...' is too long", f[2]);
+		r.name = xstrdup(f[2]);
+		if (native && n == 4) {
+			if (!parse_double(f[3], &r.score))
+				die_input(in.name, in.line, "score '%s' is not a number", f[3]);
+			r.has_score = true;
+		}
+		GROW(raw, rawcap, nraw + 1);
+		raw[nraw++] = r;
+	}
+	if (!nraw)
+		die_input(in.name, in.line > 0 ? in.line : 0, "empty phoneme stream (no phones)");
+
+	/* HTK label files count time in 100 ns units. */
+	double scale = 1.0;
+	if (native)
+		last_format = PHONES_NATIVE;
+	else if (all_integers && raw[nraw - 1].end >= 10000) {
+		last_format = PHONES_HTK;
+		scale = 1e-7;
+	} else
+		last_format = tabs ? PHONES_AUDACITY : PHONES_LAB;
+
+	double prev_end = 0;
+	for (size_t i = 0; i < nraw; i++) {
+		struct raw_line *r = &raw[i];
+		double start = r->start * scale, end = r->end * scale;
+		if (start < 0)
+			die_input(in.name, r->line, "negative start time %.3f", start);
+		if (end < start)
+			die_input(in.name, r->line, "end time %.3f is before start time %.3f", end, start);
+		if (i > 0 && start < prev_end - 0.0005)
+			die_input(in.name, r->line, "start time %.3f is before the previous phone's end %.3f (times must not decrease)", start, prev_end);
+		if (native && i > 0 && fabs(start - prev_end) > 0.0005)
+			die_input(in.name, r->line, "gap or overlap: phone starts at %.3f but the previous one ends at %.3f", start, prev_end);
+		if (!native && start > prev_end + 0.0005)
+			phonemes_add(seq, prev_end, start, "sp");   /* label tracks may leave gaps: a pause */
+		phonemes_add(seq, start, end, r->name);
+		struct phone *p = &seq->phones[seq->count - 1];
+		p->score = r->score;
+		p->has_score = r->has_score;
+		p->line = r->line;
+		prev_end = end;
+		free(r->name);
+	}
+	free(raw);
+	textin_close(&in);
+}
+
+void phonemes_write(FILE *out, const struct phone_seq *seq)
+{
+	fputs("# iface-phonemes 1\n", out);
+	for (size_t i = 0; i < seq->meta_count; i++)
+		fprintf(out, "# %s\n", seq->meta[i]);
+	for (size_t i = 0; i < seq->count; i++) {
+		const struct phone *p = &seq->phones[i];
+		if (p->has_score)
+			fprintf(out, "%.3f %.3f %s %.3f\n", p->start, p->end, p->name, p->score);
+		else
+			fprintf(out, "%.3f %.3f %s\n", p->start, p->end, p->name);
+	}
+}
