@@ -1,0 +1,98 @@
+/* melbank.c - HTK-compatible mel filterbank (see melbank.h). */
+#include "melbank.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "die.h"
+
+static double mel(double hz) { return 1127.0 * log(1.0 + hz / 700.0); }
+
+void melbank_init(struct melbank *mb, int nfft, int rate, int nchan, double lo_hz, double hi_hz)
+{
+	memset(mb, 0, sizeof *mb);
+	mb->nfft = nfft;
+	mb->nchan = nchan;
+	int nbins = nfft / 2 + 1;
+	double bin_hz = (double)rate / nfft;
+	/* HTK counts bins from 1 (DC); klo = 2 and khi = nfft/2 in its terms */
+	int klo = 1, khi = nfft / 2;
+	double mlo = 0, mhi = mel((nfft / 2) * bin_hz);
+	if (lo_hz >= 0) {
+		klo = (int)(lo_hz / bin_hz + 2.5) - 1;
+		if (klo < 1) klo = 1;
+		mlo = mel(lo_hz);
+	}
+	if (hi_hz > 0 && hi_hz < rate / 2.0) {
+		khi = (int)(hi_hz / bin_hz + 0.5);
+		mhi = mel(hi_hz);
+	}
+	mb->klo = klo;
+	mb->khi = khi;
+	int maxchan = nchan + 1;
+	double *cf = xmalloc(sizeof(double) * (size_t)(maxchan + 1));
+	for (int c = 1; c <= maxchan; c++)
+		cf[c] = (double)c / maxchan * (mhi - mlo) + mlo;
+	mb->centre_hz = xcalloc((size_t)maxchan + 1, sizeof(double));
+	for (int c = 1; c <= nchan; c++)
+		mb->centre_hz[c] = 700.0 * (exp(cf[c] / 1127.0) - 1.0);
+	mb->lochan = xmalloc(sizeof(int) * (size_t)nbins);
+	mb->lowt = xcalloc((size_t)nbins, sizeof(float));
+	int chan = 1;
+	for (int k = 0; k < nbins; k++) {
+		double m = mel(k * bin_hz);
+		if (k < klo || k > khi) {
+			mb->lochan[k] = -1;
+			continue;
+		}
+		while (chan <= maxchan && cf[chan] < m)
+			chan++;
+		mb->lochan[k] = chan - 1;
+		int lc = chan - 1;
+		double lo_c = lc > 0 ? cf[lc] : mlo;
+		mb->lowt[k] = (float)((cf[lc + 1] - m) / (cf[lc + 1] - lo_c));
+	}
+	free(cf);
+}
+
+void melbank_free(struct melbank *mb)
+{
+	free(mb->lochan);
+	free(mb->lowt);
+	free(mb->centre_hz);
+	memset(mb, 0, sizeof *mb);
+}
+
+void melbank_apply(const struct melbank *mb, const float *spectrum, double *out)
+{
+	/* accumulate into channels 1..nchan (HTK numbering), out[] is 0-based */
+	for (int c = 0; c < mb->nchan; c++)
+		out[c] = 0;
+	for (int k = mb->klo; k <= mb->khi; k++) {
+		int lc = mb->lochan[k];
+		if (lc < 0)
+			continue;
+		double e = spectrum[k], lo = mb->lowt[k] * e;
+		if (lc > 0)
+			out[lc - 1] += lo;
+		if (lc < mb->nchan)
+			out[lc] += e - lo;
+	}
+}
+
+void melbank_to_bins(const struct melbank *mb, const double *band, float *bins)
+{
+	int nbins = mb->nfft / 2 + 1;
+	for (int k = 0; k < nbins; k++) {
+		int lc = mb->lochan[k];
+		if (lc < 0) {
+			bins[k] = (float)(k < mb->klo ? band[0] : band[mb->nchan - 1]);
+			continue;
+		}
+		double wlo = lc > 0 ? mb->lowt[k] : 0, whi = lc < mb->nchan ? 1 - mb->lowt[k] : 0;
+		double vlo = lc > 0 ? band[lc - 1] : 0, vhi = lc < mb->nchan ? band[lc] : 0;
+		double wsum = wlo + whi;
+		bins[k] = (float)(wsum > 0 ? (wlo * vlo + whi * vhi) / wsum : band[lc > 0 ? lc - 1 : 0]);
+	}
+}
