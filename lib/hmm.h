@@ -1,0 +1,162 @@
+/* hmm.h - an acoustic model in memory: a set of HMMs whose emitting states
+ * output Gaussian mixtures with diagonal covariances, the way HTK, Julius
+ * and CMU Sphinx models all reduce to.  Every reader (binhmm.c for Julius
+ * binary files, htkmmf.c for HTK MMF text, the Sphinx reader) builds one of
+ * these through the hmm_add_* calls below, and the aligner only sees this.
+ *
+ * Layout (indices, not pointers, so that readers can build in any order):
+ *   gaussians  mean[g*dim ...], ivar[g*dim ...] (1/variance), gconst[g]
+ *              gconst = dim*ln(2 pi) + sum ln(variance)   (HTK's GCONST)
+ *              log N(x; g) = -0.5 * (gconst + sum (x-mean)^2 * ivar)
+ *   states     a mixture: ncomp components, each a gaussian index and a
+ *              natural-log weight; tied-mixture states (Julius PTM, Sphinx
+ *              semi-continuous/PTM) simply share gaussian indices
+ *   trans      an n x n matrix of natural-log transition probabilities over
+ *              the model's n states, HTK style: state 0 is the non-emitting
+ *              entry, n-1 the non-emitting exit; -INFINITY = no arc
+ *   models     physical HMMs: a name, n states (as trans), the emitting
+ *              states 1..n-2 as state indices, a trans index
+ *   logical    logical name -> physical model (Julius' logicalTri / HTK
+ *              HMMList: "a-k+i" -> "a-k+i" or a tied physical model);
+ *              every physical model is also its own logical name
+ * All log values are natural logarithms (Julius stores transitions in
+ * log10 internally: readers convert).
+ */
+#ifndef IFACE_HMM_H
+#define IFACE_HMM_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* HTK parameter kinds (HTK book, "Parameter Kinds"): base | qualifiers. */
+enum {
+	HMM_KIND_WAVEFORM = 0, HMM_KIND_LPC = 1, HMM_KIND_LPREFC = 2,
+	HMM_KIND_LPCEPSTRA = 3, HMM_KIND_LPDELCEP = 4, HMM_KIND_IREFC = 5,
+	HMM_KIND_MFCC = 6, HMM_KIND_FBANK = 7, HMM_KIND_MELSPEC = 8,
+	HMM_KIND_USER = 9, HMM_KIND_DISCRETE = 10, HMM_KIND_PLP = 11,
+	HMM_KIND_BASEMASK = 0x3f,
+	HMM_QUAL_E = 0x40, HMM_QUAL_N = 0x80, HMM_QUAL_D = 0x100,
+	HMM_QUAL_A = 0x200, HMM_QUAL_C = 0x400, HMM_QUAL_Z = 0x800,
+	HMM_QUAL_K = 0x1000, HMM_QUAL_0 = 0x2000, HMM_QUAL_V = 0x4000,
+	HMM_QUAL_T = 0x8000,
+};
+
+/* Analysis settings a model file may embed (Julius binhmm "P" header,
+ * Sphinx feat.params).  Zero/negative fields mean "not said". */
+struct hmm_analysis {
+	int rate;            /* Hz */
+	int window;          /* samples */
+	int shift;           /* samples */
+	double preemph;
+	int nchan;           /* mel channels */
+	int nceps;
+	int lifter;
+	int delta_window, accel_window;
+	double lo_hz, hi_hz; /* filterbank cut-offs, < 0 / <= 0: none */
+	double sil_floor, escale;
+	bool enormal, raw_energy, zero_mean, use_power;
+};
+
+struct hmm_state {
+	char *name;          /* macro name (~s), or NULL */
+	int ncomp;
+	int *gauss;          /* ncomp gaussian indices */
+	float *logw;         /* ncomp natural-log mixture weights */
+};
+
+struct hmm_trans {
+	char *name;          /* macro name (~t), or NULL */
+	int n;
+	float *logp;         /* n*n, row = from, column = to */
+};
+
+struct hmm_model {
+	char *name;
+	int n;               /* states including entry and exit */
+	int *state;          /* n-2 state indices, for states 1..n-2 */
+	int trans;
+};
+
+struct hmm_logical {
+	char *name;
+	int model;
+};
+
+struct hmm_set {
+	char *source;              /* file it came from, for messages */
+	char frontend[16];         /* "htk" (HTK/Julius MFCC) or "sphinx" */
+	unsigned param_kind;       /* HTK kind the model was trained on */
+	int dim;                   /* feature vector size */
+	bool has_analysis;
+	struct hmm_analysis analysis;
+	bool tied_mixture;         /* informative: states share codebooks */
+
+	size_t ngauss, gauss_cap;
+	float *mean, *ivar, *gconst;
+
+	size_t nstates, states_cap;
+	struct hmm_state *states;
+	size_t ntrans, trans_cap;
+	struct hmm_trans *trans;
+	size_t nmodels, models_cap;
+	struct hmm_model *models;
+	size_t nlogical, logical_cap;
+	struct hmm_logical *logical;   /* sorted by name after hmm_finish */
+};
+
+void hmm_init(struct hmm_set *set, const char *source);
+void hmm_free(struct hmm_set *set);
+
+/* Builders.  hmm_add_gauss takes variances (not inverses); gconst < 0
+ * (or NAN) computes it.  Returns the new index. */
+int hmm_add_gauss(struct hmm_set *set, const float *mean, const float *var, double gconst);
+/* Weights are natural logs; components whose log weight is -INFINITY are
+ * dropped.  Arrays are copied. */
+int hmm_add_state(struct hmm_set *set, const char *name, int ncomp, const int *gauss, const float *logw);
+/* logp: n*n natural logs, copied. */
+int hmm_add_trans(struct hmm_set *set, const char *name, int n, const float *logp);
+/* state: n-2 indices, copied. */
+int hmm_add_model(struct hmm_set *set, const char *name, int n, const int *state, int trans);
+/* name -> the physical model called physical; false if there is none. */
+bool hmm_add_logical(struct hmm_set *set, const char *name, const char *physical);
+/* Check indices, add physical names as logical ones, sort: call once after
+ * the last hmm_add_*.  Dies (exit 2, naming set->source) on an
+ * inconsistent set. */
+void hmm_finish(struct hmm_set *set);
+
+/* Model index of a physical name (linear: for readers), or -1. */
+int hmm_find_physical(const struct hmm_set *set, const char *name);
+/* Model index of a logical name (binary search after hmm_finish), or -1. */
+int hmm_find(const struct hmm_set *set, const char *logical);
+
+/* log N(x) of one gaussian, x of set->dim values. */
+float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x);
+/* log sum_m w_m N(x; g_m) of one state (log-add of the components). */
+float hmm_state_loglik(const struct hmm_set *set, int state, const float *x);
+
+/* Per-frame cache of gaussian log-likelihoods, so that tied-mixture states
+ * that share a codebook compute each gaussian once per frame.  Not shared
+ * between threads: one per decoder. */
+struct hmm_scorer {
+	const struct hmm_set *set;
+	const float *x;            /* current frame */
+	long frame;                /* stamp of the current frame */
+	long *gstamp;              /* per gaussian: frame its cache is for */
+	float *gcache;
+	long *sstamp;              /* per state */
+	float *scache;
+};
+void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set);
+void hmm_scorer_free(struct hmm_scorer *sc);
+/* Make x (dim values, kept by pointer) the current frame number t. */
+void hmm_scorer_frame(struct hmm_scorer *sc, long t, const float *x);
+float hmm_scorer_state(struct hmm_scorer *sc, int state);
+
+/* "MFCC_E_D_N_Z" for a kind (buf of at least 64 bytes); returns buf. */
+char *hmm_kind_name(unsigned kind, char *buf);
+/* Parse such a name; false if it is not one. */
+bool hmm_kind_parse(const char *name, unsigned *kind);
+/* Totals for reports and tests: mixture components over all states. */
+size_t hmm_total_components(const struct hmm_set *set);
+
+#endif
