@@ -94,7 +94,7 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 					continue;
 				}
 				if (!strncmp(t, "iface-", 6))
-					die_input(in.name, in.line, "this is a '%s' stream, not a phoneme stream", t);
+					die_input(in.name, in.line, "'# %s' is not a phoneme stream header (expected '# iface-phonemes 1' or a label file)", t);
 			}
 		}
 		if (line[0] == '#') {

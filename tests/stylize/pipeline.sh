@@ -1,0 +1,12 @@
+# The issue's pipeline on the shared Julius sample: .lab -> iface-visemes ->
+# iface-stylize with the recording and a character gives a valid key stream
+# (read back by iface-plot, which validates it).  Needs ../shared.
+[ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
+set -e
+wav=$SHARED/data/speech/ja/segkit-sample.wav
+"$BIN/iface-visemes" "$TESTS/visemes/segkit-julius.in" |
+	"$BIN/iface-stylize" --cut 10 --power 30 --decay 30 --wav "$wav" -c "$TESTS/fixtures/mouth" >"$TMP/keys"
+head -1 "$TMP/keys" | grep -qx '# iface-keys 1'
+[ "$(grep -vc '^#' "$TMP/keys")" -eq 15 ]      # 17 keys less round(10% of 15) = 2
+"$BIN/iface-plot" -o "$TMP/plot.png" "$TMP/keys"
+[ "$(head -c 8 "$TMP/plot.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
