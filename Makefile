@@ -82,6 +82,7 @@ $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libiface.a
 	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LDLIBS_ALL)
 
 check: all
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	IFACE_BIN=$(BIN) IFACE_UNITS=$(BUILD)/tests tests/run
 
 bench: all

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "die.h"
+#include "meta.h"
 #include "textin.h"
 
 void keys_init(struct key_seq *seq, int nshapes, char shapes[][SHAPE_NAME_MAX])
@@ -29,13 +30,10 @@ struct key *keys_add(struct key_seq *seq, double time, const double *w, const ch
 
 void keys_add_meta(struct key_seq *seq, const char *fmt, ...)
 {
-	char buf[1024];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(buf, sizeof buf, fmt, ap);
+	meta_vadd(&seq->meta, &seq->meta_count, &seq->meta_cap, fmt, ap);
 	va_end(ap);
-	GROW(seq->meta, seq->meta_cap, seq->meta_count + 1);
-	seq->meta[seq->meta_count++] = xstrdup(buf);
 }
 
 void keys_copy_meta(struct key_seq *to, char **meta, size_t count)
@@ -46,9 +44,7 @@ void keys_copy_meta(struct key_seq *to, char **meta, size_t count)
 
 void keys_free(struct key_seq *seq)
 {
-	for (size_t i = 0; i < seq->meta_count; i++)
-		free(seq->meta[i]);
-	free(seq->meta);
+	meta_free(seq->meta, seq->meta_count);
 	free(seq->keys);
 	free(seq->source);
 	memset(seq, 0, sizeof *seq);

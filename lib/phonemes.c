@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "die.h"
+#include "meta.h"
 #include "textin.h"
 
 static enum phone_format last_format;
@@ -27,34 +28,18 @@ void phonemes_add(struct phone_seq *seq, double start, double end, const char *n
 
 void phonemes_add_meta(struct phone_seq *seq, const char *fmt, ...)
 {
-	char buf[1024];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(buf, sizeof buf, fmt, ap);
+	meta_vadd(&seq->meta, &seq->meta_count, &seq->meta_cap, fmt, ap);
 	va_end(ap);
-	GROW(seq->meta, seq->meta_cap, seq->meta_count + 1);
-	seq->meta[seq->meta_count++] = xstrdup(buf);
 }
 
 void phonemes_free(struct phone_seq *seq)
 {
-	for (size_t i = 0; i < seq->meta_count; i++)
-		free(seq->meta[i]);
-	free(seq->meta);
+	meta_free(seq->meta, seq->meta_count);
 	free(seq->phones);
 	free(seq->source);
 	memset(seq, 0, sizeof *seq);
-}
-
-/* A "# key=value ..." line: provenance worth carrying along. */
-bool is_meta_comment(const char *line)
-{
-	const char *p = line + 1;
-	while (*p == ' ')
-		p++;
-	size_t word = strcspn(p, " \t");
-	const char *eq = memchr(p, '=', word);
-	return eq && eq > p;
 }
 
 static bool is_integer_token(const char *t)

@@ -15,6 +15,8 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "meta.h"
+
 #define PHONE_NAME_MAX 16
 
 struct phone {
@@ -47,7 +49,5 @@ void phonemes_add(struct phone_seq *seq, double start, double end, const char *n
 void phonemes_add_meta(struct phone_seq *seq, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 void phonemes_free(struct phone_seq *seq);
-/* True for a comment line "# key=value ..." (provenance, kept by readers). */
-bool is_meta_comment(const char *line);
 
 #endif
