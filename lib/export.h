@@ -1,0 +1,32 @@
+/* export.h - iface-export's work: read a phoneme stream or a key stream
+ * (told apart by the header), and write it in a format another tool reads.
+ * The formats and their writers:
+ *
+ *   from keys      json (export_keys.h), moho (export_keys.h),
+ *                  vmd (vmd.h), glb (glb.h, needs a character)
+ *   from phonemes  textgrid, json, htk, lab (phone_formats.h)
+ *
+ * Everything is built in memory and written at the end (output.h), so a
+ * failure never leaves a partial file.
+ */
+#ifndef IFACE_EXPORT_H
+#define IFACE_EXPORT_H
+
+#include <stdbool.h>
+
+struct export_options {
+	const char *format;      /* one of the names above */
+	const char *input;       /* path, "-" for standard input */
+	const char *output;      /* path, "-" for standard output */
+	const char *character;   /* character folder, or NULL */
+	const char *audio;       /* audio whose duration the animation lasts, or NULL */
+	double fps;              /* frames per second of the moho switch data */
+};
+
+/* True when the stream at path begins with "# iface-keys".  Standard input
+ * is read whole and put back (stdin then reads from memory). */
+bool export_input_is_keys(const char *path);
+/* Do the whole export; dies with a one-line message on any problem. */
+void export_run(const struct export_options *o);
+
+#endif
