@@ -1,0 +1,498 @@
+/* g2p.c - Japanese text and phone strings to phone sequences (see g2p.h).
+ *
+ * A line of text is cut into runs: Japanese (kanji and kana), numbers,
+ * Latin letters, symbols said as words, and pauses (punctuation and
+ * blanks).  The whole line goes through MeCab once, with token boundaries
+ * forced at the edges of the Japanese runs, so that context still decides
+ * the readings (Ｋは: は is the particle ワ); for each MeCab token of a
+ * Japanese run we take IPADIC's pronunciation (feature 8, 王 オー), else its
+ * reading (feature 7), else the surface when it is kana.  A run of kanji
+ * numerals (三百六十五) is read by our own number rules, which MeCab gets
+ * wrong (サンヒャク).  Numbers in digits, letters and symbols get the readings
+ * of yomi.h; the katakana of the whole text then goes through kana.h.
+ */
+#include "g2p.h"
+
+#include <mecab.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+
+#include "die.h"
+#include "kana.h"
+#include "utf8.h"
+#include "yomi.h"
+
+static const char julius_phones[] =
+	"a i u e o a: i: u: e: o: N q k s t n h m y r w g z d b p f j ts ch sh "
+	"ky gy ny hy my ry by py dy";
+static const char arpabet_phones[] =
+	"AA AE AH AO AW AY B CH D DH EH ER EY F G HH IH IY JH K L M N NG OW OY P R "
+	"S SH T TH UH UW V W Y Z ZH";
+
+const char *phone_set_list(enum phone_set set)
+{
+	return set == PHONESET_ARPABET ? arpabet_phones : julius_phones;
+}
+
+bool phone_valid(const char *name, enum phone_set set)
+{
+	const char *list = phone_set_list(set);
+	size_t n = strlen(name);
+	if (n == 0 || strchr(name, ' '))
+		return false;
+	for (const char *p = list; (p = strstr(p, name)); p += n)
+		if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+			return true;
+	return false;
+}
+
+/* ---- the pron ---------------------------------------------------------- */
+
+void pron_add(struct pron *p, const char *phone)
+{
+	bool pause = !strcmp(phone, "|");
+	if (pause && (p->count == 0 || !strcmp(p->units[p->count - 1].phone, "|")))
+		return;
+	if (strlen(phone) >= sizeof p->units[0].phone)
+		die("phone name too long: %s", phone);
+	GROW(p->units, p->cap, p->count + 1);
+	strcpy(p->units[p->count++].phone, phone);
+}
+
+void pron_trim(struct pron *p)
+{
+	if (p->count > 0 && !strcmp(p->units[p->count - 1].phone, "|"))
+		p->count--;
+}
+
+void pron_free(struct pron *p)
+{
+	free(p->units);
+	p->units = NULL;
+	p->count = p->cap = 0;
+}
+
+void pron_print(const struct pron *p, FILE *f)
+{
+	for (size_t i = 0; i < p->count; i++)
+		fprintf(f, "%s%s", i ? " " : "", p->units[i].phone);
+}
+
+/* ---- MeCab, once per process -------------------------------------------- */
+
+static struct {
+	mecab_model_t *model;
+	mecab_t *tagger;
+	mecab_lattice_t *lattice;
+	double startup;
+} mc;
+
+static double now(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+double g2p_mecab_startup_seconds(void) { return mc.startup; }
+
+/* The IPADIC in UTF-8: $IFACE_MECAB_DICDIR, else Debian's ipadic-utf8, else
+ * MeCab's own default (mecabrc). */
+static void mecab_start(void)
+{
+	static const char debian_dic[] = "/var/lib/mecab/dic/ipadic-utf8";
+	if (mc.tagger)
+		return;
+	double t0 = now();
+	const char *dir = getenv("IFACE_MECAB_DICDIR");
+	char arg[4200] = "";
+	if (!dir || !*dir) {
+		FILE *f = fopen("/var/lib/mecab/dic/ipadic-utf8/sys.dic", "rb");
+		dir = f ? debian_dic : NULL;
+		if (f)
+			fclose(f);
+	}
+	if (dir)
+		snprintf(arg, sizeof arg, "-d %s", dir);
+	mc.model = mecab_model_new2(arg);
+	if (!mc.model)
+		die("cannot start MeCab%s%s: %s (Debian: apt-get install mecab-ipadic-utf8)",
+		    dir ? " with the dictionary " : "", dir ? dir : "", mecab_strerror(NULL));
+	const mecab_dictionary_info_t *info = mecab_model_dictionary_info(mc.model);
+	if (info && info->charset && strcasecmp(info->charset, "utf-8") && strcasecmp(info->charset, "utf8"))
+		die("the MeCab dictionary %s is in %s, not UTF-8 (Debian: mecab-ipadic-utf8)",
+		    info->filename, info->charset);
+	mc.tagger = mecab_model_new_tagger(mc.model);
+	mc.lattice = mecab_model_new_lattice(mc.model);
+	if (!mc.tagger || !mc.lattice)
+		die("cannot start MeCab: %s", mecab_strerror(NULL));
+	mc.startup = now() - t0;
+}
+
+/* ---- characters and runs ------------------------------------------------- */
+
+enum cls { C_JP, C_DIGIT, C_LATIN, C_SYMBOL, C_PAUSE, C_BAD };
+
+static bool is_kanji(uint32_t cp)
+{
+	return (cp >= 0x3400 && cp <= 0x4dbf) || (cp >= 0x4e00 && cp <= 0x9fff) ||
+	       (cp >= 0xf900 && cp <= 0xfaff) || (cp >= 0x20000 && cp <= 0x3ffff) ||
+	       cp == 0x3005 || cp == 0x3006 || cp == 0x3007 || cp == 0x303b;   /* 々 〆 〇 〻 */
+}
+
+static bool is_pause(uint32_t cp)
+{
+	static const char ascii[] = " \t\r\n\f\v!\"'(),-./:;?[]{}~`_|";
+	/* 、。，．・：；？！「」『』（）〔〕［］｛｝〈〉《》【】〖〗〘〙〝〞〟‘’“”…‥―—–‐〜～ and half-width ｡｢｣､･ */
+	static const uint32_t other[] = {
+		0x3000, 0x00a0, 0x3001, 0x3002, 0x30fb, 0x300c, 0x300d, 0x300e, 0x300f,
+		0x3008, 0x3009, 0x300a, 0x300b, 0x3010, 0x3011, 0x3014, 0x3015, 0x3016,
+		0x3017, 0x3018, 0x3019, 0x301d, 0x301e, 0x301f, 0x2018, 0x2019, 0x201c,
+		0x201d, 0x2026, 0x2025, 0x2015, 0x2014, 0x2013, 0x2010, 0x301c, 0xff61,
+		0xff62, 0xff63, 0xff64, 0xff65,
+	};
+	if (cp >= 0xff01 && cp <= 0xff5e)
+		cp -= 0xfee0;                   /* full-width ASCII forms */
+	if (cp < 0x80)
+		return cp && strchr(ascii, (int)cp);
+	for (size_t i = 0; i < sizeof other / sizeof other[0]; i++)
+		if (other[i] == cp)
+			return true;
+	return false;
+}
+
+static enum cls classify(uint32_t cp)
+{
+	if (kana_is_kana(cp) || is_kanji(cp)) return C_JP;
+	if (yomi_digit(cp) >= 0) return C_DIGIT;
+	if (yomi_letter(cp)) return C_LATIN;
+	if (yomi_symbol(cp)) return C_SYMBOL;
+	if (is_pause(cp)) return C_PAUSE;
+	return C_BAD;
+}
+
+struct run { enum cls cls; size_t start, end; };   /* byte offsets in the line */
+
+/* Where messages point: "source:line:col". */
+struct where { const char *source; long line; const char *text; size_t len; };
+
+static size_t column_of(const struct where *w, size_t offset)
+{
+	size_t col = 1;
+	for (size_t i = 0; i < offset && i < w->len;) {
+		uint32_t cp;
+		size_t step = utf8_decode(w->text + i, w->len - i, &cp);
+		i += step ? step : 1;
+		col++;
+	}
+	return col;
+}
+
+static noreturn void die_at(const struct where *w, size_t offset, const char *fmt, const char *arg)
+{
+	char place[4200];
+	snprintf(place, sizeof place, "%s:%ld:%zu", w->source, w->line, column_of(w, offset));
+	die_input(place, 0, fmt, arg);
+}
+
+static void bad_character(const struct where *w, size_t offset, uint32_t cp)
+{
+	char shown[16];
+	if (cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp < 0xa0) || (cp >= 0x2000 && cp <= 0x200f) ||
+	    (cp >= 0x2028 && cp <= 0x202f) || cp == 0xfeff)
+		snprintf(shown, sizeof shown, "U+%04X", (unsigned)cp);
+	else
+		shown[utf8_encode(cp, shown)] = '\0';
+	die_at(w, offset, "unknown character '%s'", shown);
+}
+
+/* Cut a line into runs; dies at a character we cannot read. */
+static size_t cut_runs(const struct where *w, struct run **runs, size_t *cap)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < w->len;) {
+		uint32_t cp;
+		size_t step = utf8_decode(w->text + i, w->len - i, &cp);
+		if (!step)
+			die_at(w, i, "invalid UTF-8%s", "");
+		enum cls c = classify(cp);
+		if (c == C_BAD)
+			bad_character(w, i, cp);
+		size_t end = i + step;
+		if (c == C_DIGIT) {
+			end = i + yomi_number_length(w->text + i, w->len - i);
+		} else if (c != C_SYMBOL) {
+			while (end < w->len) {
+				uint32_t next;
+				size_t s = utf8_decode(w->text + end, w->len - end, &next);
+				if (!s || classify(next) != c)
+					break;
+				end += s;
+			}
+		}
+		GROW(*runs, *cap, n + 1);
+		(*runs)[n++] = (struct run){ c, i, end };
+		i = end;
+	}
+	return n;
+}
+
+/* ---- readings ---------------------------------------------------------- */
+
+static bool all_kana(const char *s, size_t len)
+{
+	if (len == 0)
+		return false;
+	for (size_t i = 0; i < len;) {
+		uint32_t cp;
+		size_t step = utf8_decode(s + i, len - i, &cp);
+		if (!step || !kana_is_kana(cp))
+			return false;
+		i += step;
+	}
+	return true;
+}
+
+/* Field k of a MeCab feature string: *len bytes at the result, or NULL. */
+static const char *feature_field(const char *feature, int k, size_t *len)
+{
+	const char *p = feature;
+	for (int i = 0; i < k; i++) {
+		p = strchr(p, ',');
+		if (!p)
+			return NULL;
+		p++;
+	}
+	*len = strcspn(p, ",");
+	return p;
+}
+
+static bool is_kanji_numeral_token(const mecab_node_t *node)
+{
+	return !strncmp(node->feature, "名詞,数,", strlen("名詞,数,")) &&
+	       !all_kana(node->surface, node->length);
+}
+
+/* Write the reading of one MeCab token of a Japanese run. */
+static void token_reading(FILE *kana, const mecab_node_t *node, const struct where *w)
+{
+	size_t len;
+	const char *f;
+	for (int k = 8; k >= 7; k--)
+		if ((f = feature_field(node->feature, k, &len)) && all_kana(f, len)) {
+			if (all_kana(node->surface, node->length))
+				fwrite(f, 1, len, kana);
+			else
+				kana_put_sino(kana, f, len);
+			return;
+		}
+	if (all_kana(node->surface, node->length)) {
+		fwrite(node->surface, 1, node->length, kana);
+		return;
+	}
+	char word[256];
+	snprintf(word, sizeof word, "%.*s", (int)node->length, node->surface);
+	die_at(w, (size_t)(node->surface - w->text),
+	       "no reading for '%s' in the MeCab dictionary (write it in kana)", word);
+}
+
+/* Force a token boundary at byte offset pos.  MeCab counts a token from
+ * before the blanks it skips (those of IPADIC's char.def class SPACE), so
+ * the boundary goes before them. */
+static void set_boundary(const struct where *w, size_t pos)
+{
+	while (pos > 0 && strchr(" \t\n\v", w->text[pos - 1]))
+		pos--;
+	mecab_lattice_set_boundary_constraint(mc.lattice, pos, MECAB_TOKEN_BOUNDARY);
+}
+
+/* The MeCab tokens of the line, in order, with their byte offsets. */
+static const mecab_node_t *parse_line(const struct where *w, const struct run *runs, size_t n)
+{
+	mecab_start();
+	mecab_lattice_set_sentence2(mc.lattice, w->text, w->len);
+	for (size_t r = 0; r < n; r++)
+		if (runs[r].cls == C_JP) {
+			set_boundary(w, runs[r].start);
+			set_boundary(w, runs[r].end);
+		}
+	if (!mecab_parse_lattice(mc.tagger, mc.lattice))
+		die("MeCab failed on %s:%ld: %s", w->source, w->line, mecab_lattice_strerror(mc.lattice));
+	return mecab_lattice_get_bos_node(mc.lattice);
+}
+
+/* The readings of the tokens of a Japanese run [start, end). */
+static void read_japanese(FILE *kana, const mecab_node_t **cursor, const struct run *run,
+                          const struct where *w)
+{
+	const mecab_node_t *node = *cursor;
+	while (node && (node->stat == MECAB_BOS_NODE ||
+	                (size_t)(node->surface - w->text) < run->start))
+		node = node->next;
+	while (node && node->stat != MECAB_EOS_NODE &&
+	       (size_t)(node->surface - w->text) < run->end) {
+		if (is_kanji_numeral_token(node)) {
+			const mecab_node_t *last = node;
+			while (last->next && last->next->stat != MECAB_EOS_NODE &&
+			       (size_t)(last->next->surface - w->text) < run->end &&
+			       is_kanji_numeral_token(last->next) &&
+			       last->next->surface == last->surface + last->length)
+				last = last->next;
+			char *r = yomi_kanji_number(node->surface,
+			                            (size_t)(last->surface + last->length - node->surface));
+			if (r) {
+				fputs(r, kana);
+				free(r);
+				node = last->next;
+				continue;
+			}
+		}
+		token_reading(kana, node, w);
+		node = node->next;
+	}
+	*cursor = node;
+}
+
+static void read_line(FILE *kana, const struct where *w, struct run **runs, size_t *cap)
+{
+	size_t n = cut_runs(w, runs, cap);
+	const mecab_node_t *cursor = NULL;
+	for (size_t r = 0; r < n; r++)
+		if ((*runs)[r].cls == C_JP && !cursor)
+			cursor = parse_line(w, *runs, n);
+	for (size_t r = 0; r < n; r++) {
+		const struct run *run = &(*runs)[r];
+		const char *s = w->text + run->start;
+		size_t len = run->end - run->start;
+		switch (run->cls) {
+		case C_JP:
+			read_japanese(kana, &cursor, run, w);
+			break;
+		case C_DIGIT: {
+			char *reading = yomi_number(s, len);
+			fputs(reading, kana);
+			free(reading);
+			break;
+		}
+		case C_LATIN:
+		case C_SYMBOL:
+			for (size_t i = 0; i < len;) {
+				uint32_t cp;
+				i += utf8_decode(s + i, len - i, &cp);
+				fputs(run->cls == C_LATIN ? yomi_letter(cp) : yomi_symbol(cp), kana);
+			}
+			break;
+		case C_PAUSE:
+		case C_BAD:
+			fputc('|', kana);
+			break;
+		}
+	}
+}
+
+void g2p_text(struct pron *out, const char *utf8, const char *source_name, long first_line)
+{
+	char *buf = NULL;
+	size_t size = 0, cap = 0, start = out->count;
+	struct run *runs = NULL;
+	FILE *kana = open_memstream(&buf, &size);
+	if (!kana)
+		die_errno("open_memstream");
+	struct where w = { source_name, first_line, utf8, 0 };
+	for (const char *line = utf8;; w.line++) {
+		const char *nl = strchr(line, '\n');
+		w.text = line;
+		w.len = nl ? (size_t)(nl - line) : strlen(line);
+		read_line(kana, &w, &runs, &cap);
+		if (!nl)
+			break;
+		fputc('|', kana);
+		line = nl + 1;
+	}
+	fclose(kana);
+	if (kana_to_pron(out, buf, size) != size)
+		die("%s: the kana rules cannot read their own readings: %s", source_name, buf);
+	if (out->count > start)
+		pron_trim(out);
+	free(buf);
+	free(runs);
+}
+
+/* ---- phone strings ------------------------------------------------------ */
+
+static void phones_token(struct pron *out, char *tok, size_t col, bool first, bool last,
+                         const char *source, enum phone_set set)
+{
+	if (!strcmp(tok, "sp")) {
+		pron_add(out, "|");
+		return;
+	}
+	if ((first && !strcmp(tok, "silB")) || (last && !strcmp(tok, "silE")))
+		return;
+	if (!strcmp(tok, "-") && set == PHONESET_JULIUS) {
+		char *prev = out->count ? out->units[out->count - 1].phone : NULL;
+		if (!prev || !strchr("aiueo", prev[0]) || prev[1])
+			die_input(source, 0, "'-' (long vowel) at column %zu does not follow a short vowel", col);
+		strcat(prev, ":");
+		return;
+	}
+	if (set == PHONESET_ARPABET) {
+		for (char *c = tok; *c; c++)
+			*c = (char)(*c >= 'a' && *c <= 'z' ? *c - 32 : *c);
+		size_t n = strlen(tok);
+		if (n > 1 && tok[n - 1] >= '0' && tok[n - 1] <= '2')
+			tok[n - 1] = '\0';   /* stress */
+	}
+	if (!phone_valid(tok, set))
+		die_input(source, 0, "unknown phone '%s' at column %zu (the %s phones are: %s)", tok, col,
+		          set == PHONESET_JULIUS ? "Julius" : "ARPAbet", phone_set_list(set));
+	pron_add(out, tok);
+}
+
+void g2p_phones_in(struct pron *out, const char *spec, const char *source_name, enum phone_set set)
+{
+	size_t start = out->count, len = strlen(spec), col = 1, tokcol = 1, n = 0;
+	char tok[64];
+	bool first = true, toolong = false;
+	for (size_t i = 0; i <= len;) {
+		uint32_t cp = 0;
+		size_t step = i < len ? utf8_decode(spec + i, len - i, &cp) : 1;
+		if (i < len && !step)
+			die_input(source_name, 0, "invalid UTF-8 at column %zu", col);
+		bool blank = i == len || cp == ' ' || cp == '\t' || cp == '\n' || cp == '\r' || cp == 0x3000;
+		bool pause = cp == '|' || cp == ',';
+		if (blank || pause) {
+			if (n) {
+				tok[n] = '\0';
+				if (toolong)
+					die_input(source_name, 0, "unknown phone '%.20s...' at column %zu", tok, tokcol);
+				/* is it the last token? only blanks and pauses follow */
+				bool last = spec[i + strspn(spec + i, " \t\r\n|,")] == '\0';
+				phones_token(out, tok, tokcol, first, last, source_name, set);
+				first = false;
+				n = 0;
+				toolong = false;
+			}
+			if (pause)
+				pron_add(out, "|");
+		} else {
+			if (n == 0)
+				tokcol = col;
+			if (n + step < sizeof tok)
+				memcpy(tok + n, spec + i, step), n += step;
+			else
+				toolong = true;
+		}
+		i += step;
+		col++;
+	}
+	if (out->count > start)
+		pron_trim(out);
+}
+
+void g2p_phones(struct pron *out, const char *spec, const char *source_name)
+{
+	g2p_phones_in(out, spec, source_name, PHONESET_JULIUS);
+}

@@ -1,0 +1,61 @@
+/* g2p.h - transcripts to phone sequences for the aligner: Japanese as people
+ * write it (kanji through MeCab + IPADIC pronunciations, kana through our own
+ * rules in kana.h, digits, Latin letters, punctuation) or a phone string
+ * typed by hand ("-p"), into the phone set of the Julius Japanese models.
+ * "|" marks an optional pause (the aligner puts its short-pause model
+ * there).  The rules and their reasons are in man/iface-g2p.1.
+ */
+#ifndef IFACE_G2P_H
+#define IFACE_G2P_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+struct pron_unit { char phone[16]; };   /* a phone of the set, or "|" = optional pause */
+struct pron { struct pron_unit *units; size_t count, cap; };
+
+/* The phone sets a pron can be in. */
+enum phone_set {
+	PHONESET_JULIUS,    /* a i u e o a: ... N q k s t ... (the Julius Japanese models) */
+	PHONESET_ARPABET,   /* AA AE AH ... ZH without stress (CMUdict, pocketsphinx en-us) */
+};
+
+/* Japanese text (UTF-8, may hold several lines) to Julius phones, appended
+ * to out (which starts zeroed: struct pron p = {0}).  Punctuation, spaces
+ * and line breaks give one "|" each run; there is none at the end of what
+ * this call adds, and none at its start unless out already held units and
+ * the text starts with a pause character.  source_name and first_line (the
+ * line number of the text's first line) are for messages: a character that
+ * cannot be read dies with "prog: source:line:col: unknown character 'X'"
+ * (column in characters, from 1), exit 2. */
+void g2p_text(struct pron *out, const char *utf8, const char *source_name, long first_line);
+
+/* A phone string as "-p" takes it: phones separated by blanks, "|" or ","
+ * (each an optional pause; "sp" too); "-" after a vowel makes it long
+ * (paper Table 4); silB/silE at the ends are accepted and dropped (the
+ * aligner adds its own).  Names are checked against the Julius set; an
+ * unknown one dies naming it and its column, exit 2. */
+void g2p_phones(struct pron *out, const char *spec, const char *source_name);
+/* The same for either phone set (ARPAbet: case-insensitive, stress digits
+ * dropped). */
+void g2p_phones_in(struct pron *out, const char *spec, const char *source_name, enum phone_set set);
+
+void pron_free(struct pron *p);
+
+/* Append one phone ("|" for a pause: never first, never two in a row). */
+void pron_add(struct pron *p, const char *phone);
+/* Drop a pause at the end, if any. */
+void pron_trim(struct pron *p);
+/* True when name is a phone of the set (not "|"). */
+bool phone_valid(const char *name, enum phone_set set);
+/* The phones of a set, space-separated, for messages and --help. */
+const char *phone_set_list(enum phone_set set);
+/* Write the units separated by single spaces (no newline). */
+void pron_print(const struct pron *p, FILE *f);
+
+/* Seconds MeCab took to start in this process (0 before the first use of
+ * g2p_text that needed it): for the aligner's start-up report. */
+double g2p_mecab_startup_seconds(void);
+
+#endif

@@ -1,0 +1,33 @@
+/* kana.h - our kana-to-phoneme rules: hiragana, katakana (full and
+ * half-width), the long-vowel mark, iteration marks and sound marks into the
+ * phone set of the Julius Japanese models.  The rules, and why, are listed
+ * in kana.c and man/iface-g2p.1.
+ */
+#ifndef IFACE_KANA_H
+#define IFACE_KANA_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "g2p.h"
+
+/* True for the characters kana_to_pron reads: hiragana, katakana,
+ * half-width katakana, ー, ゝゞヽヾ, ゛゜ and the combining sound marks. */
+bool kana_is_kana(uint32_t cp);
+
+/* Read utf8 (len bytes: kana as kana_is_kana accepts, and '|' for an
+ * optional pause) and append its phones to out.  Returns len when all was
+ * read, else the byte offset of the first character that is not kana
+ * (nothing is appended then). */
+size_t kana_to_pron(struct pron *out, const char *utf8, size_t len);
+
+/* Write a kanji word's pronunciation (katakana from MeCab) to f with
+ * Sino-Japanese えい made long: a mora in e followed by イ becomes e + ー
+ * (先生 センセイ -> センセー, 映画 エイガ -> エーガ), which is how the words are
+ * said and how the acoustic models' long e: was trained; IPADIC writes ー for
+ * おう (王 オー) but not for えい. */
+void kana_put_sino(FILE *f, const char *s, size_t len);
+
+#endif
