@@ -9,7 +9,36 @@
 
 static double mel(double hz) { return 1127.0 * log(1.0 + hz / 700.0); }
 
+/* HTK's WARPFREQ / Julius' VTLN_recreate_fbank_cf: the centre frequencies
+ * (in mel, cf[1..maxchan]) moved by the piecewise-linear warp f -> f/alpha
+ * between the cut-offs, linear to the band edges outside them. */
+static void warp_centres(double *cf, int maxchan, double mlo, double mhi, double alpha, double lower, double upper)
+{
+	double minf = 700.0 * (exp(mlo / 1127.0) - 1.0), maxf = 700.0 * (exp(mhi / 1127.0) - 1.0);
+	if (upper > maxf) upper = maxf;
+	if (lower < minf) lower = minf;
+	double scale = 1.0 / alpha;
+	double cu = upper * 2 / (1 + scale), cl = lower * 2 / (1 + scale);
+	double au = (maxf - cu * scale) / (maxf - cu), al = (cl * scale - minf) / (cl - minf);
+	for (int c = 1; c <= maxchan; c++) {
+		double f = 700.0 * (exp(cf[c] / 1127.0) - 1.0), g;
+		if (f > cu)
+			g = au * (f - cu) + scale * cu;
+		else if (f < cl)
+			g = al * (f - minf) + minf;
+		else
+			g = scale * f;
+		cf[c] = c == maxchan ? mhi : mel(g);  /* the top edge stays put (rounding) */
+	}
+}
+
 void melbank_init(struct melbank *mb, int nfft, int rate, int nchan, double lo_hz, double hi_hz)
+{
+	melbank_init_warped(mb, nfft, rate, nchan, lo_hz, hi_hz, 1.0, 0, 0);
+}
+
+void melbank_init_warped(struct melbank *mb, int nfft, int rate, int nchan, double lo_hz, double hi_hz,
+                         double alpha, double lower_hz, double upper_hz)
 {
 	memset(mb, 0, sizeof *mb);
 	mb->nfft = nfft;
@@ -34,6 +63,8 @@ void melbank_init(struct melbank *mb, int nfft, int rate, int nchan, double lo_h
 	double *cf = xmalloc(sizeof(double) * (size_t)(maxchan + 1));
 	for (int c = 1; c <= maxchan; c++)
 		cf[c] = (double)c / maxchan * (mhi - mlo) + mlo;
+	if (alpha != 1.0)
+		warp_centres(cf, maxchan, mlo, mhi, alpha, lower_hz, upper_hz);
 	mb->centre_hz = xcalloc((size_t)maxchan + 1, sizeof(double));
 	for (int c = 1; c <= nchan; c++)
 		mb->centre_hz[c] = 700.0 * (exp(cf[c] / 1127.0) - 1.0);

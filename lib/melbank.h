@@ -20,6 +20,13 @@ struct melbank {
 /* lo_hz < 0: no low cut-off (HTK: from bin 1); hi_hz <= 0: up to rate/2. */
 void melbank_init(struct melbank *mb, int nfft, int rate, int nchan, double lo_hz, double hi_hz);
 void melbank_free(struct melbank *mb);
+/* The same with vocal-tract-length normalisation (HTK's WARPFREQ, Julius'
+ * -vtln): centre frequencies f are moved to f/alpha between the cut-offs
+ * lower_hz and upper_hz (given in unwarped Hz) and linearly to the band
+ * edges outside them.  alpha < 1 reads a short (child's) vocal tract as an
+ * adult one; alpha = 1 is melbank_init. */
+void melbank_init_warped(struct melbank *mb, int nfft, int rate, int nchan, double lo_hz, double hi_hz,
+                         double alpha, double lower_hz, double upper_hz);
 /* out[c] for c = 0..nchan-1: the filterbank applied to a magnitude (or
  * power) spectrum of nfft/2 + 1 bins. */
 void melbank_apply(const struct melbank *mb, const float *spectrum, double *out);

@@ -1,0 +1,103 @@
+/* iface-align - audio + transcript in, phoneme stream out: Viterbi forced
+ * alignment with parallel decoding over models and VTLN warps (paper §3).
+ * See man/iface-align.1. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "align.h"
+#include "alignjob.h"
+#include "cli.h"
+#include "die.h"
+#include "output.h"
+#include "phone_formats.h"
+
+static const char usage[] =
+"usage: iface-align [-m MODEL]... (-t TEXTFILE | --text TEXT | -p PHONES)\n"
+"                   [--warp LIST | --child] [--format FMT] [-o OUT] [AUDIO|-]\n"
+"\n"
+"Align AUDIO (any format libsndfile reads; default stdin) to its transcript\n"
+"and write one line per phone: start end phone score (iface-phonemes 1).\n"
+"\n"
+"  -t, --text-file FILE  the transcript: Japanese text (kanji, kana, ...)\n"
+"      --text TEXT       the transcript given on the command line\n"
+"  -p, --phones PHONES   phones of the model's set; '|' or ',' = optional pause\n"
+"  -m, --model MODEL     acoustic model (Julius .binhmm or HTK MMF); repeat it\n"
+"                        to decode with several: the best log-likelihood wins\n"
+"                        (default: the installed Julius monophone model)\n"
+"      --hmmlist FILE    logical-to-physical HMM list for the models (default:\n"
+"                        logicalTri beside a triphone model)\n"
+"      --warp LIST       VTLN warp factors to try with every model, e.g.\n"
+"                        1.0,0.94,0.88,0.82 (< 1: shorter vocal tract, child)\n"
+"      --child           the same as --warp 1.0,0.94,0.88,0.82\n"
+"      --beam B          initial Viterbi beam, natural log (default 2000)\n"
+"  -f, --format FMT      phonemes (default), lab, textgrid, json or htk\n"
+"  -o, --output OUT      write to OUT (atomically) instead of stdout\n"
+"      --info            print the models' sizes and exit\n"
+"  -h, --help            show this help\n"
+"      --version         show the version\n";
+
+int main(int argc, char **argv)
+{
+	static const struct option options[] = {
+		{ "text-file", required_argument, 0, 't' },
+		{ "text", required_argument, 0, 'T' },
+		{ "phones", required_argument, 0, 'p' },
+		{ "model", required_argument, 0, 'm' },
+		{ "hmmlist", required_argument, 0, 'L' },
+		{ "warp", required_argument, 0, 'w' },
+		{ "child", no_argument, 0, 'c' },
+		{ "beam", required_argument, 0, 'b' },
+		{ "format", required_argument, 0, 'f' },
+		{ "output", required_argument, 0, 'o' },
+		{ "info", no_argument, 0, 'I' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, 'V' },
+		{ 0, 0, 0, 0 },
+	};
+	struct align_request req;
+	align_request_init(&req);
+	const char *out_path = "-";
+	enum phone_out_format fmt = PHONE_OUT_NATIVE;
+	bool info = false;
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "t:p:m:f:o:h", options, NULL)) != -1;) {
+		switch (c) {
+		case 't': align_request_transcript(&req, TRANSCRIPT_FILE, optarg); break;
+		case 'T': align_request_transcript(&req, TRANSCRIPT_TEXT, optarg); break;
+		case 'p': align_request_transcript(&req, TRANSCRIPT_PHONES, optarg); break;
+		case 'm': align_request_model(&req, optarg); break;
+		case 'L': req.hmmlist = optarg; break;
+		case 'w': align_request_warps(&req, "--warp", optarg); break;
+		case 'c': align_request_warps(&req, "--child", ALIGN_CHILD_WARPS); break;
+		case 'b': req.beam = cli_number("--beam", optarg, 1, 1e9); break;
+		case 'f':
+			if (!phone_format_parse(optarg, &fmt))
+				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);
+			break;
+		case 'o': out_path = optarg; break;
+		case 'I': info = true; break;
+		case 'h': cli_help(usage);
+		case 'V': cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	if (info) {
+		align_request_load_models(&req);
+		struct output out;
+		output_open(&out, out_path);
+		align_request_info(&req, out.mem);
+		output_commit(&out);
+		return 0;
+	}
+	req.audio_path = cli_one_input(argc, argv);
+
+	struct phone_seq phones;
+	align_request_run(&req, &phones);
+	struct output out;
+	output_open(&out, out_path);
+	phone_format_write(out.mem, &phones, fmt);
+	output_commit(&out);
+	phonemes_free(&phones);
+	align_request_free(&req);
+	return 0;
+}

@@ -1,0 +1,311 @@
+/* alignjob.c - iface-align's work from transcript and audio to the winning
+ * phone sequence (see alignjob.h). */
+#include "alignjob.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "acmodel.h"
+#include "audio.h"
+#include "datadir.h"
+#include "die.h"
+#include "mfcc.h"
+#include "textin.h"
+
+/* a phone this far (natural log per frame) below the median phone is reported */
+#define ALIGN_BAD_MARGIN 15.0
+#define DEFAULT_MODEL "acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm"
+
+void align_request_init(struct align_request *req)
+{
+	memset(req, 0, sizeof *req);
+	req->warps[0] = 1.0;
+	req->nwarps = 1;
+}
+
+void align_request_transcript(struct align_request *req, enum transcript_kind kind, const char *arg)
+{
+	if (req->kind != TRANSCRIPT_NONE)
+		die_usage("give the transcript once (-t, --text or -p; see --help)");
+	req->kind = kind;
+	req->transcript = arg;
+}
+
+void align_request_model(struct align_request *req, const char *path)
+{
+	GROW(req->model_paths, req->models_cap, req->nmodels + 1);
+	req->model_paths[req->nmodels++] = path;
+}
+
+void align_request_warps(struct align_request *req, const char *option, const char *list)
+{
+	char *copy = xstrdup(list), *save = NULL;
+	req->nwarps = 0;
+	for (char *tok = strtok_r(copy, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
+		double w;
+		if (!parse_double(tok, &w) || w < 0.5 || w > 2.0)
+			die_usage("%s: '%s' is not a warp factor between 0.5 and 2", option, tok);
+		if (req->nwarps == ALIGN_MAX_WARPS)
+			die_usage("%s: at most %d warp factors", option, ALIGN_MAX_WARPS);
+		req->warps[req->nwarps++] = w;
+	}
+	free(copy);
+	if (req->nwarps == 0)
+		die_usage("%s: no warp factor given", option);
+}
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+void align_request_load_models(struct align_request *req)
+{
+	if (req->loaded)
+		return;
+	double t0 = now();
+	if (req->nmodels == 0)
+		align_request_model(req, data_path_or_die(DEFAULT_MODEL));
+	req->models = xcalloc(req->nmodels, sizeof *req->models);
+	for (size_t i = 0; i < req->nmodels; i++)
+		acmodel_load(&req->models[i], req->model_paths[i], req->hmmlist);
+	req->loaded = true;
+	req->load_seconds = now() - t0;
+}
+
+void align_request_info(const struct align_request *req, FILE *out)
+{
+	for (size_t i = 0; i < req->nmodels; i++) {
+		const struct hmm_set *s = &req->models[i];
+		char kind[64];
+		const char *slash = strrchr(s->source, '/');
+		fprintf(out, "model %s\n", slash ? slash + 1 : s->source);
+		fprintf(out, "  feature %s, %d dims\n", hmm_kind_name(s->param_kind, kind), s->dim);
+		fprintf(out, "  hmms %zu, logical names %zu\n", s->nmodels, s->nlogical);
+		fprintf(out, "  states %zu, transition matrices %zu\n", s->nstates, s->ntrans);
+		fprintf(out, "  gaussians %zu, mixture components %zu%s\n", s->ngauss, hmm_total_components(s),
+		        s->tied_mixture ? " (tied mixtures)" : "");
+	}
+}
+
+/* "-p": phones separated by blanks; "|" and "," (alone or glued) pauses. */
+static void split_phones(const char *spec, char ***out, size_t *n, size_t *cap)
+{
+	const char *p = spec;
+	while (*p) {
+		if (*p == ' ' || *p == '\t' || *p == '\n') { p++; continue; }
+		size_t len = (*p == '|' || *p == ',') ? 1 : strcspn(p, " \t\n|,");
+		GROW(*out, *cap, *n + 1);
+		(*out)[*n] = xmalloc(len + 1);
+		memcpy((*out)[*n], p, len);
+		(*out)[*n][len] = 0;
+		if ((*out)[*n][0] == ',') (*out)[*n][0] = '|';
+		(*n)++;
+		p += len;
+	}
+}
+
+size_t align_request_phones(const struct align_request *req, char ***phones)
+{
+	size_t n = 0, cap = 0;
+	*phones = NULL;
+	switch (req->kind) {
+	case TRANSCRIPT_NONE:
+		die_usage("no transcript: give -t FILE, --text TEXT or -p PHONES (see --help)");
+	case TRANSCRIPT_PHONES:
+		split_phones(req->transcript, phones, &n, &cap);
+		break;
+	case TRANSCRIPT_FILE:
+	case TRANSCRIPT_TEXT:
+		die_usage("text transcripts need the g2p module: use -p PHONES for now");
+	}
+	/* silB/silE/sp typed by hand: the graph has its own */
+	size_t k = 0;
+	for (size_t i = 0; i < n; i++) {
+		if (strcmp((*phones)[i], "silB") == 0 || strcmp((*phones)[i], "silE") == 0) {
+			free((*phones)[i]);
+			continue;
+		}
+		if (strcmp((*phones)[i], "sp") == 0)
+			strcpy((*phones)[i], "|");
+		(*phones)[k++] = (*phones)[i];
+	}
+	n = k;
+	size_t real = 0;
+	for (size_t i = 0; i < n; i++)
+		real += strcmp((*phones)[i], "|") != 0;
+	if (real == 0)
+		die_input(req->kind == TRANSCRIPT_FILE ? req->transcript : "transcript", 0, "the transcript is empty (no phones to align)");
+	return n;
+}
+
+struct job {
+	const struct hmm_set *set;
+	size_t model_index;
+	double warp;
+	struct mfcc_config cfg;
+	struct mfcc_features feat;
+	const char *const *phones;
+	size_t nphones;
+	const float *energy;
+	struct align_options opt;
+	struct align_result res;
+};
+
+static void *run_job(void *arg)
+{
+	struct job *j = arg;
+	align_run(j->set, j->feat.data, j->feat.nframes, j->phones, j->nphones, j->energy, &j->opt, &j->res);
+	return NULL;
+}
+
+static const char *base_name(const char *path)
+{
+	const char *s = strrchr(path, '/');
+	return s ? s + 1 : path;
+}
+
+/* Phones whose mean log-likelihood per frame is far below the utterance's
+ * typical phone: named on stderr so that a user can check them. */
+static void report_bad(const struct align_result *r, const struct mfcc_config *cfg)
+{
+	size_t n = r->count;
+	double *s = xmalloc(sizeof(double) * (n ? n : 1));
+	for (size_t i = 0; i < n; i++)
+		s[i] = r->segs[i].score;
+	for (size_t i = 1; i < n; i++)
+		for (size_t k = i; k > 0 && s[k - 1] > s[k]; k--) {
+			double t = s[k]; s[k] = s[k - 1]; s[k - 1] = t;
+		}
+	double median = n ? s[n / 2] : 0;
+	free(s);
+	for (size_t i = 0; i < n; i++) {
+		const struct align_seg *g = &r->segs[i];
+		if (g->score < median - ALIGN_BAD_MARGIN)
+			warn("phone %zu '%s' at %.3f s scored badly (%.1f per frame, typical %.1f): check the transcript there",
+			     i + 1, g->name, (double)g->first * cfg->shift / cfg->rate, g->score, median);
+	}
+}
+
+void align_request_run(struct align_request *req, struct phone_seq *seq)
+{
+	char **phones;
+	size_t nph = align_request_phones(req, &phones);
+	align_request_load_models(req);
+	for (size_t m = 0; m < req->nmodels; m++)
+		align_check_phones(&req->models[m], (const char *const *)phones, nph);
+
+	size_t njobs = req->nmodels * (size_t)req->nwarps;
+	struct job *jobs = xcalloc(njobs, sizeof *jobs);
+	struct audio audio = { 0 };
+	float *samples = NULL, *energy = NULL;
+	int rate = 0;
+	double duration = 0;
+	for (size_t m = 0, k = 0; m < req->nmodels; m++) {
+		struct mfcc_config base;
+		mfcc_config_for_model(&base, &req->models[m]);
+		if (base.rate != rate) {
+			audio_free(&audio);
+			free(samples);
+			free(energy);
+			audio_read(&audio, req->audio_path, base.rate);
+			rate = base.rate;
+			duration = audio_duration(&audio);
+			samples = xmalloc(sizeof(float) * (audio.count ? audio.count : 1));
+			for (size_t i = 0; i < audio.count; i++)
+				samples[i] = audio.samples[i] * 32768.0f;  /* Julius works on 16-bit samples */
+			size_t T = audio.count < (size_t)base.window ? 0 : (audio.count - (size_t)base.window) / (size_t)base.shift + 1;
+			if (T == 0)
+				die_input(req->audio_path, 0, "the audio is empty or shorter than one %.0f ms frame",
+				          1000.0 * base.window / base.rate);
+			energy = xmalloc(sizeof(float) * T);
+			mfcc_frame_energy(&base, samples, audio.count, energy);
+			float peak = energy[0];
+			for (size_t t = 0; t < T; t++)
+				if (energy[t] > peak) peak = energy[t];
+			/* loudest frame's RMS below -60 dBFS: nothing to align */
+			double rms_db = 10 * log10(exp(peak) / base.window) - 20 * log10(32768.0);
+			if (rms_db < -60)
+				die_input(req->audio_path, 0, "the audio is silent (loudest frame %.0f dBFS): nothing to align", rms_db);
+			long need = align_min_frames(&req->models[m], (const char *const *)phones, nph);
+			if ((long)T < need)
+				die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
+				          duration, ((double)(need - 1) * base.shift + base.window) / base.rate);
+		}
+		for (int w = 0; w < req->nwarps; w++, k++) {
+			struct job *j = &jobs[k];
+			j->set = &req->models[m];
+			j->model_index = m;
+			j->warp = req->warps[w];
+			j->cfg = base;
+			j->cfg.warp = req->warps[w];
+			mfcc_compute(&j->cfg, samples, audio.count, &j->feat);
+			j->phones = (const char *const *)phones;
+			j->nphones = nph;
+			j->energy = energy;
+			j->opt.beam = req->beam;
+		}
+	}
+	pthread_t *th = xcalloc(njobs, sizeof *th);
+	for (size_t k = 1; k < njobs; k++)
+		if (pthread_create(&th[k], NULL, run_job, &jobs[k]) != 0)
+			die("cannot start a decoding thread");
+	run_job(&jobs[0]);
+	for (size_t k = 1; k < njobs; k++)
+		pthread_join(th[k], NULL);
+	free(th);
+
+	size_t best = 0;
+	for (size_t k = 1; k < njobs; k++)
+		if (jobs[k].res.total > jobs[best].res.total)
+			best = k;
+	const struct job *j = &jobs[best];
+	const struct align_result *r = &j->res;
+	if (r->fallback)
+		warn("no Viterbi path within the widest beam: phones spread evenly over the speech (check the transcript)");
+	if (!req->quiet)
+		report_bad(r, &j->cfg);
+
+	phonemes_init(seq);
+	double half = 0.5 * (j->cfg.window - j->cfg.shift);
+	for (size_t i = 0; i < r->count; i++) {
+		const struct align_seg *g = &r->segs[i];
+		double start = i == 0 ? 0 : (g->first * (double)j->cfg.shift + half) / j->cfg.rate;
+		double end = i + 1 < r->count ? (r->segs[i + 1].first * (double)j->cfg.shift + half) / j->cfg.rate : duration;
+		phonemes_add(seq, start, end, g->name);
+		seq->phones[seq->count - 1].score = g->score;
+		seq->phones[seq->count - 1].has_score = true;
+	}
+	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
+	if (njobs > 1) {
+		for (size_t k = 0; k < njobs; k++)
+			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[jobs[k].model_index]),
+			                  jobs[k].warp, jobs[k].res.total);
+	}
+
+	for (size_t k = 0; k < njobs; k++) {
+		mfcc_features_free(&jobs[k].feat);
+		align_result_free(&jobs[k].res);
+	}
+	free(jobs);
+	for (size_t i = 0; i < nph; i++)
+		free(phones[i]);
+	free(phones);
+	free(samples);
+	free(energy);
+	audio_free(&audio);
+}
+
+void align_request_free(struct align_request *req)
+{
+	for (size_t i = 0; i < req->nmodels && req->models; i++)
+		hmm_free(&req->models[i]);
+	free(req->models);
+	free(req->model_paths);
+	memset(req, 0, sizeof *req);
+}

@@ -1,0 +1,66 @@
+/* alignjob.h - what iface-align does between its options and its output:
+ * transcript to phones, models loaded once, audio to features per model
+ * and warp factor, one alignment per (model, warp) in parallel threads,
+ * the best total log-likelihood chosen, times in seconds and per-phone
+ * scores, warnings for badly scoring phones.  Also used by the benchmark
+ * tools so that they measure exactly what the command does.
+ *
+ * Time convention: a boundary before frame b is written at
+ * b*shift + (window - shift)/2, i.e. halfway between the centres of the
+ * last frame of one phone and the first of the next (b*10 + 7.5 ms with
+ * Julius' defaults); the first phone starts at 0 and the last ends at the
+ * end of the audio.  Julius' segmentation kit writes b*10 + 12.5 ms, the
+ * centre of the first frame: 5 ms later than ours.
+ */
+#ifndef IFACE_ALIGNJOB_H
+#define IFACE_ALIGNJOB_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "align.h"
+#include "hmm.h"
+#include "phonemes.h"
+
+#define ALIGN_CHILD_WARPS "1.0,0.94,0.88,0.82"
+#define ALIGN_MAX_WARPS 16
+
+enum transcript_kind { TRANSCRIPT_NONE, TRANSCRIPT_FILE, TRANSCRIPT_TEXT, TRANSCRIPT_PHONES };
+
+struct align_request {
+	enum transcript_kind kind;
+	const char *transcript;       /* file name, text or phone string */
+	const char **model_paths;
+	size_t nmodels, models_cap;
+	const char *hmmlist;
+	double warps[ALIGN_MAX_WARPS];
+	int nwarps;
+	double beam;                  /* 0: align.h's default */
+	const char *audio_path;
+	bool quiet;                   /* no warnings about bad phones */
+
+	struct hmm_set *models;       /* loaded */
+	bool loaded;
+	double load_seconds;          /* wall time spent loading models */
+};
+
+void align_request_init(struct align_request *req);
+/* Dies if a transcript was already given. */
+void align_request_transcript(struct align_request *req, enum transcript_kind kind, const char *arg);
+void align_request_model(struct align_request *req, const char *path);
+/* "1.0,0.94,..." (each in [0.5, 2]); dies naming option on a bad list. */
+void align_request_warps(struct align_request *req, const char *option, const char *list);
+/* Load the models (the default when none was named); idempotent. */
+void align_request_load_models(struct align_request *req);
+/* Models, states, gaussians, mixture components and feature kind. */
+void align_request_info(const struct align_request *req, FILE *out);
+/* The transcript as a phone list ("|" = optional pause): pointers into
+ * *storage, which the caller frees with free(). */
+size_t align_request_phones(const struct align_request *req, char ***phones);
+/* Everything: read the audio, align with every model x warp, fill seq
+ * with the winner (meta: model=, warp=, loglik=). */
+void align_request_run(struct align_request *req, struct phone_seq *seq);
+void align_request_free(struct align_request *req);
+
+#endif
