@@ -167,6 +167,17 @@ void hmm_finish(struct hmm_set *set)
 		set->logical[set->nlogical++].model = (int)i;
 	}
 	qsort(set->logical, set->nlogical, sizeof *set->logical, cmp_logical);
+	/* a name listed twice: the first listing stays (qsort is not stable:
+	 * equal names map to the same model in the lists we read) */
+	size_t k = 0;
+	for (size_t i = 0; i < set->nlogical; i++) {
+		if (k && strcmp(set->logical[k - 1].name, set->logical[i].name) == 0) {
+			free(set->logical[i].name);
+			continue;
+		}
+		set->logical[k++] = set->logical[i];
+	}
+	set->nlogical = k;
 }
 
 int hmm_find(const struct hmm_set *set, const char *logical)
