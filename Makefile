@@ -97,6 +97,9 @@ install: all
 	  [ -d $$d ] && cp -R $$d $(DESTDIR)$(PREFIX)/share/iface/ || true; \
 	done
 
+models:
+	scripts/install-models
+
 clean:
 	rm -rf build bin
 

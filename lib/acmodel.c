@@ -1,6 +1,8 @@
 /* acmodel.c - choosing a model reader and attaching logical lists (see acmodel.h). */
 #include "acmodel.h"
 
+#include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -38,6 +40,10 @@ static bool has_contexts(const struct hmm_set *set)
 
 void acmodel_load(struct hmm_set *set, const char *path, const char *list)
 {
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
+	fclose(f);
 	if (binhmm_sniff(path))
 		binhmm_read(set, path);
 	else

@@ -139,8 +139,11 @@ size_t align_request_phones(const struct align_request *req, char ***phones)
 	size_t real = 0;
 	for (size_t i = 0; i < n; i++)
 		real += strcmp((*phones)[i], "|") != 0;
-	if (real == 0)
-		die_input(req->kind == TRANSCRIPT_FILE ? req->transcript : "transcript", 0, "the transcript is empty (no phones to align)");
+	if (real == 0) {
+		if (req->kind == TRANSCRIPT_FILE)
+			die_input(req->transcript, 0, "the transcript is empty (no phones to align)");
+		die_usage("the transcript is empty (no phones to align)");
+	}
 	return n;
 }
 
