@@ -69,22 +69,29 @@ static int context_model(const struct hmm_set *set, const char *l, const char *p
 	return -1;
 }
 
+/* A set with only triphones of p (no monophone p): any logical name with
+ * centre p stands for it.  Returns the model and sets name, or -1. */
+static int any_with_centre(const struct hmm_set *set, const char *p, char *name)
+{
+	size_t len = strlen(p);
+	for (size_t k = 0; k < set->nlogical; k++) {
+		const char *ln = set->logical[k].name, *c = strchr(ln, '-');
+		c = c ? c + 1 : ln;
+		if (strncmp(c, p, len) == 0 && (c[len] == 0 || c[len] == '+')) {
+			snprintf(name, 32, "%.31s", ln);
+			return set->logical[k].model;
+		}
+	}
+	return -1;
+}
+
 void align_check_phones(const struct hmm_set *set, const char *const *phones, size_t n)
 {
 	char name[32];
 	for (size_t i = 0; i < n; i++)
-		if (!is_pause(phones[i]) && context_model(set, NULL, phones[i], NULL, name) < 0) {
-			/* a context-dependent set may lack the monophone: any triphone of it will do */
-			bool any = false;
-			size_t len = strlen(phones[i]);
-			for (size_t k = 0; k < set->nlogical && !any; k++) {
-				const char *ln = set->logical[k].name, *c = strchr(ln, '-');
-				c = c ? c + 1 : ln;
-				any = strncmp(c, phones[i], len) == 0 && (c[len] == 0 || c[len] == '+');
-			}
-			if (!any)
-				die_input(set->source, 0, "the model has no HMM for the phone '%s'", phones[i]);
-		}
+		if (!is_pause(phones[i]) && context_model(set, NULL, phones[i], NULL, name) < 0
+		    && any_with_centre(set, phones[i], name) < 0)
+			die_input(set->source, 0, "the model has no HMM for the phone '%s'", phones[i]);
 	if (!first_known(set, pause_names))
 		die_input(set->source, 0, "the model has no silence or pause HMM (silB, silE, sp or sil)");
 }
@@ -136,18 +143,8 @@ static void graph_build(struct graph *g, const struct hmm_set *set, const char *
 					break;
 				}
 			s->model = context_model(set, l, s->name, r, s->model_name);
-			if (s->model < 0) {
-				/* only triphones of it: take any with the right centre */
-				size_t len = strlen(s->name);
-				for (size_t k = 0; k < set->nlogical && s->model < 0; k++) {
-					const char *ln = set->logical[k].name, *c = strchr(ln, '-');
-					c = c ? c + 1 : ln;
-					if (strncmp(c, s->name, len) == 0 && (c[len] == 0 || c[len] == '+')) {
-						s->model = set->logical[k].model;
-						snprintf(s->model_name, sizeof s->model_name, "%s", ln);
-					}
-				}
-			}
+			if (s->model < 0)
+				s->model = any_with_centre(set, s->name, s->model_name);
 		} else {
 			s->model = hmm_find(set, s->name);
 			snprintf(s->model_name, sizeof s->model_name, "%s", s->name);
