@@ -34,8 +34,45 @@ void phonemes_add_meta(struct phone_seq *seq, const char *fmt, ...)
 	va_end(ap);
 }
 
+void phonemes_add_word(struct phone_seq *seq, double start, double end, const char *text)
+{
+	GROW(seq->words, seq->word_cap, seq->word_count + 1);
+	seq->words[seq->word_count++] = (struct word){ start, end, xstrdup(text), 0 };
+}
+
+/* "# word START END TEXT" (line is the whole comment line). */
+static void read_word(struct phone_seq *seq, struct textin *in, char *line)
+{
+	char *f[2], *p = line + 7;
+	for (int n = 0; n < 2; n++) {
+		while (*p == ' ' || *p == '\t')
+			p++;
+		f[n] = p;
+		while (*p && *p != ' ' && *p != '\t')
+			p++;
+		if (*p)
+			*p++ = '\0';
+	}
+	char *text = trim(p);
+	if (!*text)
+		die_input(in->name, in->line, "expected '# word START END TEXT'");
+	double start, end;
+	if (!parse_double(f[0], &start) || !parse_double(f[1], &end))
+		die_input(in->name, in->line, "word times '%s %s' are not numbers", f[0], f[1]);
+	if (start < 0 || end < start)
+		die_input(in->name, in->line, "word '%s' from %.3f to %.3f: times must be >= 0 and in order", text, start, end);
+	if (seq->word_count && start < seq->words[seq->word_count - 1].end - 0.0005)
+		die_input(in->name, in->line, "word '%s' starts at %.3f, before the previous word ends (%.3f)", text, start,
+		          seq->words[seq->word_count - 1].end);
+	phonemes_add_word(seq, start, end, text);
+	seq->words[seq->word_count - 1].line = in->line;
+}
+
 void phonemes_free(struct phone_seq *seq)
 {
+	for (size_t i = 0; i < seq->word_count; i++)
+		free(seq->words[i].text);
+	free(seq->words);
 	meta_free(seq->meta, seq->meta_count);
 	free(seq->phones);
 	free(seq->source);
@@ -83,7 +120,9 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 			}
 		}
 		if (line[0] == '#') {
-			if (native && is_meta_comment(line))
+			if (native && !strncmp(line, "# word ", 7))
+				read_word(seq, &in, line);
+			else if (native && is_meta_comment(line))
 				phonemes_add_meta(seq, "%s", trim(line + 1));
 			continue;
 		}
@@ -97,8 +136,12 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		int n = split_fields(line, f, 4);
 		if (n < 3)
 			die_input(in.name, in.line, "expected 'start end phone', got %d field%s", n, n == 1 ? "" : "s");
-		if (n > (native ? 4 : 3) && !(tabs && !native))
-			die_input(in.name, in.line, "too many fields (expected 'start end phone%s')", native ? " [score]" : "");
+		/* A 4th field is a score: in the native stream, and in HTK label
+		 * files ("start end name [score]"); Audacity labels may hold blanks. */
+		double score4;
+		bool label_score = !native && !tabs && n == 4 && parse_double(f[3], &score4);
+		if (n > (native ? 4 : 3) && !(tabs && !native) && !label_score)
+			die_input(in.name, in.line, "too many fields (expected 'start end phone [score]')");
 		struct raw_line r = { .line = in.line };
 		if (!parse_double(f[0], &r.start))
 			die_input(in.name, in.line, "start time '%s' is not a number", f[0]);
@@ -110,7 +153,10 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		if (strlen(f[2]) >= PHONE_NAME_MAX)
 			die_input(in.name, in.line, "phone name '%.20s...' is too long", f[2]);
 		r.name = xstrdup(f[2]);
-		if (native && n == 4) {
+		if (label_score) {
+			r.score = score4;
+			r.has_score = true;
+		} else if (native && n == 4) {
 			if (!parse_double(f[3], &r.score))
 				die_input(in.name, in.line, "score '%s' is not a number", f[3]);
 			r.has_score = true;
@@ -154,6 +200,9 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		free(r->name);
 	}
 	free(raw);
+	if (seq->word_count && seq->words[seq->word_count - 1].end > prev_end + 0.0005)
+		die_input(in.name, seq->words[seq->word_count - 1].line, "word '%s' ends at %.3f, after the last phone (%.3f)",
+		          seq->words[seq->word_count - 1].text, seq->words[seq->word_count - 1].end, prev_end);
 	textin_close(&in);
 }
 
@@ -162,11 +211,16 @@ void phonemes_write(FILE *out, const struct phone_seq *seq)
 	fputs("# iface-phonemes 1\n", out);
 	for (size_t i = 0; i < seq->meta_count; i++)
 		fprintf(out, "# %s\n", seq->meta[i]);
+	size_t w = 0;
 	for (size_t i = 0; i < seq->count; i++) {
 		const struct phone *p = &seq->phones[i];
+		for (; w < seq->word_count && seq->words[w].start < p->start + 0.0005; w++)
+			fprintf(out, "# word %.3f %.3f %s\n", seq->words[w].start, seq->words[w].end, seq->words[w].text);
 		if (p->has_score)
 			fprintf(out, "%.3f %.3f %s %.3f\n", p->start, p->end, p->name, p->score);
 		else
 			fprintf(out, "%.3f %.3f %s\n", p->start, p->end, p->name);
 	}
+	for (; w < seq->word_count; w++)
+		fprintf(out, "# word %.3f %.3f %s\n", seq->words[w].start, seq->words[w].end, seq->words[w].text);
 }

@@ -27,9 +27,21 @@ struct phone {
 	long line;                /* line of the input it came from (0: made up) */
 };
 
+/* A word of the transcript over the phones that say it.  In the stream, a
+ * comment line "# word START END TEXT" (seconds; TEXT is the rest of the
+ * line), written before the word's first phone; readers that know nothing
+ * of words skip it as a comment. */
+struct word {
+	double start, end;
+	char *text;
+	long line;
+};
+
 struct phone_seq {
 	struct phone *phones;
 	size_t count, cap;
+	struct word *words;       /* in time order, not overlapping; may be none */
+	size_t word_count, word_cap;
 	char **meta;              /* "key=value" provenance lines, in order */
 	size_t meta_count, meta_cap;
 	char *source;             /* name of the input, for messages */
@@ -41,13 +53,15 @@ enum phone_format { PHONES_NATIVE, PHONES_LAB, PHONES_AUDACITY, PHONES_HTK };
  * malformed input (empty, decreasing or overlapping times, bad numbers). */
 void phonemes_read(struct phone_seq *seq, const char *path);
 enum phone_format phonemes_last_format(void);
-/* Write "# iface-phonemes 1", the meta lines, and one line per phone. */
+/* Write "# iface-phonemes 1", the meta lines, and one line per phone, each
+ * word line before the first phone that starts at or after the word. */
 void phonemes_write(FILE *out, const struct phone_seq *seq);
 
 void phonemes_init(struct phone_seq *seq);
 void phonemes_add(struct phone_seq *seq, double start, double end, const char *name);
 void phonemes_add_meta(struct phone_seq *seq, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+void phonemes_add_word(struct phone_seq *seq, double start, double end, const char *text);
 void phonemes_free(struct phone_seq *seq);
 
 #endif
