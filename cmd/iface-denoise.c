@@ -1,0 +1,99 @@
+/* iface-denoise - noisy speech in, suppressed speech out (paper §3): the
+ * particle filter of Fujimoto & Nakamura (default) or a log-MMSE baseline.
+ * See man/iface-denoise.1. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "audio.h"
+#include "cli.h"
+#include "datadir.h"
+#include "die.h"
+#include "gmm.h"
+#include "logmmse.h"
+#include "pfdenoise.h"
+
+static const char usage[] =
+"usage: iface-denoise [--method pf|logmmse] [options] [-o OUT] [AUDIO|-]\n"
+"\n"
+"Suppress background noise in speech.  Reads any audio libsndfile reads (any\n"
+"rate, any channels: downmixed, resampled to 16 kHz) and writes a complete\n"
+"16 kHz mono 16-bit WAV of the same duration, sample-aligned (no delay).\n"
+"\n"
+"  -m, --method M       pf (default): particle-filter noise tracking with a\n"
+"                       clean-speech GMM prior and a Wiener gain per mel band;\n"
+"                       logmmse: log-MMSE estimator, minimum statistics\n"
+"  -g, --gmm FILE       clean-speech GMM for pf (default: the installed\n"
+"                       acoustic-models/denoise-gmm.txt)\n"
+"  -p, --particles N    number of particles for pf (1-1024, default 32)\n"
+"  -w, --walk SD        random-walk standard deviation per band and frame,\n"
+"                       natural-log units (0-5, default 0.3)\n"
+"  -a, --polyak BETA    Polyak averaging rate fed back into the transition\n"
+"                       (0-1, default 0.3; 1 = no averaging)\n"
+"  -r, --anchor RHO     pull of the transition toward the minimum-statistics\n"
+"                       noise floor per frame (0-1, default 0.2)\n"
+"  -f, --floor DB       lowest gain in dB (-80 to 0, default -25)\n"
+"  -s, --seed N         random-number seed for pf (default 1)\n"
+"  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
+"  -h, --help           show this help\n"
+"      --version        show the version\n";
+
+int main(int argc, char **argv)
+{
+	static const struct option options[] = {
+		{ "method", required_argument, 0, 'm' },
+		{ "gmm", required_argument, 0, 'g' },
+		{ "particles", required_argument, 0, 'p' },
+		{ "walk", required_argument, 0, 'w' },
+		{ "polyak", required_argument, 0, 'a' },
+		{ "anchor", required_argument, 0, 'r' },
+		{ "floor", required_argument, 0, 'f' },
+		{ "seed", required_argument, 0, 's' },
+		{ "output", required_argument, 0, 'o' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, 'V' },
+		{ 0, 0, 0, 0 },
+	};
+	const char *method = "pf", *gmm_path = NULL, *out_path = "-";
+	struct pf_options pf;
+	struct logmmse_options lm;
+	pf_default_options(&pf);
+	logmmse_default_options(&lm);
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:s:o:h", options, NULL)) != -1;) {
+		switch (c) {
+		case 'm': method = optarg; break;
+		case 'g': gmm_path = optarg; break;
+		case 'p': pf.particles = (int)cli_number("--particles", optarg, 1, 1024); break;
+		case 'w': pf.walk_sd = cli_number("--walk", optarg, 0, 5); break;
+		case 'a': pf.polyak = cli_number("--polyak", optarg, 0, 1); break;
+		case 'r': pf.anchor = cli_number("--anchor", optarg, 0, 1); break;
+		case 'f': pf.floor_db = lm.floor_db = cli_number("--floor", optarg, -80, 0); break;
+		case 's': pf.seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
+		case 'o': out_path = optarg; break;
+		case 'h': cli_help(usage);
+		case 'V': cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	int use_pf = !strcmp(method, "pf");
+	if (!use_pf && strcmp(method, "logmmse"))
+		die_usage("--method: '%s' is neither pf nor logmmse", method);
+	const char *in_path = cli_one_input(argc, argv);
+
+	struct gmm g = { 0 };
+	char *found = NULL;
+	if (use_pf)
+		gmm_read(&g, gmm_path ? gmm_path : (found = data_path_or_die("acoustic-models/denoise-gmm.txt")));
+	struct audio a;
+	audio_read(&a, in_path, PF_RATE);
+	if (use_pf)
+		pf_denoise(a.samples, a.count, &g, &pf);
+	else
+		logmmse_denoise(a.samples, a.count, &lm);
+	audio_write_wav(&a, out_path);
+
+	audio_free(&a);
+	gmm_free(&g);
+	free(found);
+	return 0;
+}

@@ -1,0 +1,109 @@
+/* iface-train-gmm - train the clean-speech GMM that iface-denoise's particle
+ * filter uses as its prior (log-mel features of pfdenoise.h).  See
+ * man/iface-train-gmm.1; `make gmm` runs it on Debian's pocketsphinx-testdata. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "audio.h"
+#include "cli.h"
+#include "die.h"
+#include "gmm.h"
+#include "output.h"
+#include "pfdenoise.h"
+
+static const char usage[] =
+"usage: iface-train-gmm [-k K] [-i ITERS] [-s SEED] [-o OUT] AUDIO...\n"
+"\n"
+"Train a diagonal-covariance Gaussian mixture on the log-mel spectra (24\n"
+"bands, 10 ms frames: the features of iface-denoise) of clean speech, and\n"
+"write it as an iface-gmm 1 text file.  Each file is scaled to a peak of\n"
+"-1 dBFS and its frames are used at gains of -20, -10 and 0 dB so that the\n"
+"prior covers speech recorded at different levels.\n"
+"\n"
+"  -k, --components K   mixture components (1-256, default 16)\n"
+"  -i, --iterations N   EM iterations (1-1000, default 30)\n"
+"  -s, --seed N         seed of the initialisation (default 1)\n"
+"  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
+"  -h, --help           show this help\n"
+"      --version        show the version\n";
+
+static const double gains_db[] = { -20, -10, 0 };
+
+int main(int argc, char **argv)
+{
+	static const struct option options[] = {
+		{ "components", required_argument, 0, 'k' },
+		{ "iterations", required_argument, 0, 'i' },
+		{ "seed", required_argument, 0, 's' },
+		{ "output", required_argument, 0, 'o' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, 'V' },
+		{ 0, 0, 0, 0 },
+	};
+	int k = 16, iters = 30;
+	unsigned long seed = 1;
+	const char *out_path = "-";
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "k:i:s:o:h", options, NULL)) != -1;) {
+		switch (c) {
+		case 'k': k = (int)cli_number("--components", optarg, 1, 256); break;
+		case 'i': iters = (int)cli_number("--iterations", optarg, 1, 1000); break;
+		case 's': seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
+		case 'o': out_path = optarg; break;
+		case 'h': cli_help(usage);
+		case 'V': cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	if (optind >= argc)
+		die_usage("no training audio given (see --help)");
+
+	float *data = NULL;
+	size_t n = 0, cap = 0;
+	double seconds = 0;
+	const size_t ng = sizeof gains_db / sizeof gains_db[0];
+	for (int f = optind; f < argc; f++) {
+		struct audio a;
+		audio_read(&a, argv[f], PF_RATE);
+		float peak = 0;
+		for (size_t i = 0; i < a.count; i++)
+			peak = fmaxf(peak, fabsf(a.samples[i]));
+		if (peak <= 0)
+			die_input(argv[f], 0, "the audio is silent: nothing to train on");
+		seconds += audio_duration(&a);
+		for (size_t j = 0; j < ng; j++) {
+			float scale = (float)(pow(10, (gains_db[j] - 1) / 20) / peak);
+			float *x = xmalloc(sizeof(float) * (a.count ? a.count : 1));
+			for (size_t i = 0; i < a.count; i++)
+				x[i] = a.samples[i] * scale;
+			size_t nf;
+			float *y = pf_logmel(x, a.count, &nf);
+			GROW(data, cap, (n + nf) * PF_BANDS);
+			memcpy(data + n * PF_BANDS, y, sizeof(float) * nf * PF_BANDS);
+			n += nf;
+			free(y);
+			free(x);
+		}
+		audio_free(&a);
+	}
+	struct gmm g;
+	gmm_train(&g, data, n, PF_BANDS, k, iters, 0.01, seed);
+	char line[256];
+	snprintf(line, sizeof line, "feature=logmel%d rate=%d frame=%d hop=%d nfft=%d", PF_BANDS, PF_RATE, PF_FRAME, PF_HOP, PF_NFFT);
+	gmm_add_meta(&g, line);
+	snprintf(line, sizeof line, "files=%d seconds=%.1f vectors=%zu gains_db=-20,-10,0 iterations=%d seed=%lu",
+	         argc - optind, seconds, n, iters, seed);
+	gmm_add_meta(&g, line);
+	snprintf(line, sizeof line, "avg_loglik=%.4f", gmm_avg_loglik(&g, data, n));
+	gmm_add_meta(&g, line);
+
+	struct output out;
+	output_open(&out, out_path);
+	gmm_write(&g, out.mem);
+	output_commit(&out);
+	gmm_free(&g);
+	free(data);
+	return 0;
+}

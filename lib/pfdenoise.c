@@ -1,0 +1,311 @@
+/* pfdenoise.c - particle-filter noise tracking and Wiener suppression
+ * (see pfdenoise.h and man/iface-denoise.1 for the model). */
+#include "pfdenoise.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "die.h"
+#include "melbank.h"
+#include "minstat.h"
+#include "stft.h"
+
+void pf_default_options(struct pf_options *o)
+{
+	o->particles = 32;
+	o->walk_sd = 0.3;
+	o->polyak = 0.3;
+	o->anchor = 0.2;
+	o->floor_db = -25;
+	o->seed = 1;
+}
+
+/* splitmix64: a small, well-mixed, reproducible generator */
+struct rng { unsigned long long s; };
+
+static unsigned long long rng_next(struct rng *r)
+{
+	unsigned long long z = (r->s += 0x9E3779B97F4A7C15ULL);
+	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+	z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+	return z ^ (z >> 31);
+}
+
+static double rng_uniform(struct rng *r) { return ((double)(rng_next(r) >> 11) + 0.5) / 9007199254740992.0; }
+
+static double rng_normal(struct rng *r)
+{
+	/* Box-Muller, one value per call (keeps the sequence simple to reason about) */
+	double u = rng_uniform(r), v = rng_uniform(r);
+	return sqrt(-2.0 * log(u)) * cos(2.0 * M_PI * v);
+}
+
+static void logmel_frames(const struct spectrogram *sg, const struct melbank *mb, float *y)
+{
+	float *pow = xmalloc(sizeof(float) * (size_t)sg->nbins);
+	double band[PF_BANDS];
+	for (size_t t = 0; t < sg->nframes; t++) {
+		const float complex *X = sg->X + t * (size_t)sg->nbins;
+		for (int k = 0; k < sg->nbins; k++)
+			pow[k] = crealf(X[k]) * crealf(X[k]) + cimagf(X[k]) * cimagf(X[k]);
+		melbank_apply(mb, pow, band);
+		for (int d = 0; d < PF_BANDS; d++)
+			y[t * PF_BANDS + d] = (float)fmax(log(band[d] + 1e-30), PF_LOG_FLOOR);
+	}
+	free(pow);
+}
+
+float *pf_logmel(const float *x, size_t count, size_t *nframes)
+{
+	struct stft s;
+	struct spectrogram sg;
+	struct melbank mb;
+	stft_init(&s, PF_FRAME, PF_HOP, PF_NFFT);
+	melbank_init(&mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
+	stft_analyze(&s, x, count, &sg);
+	float *y = xmalloc(sizeof(float) * PF_BANDS * (sg.nframes ? sg.nframes : 1));
+	logmel_frames(&sg, &mb, y);
+	*nframes = sg.nframes;
+	spectrogram_free(&sg);
+	melbank_free(&mb);
+	stft_free(&s);
+	return y;
+}
+
+/* The filter's state: P particles of PF_BANDS noise values each. */
+struct pf {
+	int P, K;
+	const struct gmm *g;
+	float *n, *nbar, *nnew, *xhat;   /* P x D */
+	double *logw;                    /* P */
+	float *noise_var;                /* D: intrinsic frame-to-frame noise variance */
+	float *mu, *var, *logc;          /* GMM in float: K x D, K x D, K */
+	double *ll;                      /* K */
+	float *innov, *xk;               /* K x D scratch */
+	struct rng rng;
+	double walk_var, beta, rho;
+};
+
+/* One particle against one frame: predicted noise np -> updated noise (out
+ * nn), clean estimate (xo); returns log p(y | np). */
+static double particle_step(struct pf *f, const float *y, const float *np, float *nn, float *xo)
+{
+	const int D = PF_BANDS, K = f->K;
+	const float wv = (float)f->walk_var;
+	for (int k = 0; k < K; k++) {
+		const float *mu = f->mu + k * D, *vx = f->var + k * D;
+		float *inn = f->innov + k * D, *xk = f->xk + k * D;
+		float q = 0, ldet = 0;
+		for (int d = 0; d < D; d++) {
+			float e = expf(np[d] - mu[d]);          /* e^(n - x) at x = mu */
+			float G = 1.0f / (1.0f + e);            /* dy/dx; 1 - G = dy/dn */
+			float H = 1.0f - G;
+			float my = mu[d] + log1pf(e);           /* log(e^mu + e^n) */
+			float vn = wv + f->noise_var[d];
+			float vy = G * G * vx[d] + H * H * vn;
+			float r = y[d] - my;
+			q += r * r / vy;
+			ldet += logf(vy);
+			inn[d] = wv * H / vy * r;               /* Kalman step of the noise */
+			xk[d] = mu[d] + G * vx[d] / vy * r;     /* E[x | y, k] */
+		}
+		f->ll[k] = f->logc[k] - 0.5 * (double)(q + ldet);
+	}
+	double total = log_sum_exp(f->ll, K);
+	for (int d = 0; d < D; d++) {
+		nn[d] = np[d];
+		xo[d] = 0;
+	}
+	for (int k = 0; k < K; k++) {
+		float gk = (float)exp(f->ll[k] - total);
+		if (gk < 1e-6f)
+			continue;
+		for (int d = 0; d < D; d++) {
+			nn[d] += gk * f->innov[k * D + d];
+			xo[d] += gk * f->xk[k * D + d];
+		}
+	}
+	return total;
+}
+
+/* Systematic resampling: P equally spaced pointers into the cumulative
+ * weights, one uniform offset. */
+static void resample(struct pf *f, const double *w)
+{
+	const int P = f->P, D = PF_BANDS;
+	float *n2 = f->xhat;  /* scratch: xhat is recomputed every frame */
+	float *nb2 = xmalloc(sizeof(float) * (size_t)P * D);
+	double u = rng_uniform(&f->rng) / P, c = w[0];
+	int j = 0;
+	for (int i = 0; i < P; i++) {
+		double target = u + (double)i / P;
+		while (c < target && j < P - 1)
+			c += w[++j];
+		memcpy(n2 + i * D, f->n + j * D, sizeof(float) * D);
+		memcpy(nb2 + i * D, f->nbar + j * D, sizeof(float) * D);
+	}
+	memcpy(f->n, n2, sizeof(float) * (size_t)P * D);
+	memcpy(f->nbar, nb2, sizeof(float) * (size_t)P * D);
+	free(nb2);
+	for (int i = 0; i < P; i++)
+		f->logw[i] = 0;
+}
+
+static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *o,
+                    const float *y, size_t nframes)
+{
+	const int D = PF_BANDS;
+	memset(f, 0, sizeof *f);
+	f->P = o->particles;
+	f->K = g->k;
+	f->g = g;
+	f->walk_var = o->walk_sd * o->walk_sd;
+	f->beta = o->polyak;
+	f->rho = o->anchor;
+	f->rng.s = o->seed * 0x2545F4914F6CDD1DULL + 12345;
+	size_t PD = (size_t)f->P * D, KD = (size_t)f->K * D;
+	f->n = xmalloc(sizeof(float) * PD);
+	f->nbar = xmalloc(sizeof(float) * PD);
+	f->nnew = xmalloc(sizeof(float) * PD);
+	f->xhat = xmalloc(sizeof(float) * PD);
+	f->logw = xcalloc((size_t)f->P, sizeof(double));
+	f->noise_var = xmalloc(sizeof(float) * D);
+	f->mu = xmalloc(sizeof(float) * KD);
+	f->var = xmalloc(sizeof(float) * KD);
+	f->logc = xmalloc(sizeof(float) * (size_t)f->K);
+	f->ll = xmalloc(sizeof(double) * (size_t)f->K);
+	f->innov = xmalloc(sizeof(float) * KD);
+	f->xk = xmalloc(sizeof(float) * KD);
+	for (size_t i = 0; i < KD; i++) {
+		f->mu[i] = (float)g->mean[i];
+		f->var[i] = (float)g->var[i];
+	}
+	/* the likelihood's normaliser is formed per frame from vy; only the
+	 * mixture weight and the 2 pi factor stay constant */
+	for (int k = 0; k < f->K; k++)
+		f->logc[k] = (float)(log(g->weight[k]) - 0.5 * D * log(2 * M_PI));
+
+	/* start: mean and variance of the quietest 10% of the frames */
+	double mean[PF_BANDS] = { 0 }, m2[PF_BANDS] = { 0 };
+	size_t *idx = xmalloc(sizeof(size_t) * (nframes ? nframes : 1));
+	double *energy = xmalloc(sizeof(double) * (nframes ? nframes : 1));
+	for (size_t t = 0; t < nframes; t++) {
+		energy[t] = 0;
+		for (int d = 0; d < D; d++)
+			energy[t] += exp(y[t * D + d]);
+	}
+	size_t use = quietest_frames(energy, nframes, 0.1, idx);
+	for (size_t i = 0; i < use; i++)
+		for (int d = 0; d < D; d++)
+			mean[d] += y[idx[i] * D + d] / (double)use;
+	for (size_t i = 0; i < use; i++)
+		for (int d = 0; d < D; d++)
+			m2[d] += pow(y[idx[i] * D + d] - mean[d], 2) / (double)use;
+	free(idx);
+	free(energy);
+	for (int d = 0; d < D; d++)
+		f->noise_var[d] = (float)fmin(fmax(m2[d], 0.02), 1.0);
+	for (int i = 0; i < f->P; i++)
+		for (int d = 0; d < D; d++)
+			f->n[i * D + d] = f->nbar[i * D + d] = (float)(mean[d] + o->walk_sd * rng_normal(&f->rng));
+}
+
+static void pf_free(struct pf *f)
+{
+	free(f->n); free(f->nbar); free(f->nnew); free(f->xhat); free(f->logw);
+	free(f->noise_var); free(f->mu); free(f->var); free(f->logc); free(f->ll);
+	free(f->innov); free(f->xk);
+}
+
+/* One frame: move, weigh, update, average, resample; the estimates of the
+ * noise and the clean speech go to nhat and xhat (PF_BANDS each). */
+static void pf_frame(struct pf *f, const float *y, const double *anchor, double *nhat, double *xhat)
+{
+	const int P = f->P, D = PF_BANDS;
+	float np[PF_BANDS];
+	double *w = xmalloc(sizeof(double) * (size_t)P);
+	for (int i = 0; i < P; i++) {
+		for (int d = 0; d < D; d++) {
+			float nb = f->nbar[i * D + d];
+			np[d] = nb + (float)(f->rho * (anchor[d] - nb) + sqrt(f->walk_var) * rng_normal(&f->rng));
+		}
+		f->logw[i] += particle_step(f, y, np, f->nnew + i * D, f->xhat + i * D);
+	}
+	double top = -INFINITY, sum = 0, sum2 = 0;
+	for (int i = 0; i < P; i++)
+		if (f->logw[i] > top)
+			top = f->logw[i];
+	for (int i = 0; i < P; i++)
+		sum += (w[i] = exp(f->logw[i] - top));
+	for (int i = 0; i < P; i++) {
+		w[i] /= sum;
+		sum2 += w[i] * w[i];
+		f->logw[i] = log(w[i] + 1e-300);
+	}
+	for (int d = 0; d < D; d++)
+		nhat[d] = xhat[d] = 0;
+	for (int i = 0; i < P; i++)
+		for (int d = 0; d < D; d++) {
+			nhat[d] += w[i] * f->nnew[i * D + d];
+			xhat[d] += w[i] * f->xhat[i * D + d];
+		}
+	/* Polyak averaging of each particle's noise, fed back into the next
+	 * frame's transition */
+	float b = (float)f->beta;
+	for (size_t j = 0; j < (size_t)P * D; j++) {
+		f->n[j] = f->nnew[j];
+		f->nbar[j] += b * (f->nnew[j] - f->nbar[j]);
+	}
+	if (1.0 / sum2 < 0.5 * P)
+		resample(f, w);
+	free(w);
+}
+
+void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o)
+{
+	if (g->dim != PF_BANDS)
+		die("the clean-speech GMM has dimension %d, the denoiser needs %d", g->dim, PF_BANDS);
+	struct stft s;
+	struct spectrogram sg;
+	struct melbank mb;
+	stft_init(&s, PF_FRAME, PF_HOP, PF_NFFT);
+	melbank_init(&mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
+	stft_analyze(&s, x, count, &sg);
+	float *y = xmalloc(sizeof(float) * PF_BANDS * (sg.nframes ? sg.nframes : 1));
+	logmel_frames(&sg, &mb, y);
+	struct pf f;
+	pf_init(&f, g, o, y, sg.nframes);
+	double nhat[PF_BANDS], xhat[PF_BANDS], gain[PF_BANDS], power[PF_BANDS], anchor[PF_BANDS];
+	struct minstat ms;
+	for (int d = 0; d < PF_BANDS; d++)
+		power[d] = exp(f.nbar[d]);
+	minstat_init(&ms, PF_BANDS, power);
+	float *bins = xmalloc(sizeof(float) * (size_t)sg.nbins);
+	double gmin = pow(10.0, o->floor_db / 20.0);
+	for (size_t t = 0; t < sg.nframes; t++) {
+		for (int d = 0; d < PF_BANDS; d++)
+			power[d] = exp(y[t * PF_BANDS + d]);
+		minstat_update(&ms, power, anchor);
+		for (int d = 0; d < PF_BANDS; d++)
+			anchor[d] = log(anchor[d]);
+		pf_frame(&f, y + t * PF_BANDS, anchor, nhat, xhat);
+		for (int d = 0; d < PF_BANDS; d++)
+			/* Wiener gain S / (S + N); the noise power is exp(n^ + var),
+			 * n^ being a mean of log powers (log-normal mean correction,
+			 * with margin) */
+			gain[d] = fmax(1.0 / (1.0 + exp(nhat[d] + f.noise_var[d] - xhat[d])), gmin);
+		melbank_to_bins(&mb, gain, bins);
+		float complex *X = sg.X + t * (size_t)sg.nbins;
+		for (int k = 0; k < sg.nbins; k++)
+			X[k] *= bins[k];
+	}
+	stft_synthesize(&s, &sg, x, count);
+	free(bins);
+	minstat_free(&ms);
+	pf_free(&f);
+	free(y);
+	spectrogram_free(&sg);
+	melbank_free(&mb);
+	stft_free(&s);
+}

@@ -1,0 +1,47 @@
+/* pfdenoise.h - non-stationary noise suppression by particle filter
+ * (after Fujimoto & Nakamura 2006; paper §3, DESIGN.md "iface-denoise").
+ *
+ * Every 10 ms frame the noise log-mel spectrum n_t (24 bands) is tracked by
+ * particles.  Each particle carries a noise vector n and its Polyak average
+ * nbar; it moves by a random walk from the average (n_t = nbar_{t-1} + v_t),
+ * is weighted by p(y_t | n_t), the likelihood of the observed log-mel
+ * spectrum under the clean-speech GMM combined with n_t by log-add
+ * y = x + log(1 + e^(n - x)) linearised per component (first-order VTS),
+ * and then refined by one EM (extended-Kalman) step toward the noise that
+ * explains y_t; nbar follows n by exponential Polyak averaging.  Systematic
+ * resampling when the effective sample size falls under half the particles.
+ * The MMSE clean log-mel estimate x^ and noise estimate n^ give a Wiener gain
+ * e^x^ / (e^x^ + e^n^) per band, spread onto the FFT bins, applied to the
+ * STFT and overlap-added.  man/iface-denoise.1 writes the model out in full.
+ */
+#ifndef IFACE_PFDENOISE_H
+#define IFACE_PFDENOISE_H
+
+#include <stddef.h>
+
+#include "gmm.h"
+
+/* The front end shared by the denoiser and the GMM trainer: 16 kHz audio,
+ * 30 ms periodic-Hann frames every 10 ms, 512-point FFT, 24 HTK mel bands
+ * over 0-8 kHz, natural log of band power (floored at PF_LOG_FLOOR). */
+enum { PF_RATE = 16000, PF_FRAME = 480, PF_HOP = 160, PF_NFFT = 512, PF_BANDS = 24 };
+#define PF_LOG_FLOOR (-20.0)
+
+struct pf_options {
+	int particles;        /* default 32 */
+	double walk_sd;       /* random-walk standard deviation per band (nat), 0.3 */
+	double polyak;        /* Polyak averaging rate beta in (0,1], 0.3 */
+	double anchor;        /* pull rho toward the minimum-statistics floor, 0.2 */
+	double floor_db;      /* lowest gain (dB, negative), -25 */
+	unsigned long seed;   /* random-number seed, 1 */
+};
+
+void pf_default_options(struct pf_options *o);
+/* Log-mel features of x (count samples at PF_RATE): *nframes vectors of
+ * PF_BANDS values, malloc'd.  Frame t is the STFT frame t of stft.h. */
+float *pf_logmel(const float *x, size_t count, size_t *nframes);
+/* Denoise x (count samples at PF_RATE) in place with the clean-speech
+ * prior g (dimension PF_BANDS). */
+void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o);
+
+#endif

@@ -1,0 +1,52 @@
+/* stft.h - short-time Fourier analysis and overlap-add synthesis with
+ * perfect reconstruction, through FFTW3 (single precision r2c/c2r).
+ *
+ * Frames of n samples every hop samples (n a multiple of hop, n/hop >= 2),
+ * zero-padded to nfft.  Analysis and synthesis both use the window
+ * sqrt(hann(n) * 2 hop / n) (periodic Hann), so that with unmodified spectra
+ * the overlap-add gives the input back exactly (to rounding).  Frame t covers
+ * input samples [t hop - (n - hop), t hop + hop): the first frames reach
+ * before sample 0 (zeros) so every sample is covered by n/hop frames and
+ * the output is aligned with the input sample for sample (no delay).
+ */
+#ifndef IFACE_STFT_H
+#define IFACE_STFT_H
+
+#include <complex.h>
+#include <stddef.h>
+
+struct stft {
+	int n, hop, nfft, nbins;  /* nbins = nfft/2 + 1 */
+	float *window;
+	float *frame;             /* nfft real samples (FFTW-aligned) */
+	float complex *spec;      /* nbins (FFTW-aligned) */
+	void *fwd, *inv;          /* fftwf_plan */
+};
+
+/* A whole signal's spectra: frame t is X[t * nbins .. t * nbins + nbins). */
+struct spectrogram {
+	size_t nframes;
+	int nbins;
+	float complex *X;
+};
+
+void stft_init(struct stft *s, int n, int hop, int nfft);
+void stft_free(struct stft *s);
+/* Number of frames for a signal of count samples (0 for an empty one). */
+size_t stft_frame_count(const struct stft *s, size_t count);
+/* Sample index of the first sample of frame t (may be negative). */
+long stft_frame_start(const struct stft *s, size_t t);
+/* Analyse x[0..count) into sg (allocated here). */
+void stft_analyze(struct stft *s, const float *x, size_t count, struct spectrogram *sg);
+/* Overlap-add sg back into y[0..count) (overwritten). */
+void stft_synthesize(struct stft *s, const struct spectrogram *sg, float *y, size_t count);
+void spectrogram_free(struct spectrogram *sg);
+/* The indices of the quietest fraction (0..1] of n frames by energy[t]
+ * (at least one; ties broken by index), into idx (n slots); returns how
+ * many.  A noise estimate from these needs no speech-free lead-in. */
+size_t quietest_frames(const double *energy, size_t n, double fraction, size_t *idx);
+/* Mean power |X|^2 per bin (nbins values into out) over the quietest
+ * fraction of the frames of sg by total power; zeros when sg is empty. */
+void spectrogram_quiet_power(const struct spectrogram *sg, double fraction, double *out);
+
+#endif
