@@ -51,7 +51,7 @@ UNIT_SRC := $(wildcard tests/unit/*.c)
 UNITS    := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 SCRIPTS  := $(filter-out %.md,$(wildcard scripts/iface*))
 
-.PHONY: all check bench install models characters clean
+.PHONY: all check bench install models characters clean gmm
 all: $(PROGS) $(UNITS)
 
 $(BUILD)/lib/%.o: lib/%.c
@@ -87,6 +87,13 @@ check: all
 
 bench: all
 	IFACE_BIN=$(BIN) scripts/bench
+
+# The clean-speech prior of iface-denoise, from the read speech of Debian's
+# pocketsphinx-testdata (scripts/setup installs it).  The result is committed.
+GMM_SPEECH := /usr/share/pocketsphinx/test/data
+gmm: $(BIN)/iface-train-gmm
+	$(BIN)/iface-train-gmm -o acoustic-models/denoise-gmm.txt \
+	  $(GMM_SPEECH)/librivox/*.wav $(GMM_SPEECH)/cards/*.wav
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/iface

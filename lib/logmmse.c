@@ -63,7 +63,7 @@ void logmmse_denoise(float *x, size_t count, const struct logmmse_options *o)
 	/* start from the quietest frames, as the particle filter does */
 	spectrogram_quiet_power(&sg, 0.1, noise);
 	struct minstat ms;
-	minstat_init(&ms, nb, noise);
+	minstat_init(&ms, nb, noise, MINSTAT_SUBLEN);
 	memcpy(prev_amp2, noise, sizeof(double) * (size_t)nb);
 	for (size_t t = 0; t < sg.nframes; t++) {
 		float complex *X = sg.X + t * (size_t)nb;

@@ -10,9 +10,10 @@
 static const double ALPHA_S = 0.85;   /* periodogram smoothing */
 static const double BIAS = 1.5;       /* bias compensation of the minimum */
 
-void minstat_init(struct minstat *m, int n, const double *init)
+void minstat_init(struct minstat *m, int n, const double *init, int sublen)
 {
 	memset(m, 0, sizeof *m);
+	m->sublen = sublen > 0 ? sublen : 1;
 	m->n = n;
 	m->smooth = xmalloc(sizeof(double) * (size_t)n);
 	m->cur = xmalloc(sizeof(double) * (size_t)n);
@@ -38,7 +39,7 @@ void minstat_update(struct minstat *m, const double *p, double *noise)
 				lo = m->submin[u * n + k];
 		noise[k] = fmax(BIAS * lo, 1e-20);
 	}
-	if (++m->sub_pos == MINSTAT_SUBLEN) {
+	if (++m->sub_pos == m->sublen) {
 		/* close the sub-window: remember its minimum, start a new one */
 		for (int k = 0; k < n; k++) {
 			m->submin[m->sub_idx * n + k] = m->cur[k];

@@ -11,12 +11,13 @@ enum { MINSTAT_SUBWIN = 8, MINSTAT_SUBLEN = 19 };
 
 struct minstat {
 	int n;
-	int sub_pos, sub_idx;
+	int sub_pos, sub_idx, sublen;
 	double *smooth, *cur, *submin;  /* n, n, n x MINSTAT_SUBWIN */
 };
 
-/* Start n trackers at the noise powers init[0..n). */
-void minstat_init(struct minstat *m, int n, const double *init);
+/* Start n trackers at the noise powers init[0..n); the minimum is searched
+ * over MINSTAT_SUBWIN sub-windows of sublen frames (MINSTAT_SUBLEN: 1.5 s). */
+void minstat_init(struct minstat *m, int n, const double *init, int sublen);
 /* Feed one frame of powers p[0..n); the noise estimates go to noise[0..n). */
 void minstat_update(struct minstat *m, const double *p, double *noise);
 void minstat_free(struct minstat *m);

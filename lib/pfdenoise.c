@@ -11,6 +11,8 @@
 #include "minstat.h"
 #include "stft.h"
 
+enum { PF_BURN_IN = 100 };
+
 void pf_default_options(struct pf_options *o)
 {
 	o->particles = 32;
@@ -56,16 +58,23 @@ static void logmel_frames(const struct spectrogram *sg, const struct melbank *mb
 	free(pow);
 }
 
+/* The front end: STFT of x into sg, the log-mel spectra returned. */
+static float *front_end(const float *x, size_t count, struct stft *s, struct spectrogram *sg, struct melbank *mb)
+{
+	stft_init(s, PF_FRAME, PF_HOP, PF_NFFT);
+	melbank_init(mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
+	stft_analyze(s, x, count, sg);
+	float *y = xmalloc(sizeof(float) * PF_BANDS * (sg->nframes ? sg->nframes : 1));
+	logmel_frames(sg, mb, y);
+	return y;
+}
+
 float *pf_logmel(const float *x, size_t count, size_t *nframes)
 {
 	struct stft s;
 	struct spectrogram sg;
 	struct melbank mb;
-	stft_init(&s, PF_FRAME, PF_HOP, PF_NFFT);
-	melbank_init(&mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
-	stft_analyze(&s, x, count, &sg);
-	float *y = xmalloc(sizeof(float) * PF_BANDS * (sg.nframes ? sg.nframes : 1));
-	logmel_frames(&sg, &mb, y);
+	float *y = front_end(x, count, &s, &sg, &mb);
 	*nframes = sg.nframes;
 	spectrogram_free(&sg);
 	melbank_free(&mb);
@@ -269,27 +278,30 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 	struct stft s;
 	struct spectrogram sg;
 	struct melbank mb;
-	stft_init(&s, PF_FRAME, PF_HOP, PF_NFFT);
-	melbank_init(&mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
-	stft_analyze(&s, x, count, &sg);
-	float *y = xmalloc(sizeof(float) * PF_BANDS * (sg.nframes ? sg.nframes : 1));
-	logmel_frames(&sg, &mb, y);
+	float *y = front_end(x, count, &s, &sg, &mb);
 	struct pf f;
 	pf_init(&f, g, o, y, sg.nframes);
 	double nhat[PF_BANDS], xhat[PF_BANDS], gain[PF_BANDS], power[PF_BANDS], anchor[PF_BANDS];
 	struct minstat ms;
 	for (int d = 0; d < PF_BANDS; d++)
 		power[d] = exp(f.nbar[d]);
-	minstat_init(&ms, PF_BANDS, power);
+	minstat_init(&ms, PF_BANDS, power, MINSTAT_SUBLEN);
 	float *bins = xmalloc(sizeof(float) * (size_t)sg.nbins);
 	double gmin = pow(10.0, o->floor_db / 20.0);
-	for (size_t t = 0; t < sg.nframes; t++) {
+	/* burn-in: the start (quietest frames) is biased low, so the filter
+	 * first runs over the first second, then starts again at frame 0 from
+	 * where it got to */
+	size_t burn = sg.nframes < PF_BURN_IN ? sg.nframes : PF_BURN_IN;
+	for (size_t pass = 0; pass < 2; pass++)
+	for (size_t t = 0; t < (pass ? sg.nframes : burn); t++) {
 		for (int d = 0; d < PF_BANDS; d++)
 			power[d] = exp(y[t * PF_BANDS + d]);
 		minstat_update(&ms, power, anchor);
 		for (int d = 0; d < PF_BANDS; d++)
 			anchor[d] = log(anchor[d]);
 		pf_frame(&f, y + t * PF_BANDS, anchor, nhat, xhat);
+		if (!pass)
+			continue;
 		for (int d = 0; d < PF_BANDS; d++)
 			/* Wiener gain S / (S + N); the noise power is exp(n^ + var),
 			 * n^ being a mean of log powers (log-normal mean correction,

@@ -28,5 +28,5 @@ speech() {
 	espeak-ng -v "${3:-ja}" -w "$TMP/espeak.wav" "$2" && sox "$TMP/espeak.wav" -r 16000 -b 16 "$1"
 }
 # silence OUT SECONDS
-silence() { sox -D -n -r 16000 -b 16 -c 1 "$1" trim 0 "$2"; }
+silence() { sox -R -D -n -r 16000 -b 16 -c 1 "$1" trim 0 "$2"; }
 finish() { [ $fails -eq 0 ]; exit $?; }
