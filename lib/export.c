@@ -14,6 +14,7 @@
 #include "glb.h"
 #include "keys.h"
 #include "output.h"
+#include "phone_formats.h"
 #include "phonemes.h"
 #include "textin.h"
 #include "vmd.h"
@@ -35,6 +36,7 @@ static const struct format formats[] = {
 	{ "textgrid", FROM_PHONEMES, false },
 	{ "htk", FROM_PHONEMES, false },
 	{ "lab", FROM_PHONEMES, false },
+	{ "phonemes", FROM_PHONEMES, false },
 };
 
 static const struct format *find_format(const char *name, enum stream from, bool any)
@@ -133,14 +135,14 @@ static void export_phonemes(const struct export_options *o, FILE *out)
 {
 	struct phone_seq phones;
 	phonemes_read(&phones, o->input);
-	die_input(phones.source, 0, "--format %s from phonemes is not written yet", o->format);
+	phone_formats_write(out, &phones, o->format);
 	phonemes_free(&phones);
 }
 
 void export_run(const struct export_options *o)
 {
 	if (!find_format(o->format, FROM_KEYS, true))
-		die_usage("unknown format '%s' (from keys: json moho vmd glb; from phonemes: textgrid json htk lab)", o->format);
+		die_usage("unknown format '%s' (from keys: json moho vmd glb; from phonemes: textgrid json htk lab phonemes)", o->format);
 	if (!strcmp(o->format, "glb") && !o->character)
 		die_usage("--format glb needs the character (-c DIR): the file holds its meshes");
 	bool to_stdout = !o->output || !strcmp(o->output, "-");

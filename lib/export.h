@@ -4,7 +4,7 @@
  *
  *   from keys      json (export_keys.h), moho (export_keys.h),
  *                  vmd (vmd.h), glb (glb.h, needs a character)
- *   from phonemes  textgrid, json, htk, lab (phone_formats.h)
+ *   from phonemes  textgrid, json, htk, lab, phonemes (phone_formats.h)
  *
  * Everything is built in memory and written at the end (output.h), so a
  * failure never leaves a partial file.

@@ -1,7 +1,7 @@
 # iface-export's files read back by real readers (installed by scripts/setup
 # into tests/node): the Khronos glTF validator must report no error for the
 # .glb files, mmd-parser must parse the .vmd with the expected morph names and
-# frame counts, and the JSON files must parse.  What the readers print is
+# frame counts, and the JSON files (keys and phonemes) must parse.  What the readers print is
 # compared with tests/export/readers.golden.
 set -eu
 command -v node >/dev/null || { echo "node is not installed (scripts/setup)"; exit 77; }
@@ -22,6 +22,12 @@ x=$BIN/iface-export v=$TESTS/export/validate.js k=$TESTS/export/line.keys mouth=
 	"$x" -f json -o "$TMP/a.json" "$k"
 	node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
 		console.log(`${j.format} ${j.version} shapes=${j.shapes} keys=${j.keys.length} duration=${j.duration} last=${JSON.stringify(j.keys[j.keys.length - 1])}`)' "$TMP/a.json"
+	echo "== phoneme json, with words and without"
+	for p in words line; do
+		"$x" -f json -o "$TMP/$p.json" "$TESTS/export/$p.phonemes"
+		node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+			console.log(`meta=${JSON.stringify(j.meta)} words=${j.words ? j.words.map((w) => w.text).join("|") : "absent"} phones=${j.phones.length} last=${JSON.stringify(j.phones[j.phones.length - 1])}`)' "$TMP/$p.json"
+	done
 } >"$TMP/readers.out" 2>&1 || { cat "$TMP/readers.out"; exit 1; }
 if [ "${REGEN:-0}" = 1 ]; then cp "$TMP/readers.out" "$TESTS/export/readers.golden"; fi
 diff -u "$TESTS/export/readers.golden" "$TMP/readers.out"
