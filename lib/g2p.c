@@ -175,19 +175,14 @@ static enum cls classify(uint32_t cp)
 
 struct run { enum cls cls; size_t start, end; };   /* byte offsets in the line */
 
-/* Where messages point: "source:line:col". */
-struct where { const char *source; long line; const char *text; size_t len; };
+/* Where messages point: "source:line:col".  text is the line as
+ * normalised (normalise_line); col[k] is the column, in the line as written,
+ * of the character at byte k of text. */
+struct where { const char *source; long line; const char *text; size_t len; size_t *col; };
 
 static size_t column_of(const struct where *w, size_t offset)
 {
-	size_t col = 1;
-	for (size_t i = 0; i < offset && i < w->len;) {
-		uint32_t cp;
-		size_t step = utf8_decode(w->text + i, w->len - i, &cp);
-		i += step ? step : 1;
-		col++;
-	}
-	return col;
+	return w->col[offset < w->len ? offset : w->len];
 }
 
 static noreturn void die_at(const struct where *w, size_t offset, const char *fmt, const char *arg)
@@ -215,8 +210,6 @@ static size_t cut_runs(const struct where *w, struct run **runs, size_t *cap)
 	for (size_t i = 0; i < w->len;) {
 		uint32_t cp;
 		size_t step = utf8_decode(w->text + i, w->len - i, &cp);
-		if (!step)
-			die_at(w, i, "invalid UTF-8%s", "");
 		enum cls c = classify(cp);
 		if (c == C_BAD)
 			bad_character(w, i, cp);
@@ -355,6 +348,45 @@ static void read_japanese(FILE *kana, const mecab_node_t **cursor, const struct 
 	*cursor = node;
 }
 
+/* Half-width katakana widened and sound marks composed (ｶﾞ -> ガ, は゜ ->
+ * ぱ), so that MeCab sees the words as they are usually written.  Fills
+ * w->text, w->len and w->col from the line as written (len bytes at s). */
+static void normalise_line(struct where *w, const char *s, size_t len, char **buf, size_t **col)
+{
+	size_t n = 0, col_no = 1, last = (size_t)-1;
+	*buf = xrealloc(*buf, len + 1);
+	*col = xrealloc(*col, (len + 1) * sizeof **col);
+	for (size_t i = 0; i < len; col_no++) {
+		uint32_t cp, v;
+		size_t step = utf8_decode(s + i, len - i, &cp);
+		if (!step) {
+			char place[4200];
+			snprintf(place, sizeof place, "%s:%ld:%zu", w->source, w->line, col_no);
+			die_input(place, 0, "invalid UTF-8");
+		}
+		i += step;
+		cp = kana_widen(cp);
+		if (kana_sound_mark(cp) && last != (size_t)-1) {
+			uint32_t base;
+			utf8_decode(*buf + last, n - last, &base);
+			if ((v = kana_compose(base, cp))) {
+				n = last;       /* a composed kana is never longer than its two parts */
+				cp = v;
+			}
+		}
+		last = n;
+		size_t k = utf8_encode(cp, *buf + n);
+		for (size_t b = 0; b < k; b++)
+			(*col)[n + b] = col_no;
+		n += k;
+	}
+	(*col)[n] = col_no;
+	(*buf)[n] = '\0';
+	w->text = *buf;
+	w->len = n;
+	w->col = *col;
+}
+
 static void read_line(FILE *kana, const struct where *w, struct run **runs, size_t *cap)
 {
 	size_t n = cut_runs(w, runs, cap);
@@ -394,17 +426,16 @@ static void read_line(FILE *kana, const struct where *w, struct run **runs, size
 
 void g2p_text(struct pron *out, const char *utf8, const char *source_name, long first_line)
 {
-	char *buf = NULL;
-	size_t size = 0, cap = 0, start = out->count;
+	char *buf = NULL, *norm = NULL;
+	size_t size = 0, cap = 0, start = out->count, *col = NULL;
 	struct run *runs = NULL;
 	FILE *kana = open_memstream(&buf, &size);
 	if (!kana)
 		die_errno("open_memstream");
-	struct where w = { source_name, first_line, utf8, 0 };
+	struct where w = { source_name, first_line, NULL, 0, NULL };
 	for (const char *line = utf8;; w.line++) {
 		const char *nl = strchr(line, '\n');
-		w.text = line;
-		w.len = nl ? (size_t)(nl - line) : strlen(line);
+		normalise_line(&w, line, nl ? (size_t)(nl - line) : strlen(line), &norm, &col);
 		read_line(kana, &w, &runs, &cap);
 		if (!nl)
 			break;
@@ -417,6 +448,8 @@ void g2p_text(struct pron *out, const char *utf8, const char *source_name, long 
 	if (out->count > start)
 		pron_trim(out);
 	free(buf);
+	free(norm);
+	free(col);
 	free(runs);
 }
 

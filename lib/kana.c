@@ -123,13 +123,36 @@ static uint32_t voiced(uint32_t cp, bool semi)
 	return cp;
 }
 
-static uint32_t halfwidth_kana(uint32_t cp)
+uint32_t kana_widen(uint32_t cp)
 {
+	if (cp < 0xff66 || cp > 0xff9d)
+		return cp;
 	const char *s = halfwidth;
 	uint32_t k = 0;
 	for (uint32_t i = 0; i <= cp - 0xff66; i++)
 		s += utf8_decode(s, 4, &k);
 	return k;
+}
+
+int kana_sound_mark(uint32_t cp)
+{
+	if (cp == 0x3099 || cp == 0x309b || cp == 0xff9e)
+		return 1;
+	if (cp == 0x309a || cp == 0x309c || cp == 0xff9f)
+		return 2;
+	return 0;
+}
+
+uint32_t kana_compose(uint32_t base, uint32_t mark)
+{
+	int kind = kana_sound_mark(mark);
+	bool hira = base >= 0x3041 && base <= 0x3096;
+	uint32_t k = hira ? base + 0x60 : base, v;
+	if (!kind || !(v = voiced(k, kind == 2)) || v == k)
+		return 0;
+	if (hira)
+		return v - 0x60 <= 0x3096 ? v - 0x60 : v;   /* ゔ is hiragana; ヷ.. are not */
+	return v;
 }
 
 /* Normalise to katakana code points (and PAUSE); returns the count, or
@@ -150,13 +173,12 @@ static size_t normalise(const char *s, size_t len, uint32_t *cps, size_t *bad)
 			cp += 0x60;
 		else if (cp == 0x309d || cp == 0x309e)
 			cp += 0x60;                     /* ゝゞ -> ヽヾ */
-		else if (cp >= 0xff66 && cp <= 0xff9d)
-			cp = halfwidth_kana(cp);
-		if (cp == 0x3099 || cp == 0x309b || cp == 0xff9e ||
-		    cp == 0x309a || cp == 0x309c || cp == 0xff9f) {
-			bool semi = cp == 0x309a || cp == 0x309c || cp == 0xff9f;
-			if (n > 0)
-				cps[n - 1] = voiced(cps[n - 1], semi);
+		else
+			cp = kana_widen(cp);
+		if (kana_sound_mark(cp)) {
+			uint32_t v = n > 0 ? kana_compose(cps[n - 1], cp) : 0;
+			if (v)
+				cps[n - 1] = v;
 			continue;
 		}
 		if (cp == 0x30fd || cp == 0x30fe) {     /* ヽヾ: repeat */

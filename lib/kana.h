@@ -17,6 +17,15 @@
  * half-width katakana, ー, ゝゞヽヾ, ゛゜ and the combining sound marks. */
 bool kana_is_kana(uint32_t cp);
 
+/* Half-width katakana (U+FF66..U+FF9D) widened; any other cp unchanged. */
+uint32_t kana_widen(uint32_t cp);
+/* 1 for a voicing mark (゛, combining U+3099, half-width ﾞ), 2 for a
+ * semi-voicing mark (゜ U+309A ﾟ), else 0. */
+int kana_sound_mark(uint32_t cp);
+/* The kana base with the sound mark applied (か+゛ が, は+゜ ぱ, う+゛ ゔ,
+ * hiragana or katakana), or 0 when that kana takes no such mark. */
+uint32_t kana_compose(uint32_t base, uint32_t mark);
+
 /* Read utf8 (len bytes: kana as kana_is_kana accepts, and '|' for an
  * optional pause) and append its phones to out.  Returns len when all was
  * read, else the byte offset of the first character that is not kana

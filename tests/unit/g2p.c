@@ -1,0 +1,177 @@
+/* tests/unit/g2p.c - the kana rules on their own (no MeCab), the number
+ * readings, multi-line text and the append rules of g2p_text, phone
+ * strings and the phone sets. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "g2p.h"
+#include "kana.h"
+#include "yomi.h"
+
+static char *str(const struct pron *p)
+{
+	static char buf[4096];
+	memset(buf, 0, sizeof buf);
+	FILE *f = fmemopen(buf, sizeof buf, "w");
+	pron_print(p, f);
+	fclose(f);
+	return buf;
+}
+
+static void kana(const char *in, const char *want)
+{
+	struct pron p = { 0 };
+	char name[256];
+	size_t n = kana_to_pron(&p, in, strlen(in));
+	snprintf(name, sizeof name, "kana %s -> %s", in, want);
+	CHECK(name, n == strlen(in) && !strcmp(str(&p), want));
+	if (n != strlen(in) || strcmp(str(&p), want))
+		printf("# got: %s\n", str(&p));
+	pron_free(&p);
+}
+
+static void number(const char *in, const char *want, bool kanji)
+{
+	char *got = kanji ? yomi_kanji_number(in, strlen(in)) : yomi_number(in, strlen(in));
+	char name[256];
+	snprintf(name, sizeof name, "number %s -> %s", in, want);
+	CHECK(name, got && !strcmp(got, want));
+	if (got && strcmp(got, want))
+		printf("# got: %s\n", got);
+	free(got);
+}
+
+static void text(struct pron *p, const char *in, const char *want)
+{
+	char name[256];
+	g2p_text(p, in, "test", 1);
+	snprintf(name, sizeof name, "text %s -> %s", in, want);
+	for (char *c = name; *c; c++)
+		if (*c == '\n')
+			*c = '/';
+	CHECK(name, !strcmp(str(p), want));
+	if (strcmp(str(p), want))
+		printf("# got: %s\n", str(p));
+}
+
+static void phones(const char *in, const char *want)
+{
+	struct pron p = { 0 };
+	char name[256];
+	g2p_phones(&p, in, "test");
+	snprintf(name, sizeof name, "phones %s -> %s", in, want);
+	CHECK(name, !strcmp(str(&p), want));
+	pron_free(&p);
+}
+
+int main(void)
+{
+	/* single kana and the special ones */
+	kana("しちつふじぢずづ", "sh i ch i ts u f u j i j i z u z u");
+	kana("をゐゑん", "o i e N");
+	kana("ヲヰヱン", "o i e N");
+	kana("ヴ", "b u");
+	/* palatal and loan-word combinations */
+	kana("きゃしゅちょじぇにゃ", "ky a sh u ch o j e ny a");
+	kana("ティディデュトゥドゥテュ", "t i d i dy u t u d u ch u");
+	kana("ツァフィフュウィイェスィズィ", "ts a f i hy u w i y e s i z i");
+	kana("ヴァヴィヴェヴォヴュ", "b a b i b e b o by u");
+	kana("クァグォ", "k a g o");
+	/* long vowels: ー, same small vowel; written vowel pairs stay */
+	kana("きょー", "ky o:");
+	kana("ラーメン", "r a: m e N");
+	kana("ねぇ", "n e:");
+	kana("すごぉい", "s u g o: i");
+	kana("おう", "o u");
+	kana("えい", "e i");
+	kana("いい", "i i");
+	kana("あーー", "a:");
+	kana("んー", "N");
+	kana("ー", "");
+	/* っ and lone small kana */
+	kana("きって", "k i q t e");
+	kana("まっっか", "m a q k a");
+	kana("あっ", "a q");
+	kana("ゃゅょゎヵヶ", "y a y u y o w a k a k e");
+	kana("ホァ", "h o a");
+	/* normalisation: half-width, sound marks, iteration marks */
+	kana("ｶﾀｶﾅ", "k a t a k a n a");
+	kana("ﾊﾟﾋﾞ", "p a b i");
+	kana("か゛は゜う゛", "g a p a b u");
+	kana("こゝろ", "k o k o r o");
+	kana("みすゞ", "m i s u z u");
+	kana("ぶゞ", "b u b u");
+	/* pauses in the kana string */
+	kana("|あ||い|", "a | i |");
+	{
+		struct pron p = { 0 };
+		CHECK("kana rejects a kanji", kana_to_pron(&p, "あ漢", strlen("あ漢")) == 3 && p.count == 0);
+		pron_free(&p);
+	}
+
+	/* numbers */
+	number("0", "ゼロ", false);
+	number("10", "ジュー", false);
+	number("11", "ジューイチ", false);
+	number("300", "サンビャク", false);
+	number("600", "ロッピャク", false);
+	number("800", "ハッピャク", false);
+	number("3000", "サンゼン", false);
+	number("8000", "ハッセン", false);
+	number("10000", "イチマン", false);
+	number("1,234,567", "ヒャクニジューサンマンヨンセンゴヒャクロクジューナナ", false);
+	number("100000000", "イチオク", false);
+	number("1000000000000", "イッチョー", false);
+	number("8000000000000", "ハッチョー", false);
+	number("10000000000000", "ジュッチョー", false);
+	number("３．１４", "サンテンイチヨン", false);
+	number("007", "ゼロゼロナナ", false);
+	number("三百六十五", "サンビャクロクジューゴ", true);
+	number("二〇二六", "ニセンニジューロク", true);
+	number("一万二千", "イチマンニセン", true);
+	number("千", "セン", true);
+	number("百万", "ヒャクマン", true);
+	CHECK("not a kanji number", yomi_kanji_number("三人", strlen("三人")) == NULL);
+	CHECK("number length stops at 1,23", yomi_number_length("1,23", 4) == 1);
+	CHECK("number length takes 1,500.5", yomi_number_length("1,500.5", 7) == 7);
+	CHECK("letter names", !strcmp(yomi_letter('k'), "ケー") && !strcmp(yomi_letter(0xff3a), "ゼット"));
+
+	/* text: lines, pauses, appending */
+	{
+		struct pron p = { 0 };
+		text(&p, "「あ」。\nい\n\n", "a | i");
+		pron_free(&p);
+		text(&p, "あ", "a");
+		text(&p, "い", "a i");
+		text(&p, "、う。", "a i | u");
+		text(&p, "", "a i | u");
+		pron_free(&p);
+		text(&p, "王様と先生", "o: s a m a t o s e N s e:");
+		pron_free(&p);
+		text(&p, "Ｋはきいた", "k e: w a k i i t a");
+		pron_free(&p);
+		text(&p, "ｶﾞｷﾞ", "g a g i");
+		pron_free(&p);
+	}
+
+	/* phone strings */
+	phones("ky o: | w a", "ky o: | w a");
+	phones("silB a - , i sp silE", "a: | i");
+	phones("|a,,i|", "a | i");
+	phones("", "");
+	CHECK("phone_valid a:", phone_valid("a:", PHONESET_JULIUS));
+	CHECK("phone_valid ts", phone_valid("ts", PHONESET_JULIUS));
+	CHECK("phone_valid not t s", !phone_valid("t s", PHONESET_JULIUS));
+	CHECK("phone_valid not s:", !phone_valid("s:", PHONESET_JULIUS));
+	CHECK("phone_valid not silB", !phone_valid("silB", PHONESET_JULIUS));
+	CHECK("phone_valid NG", phone_valid("NG", PHONESET_ARPABET));
+	CHECK("phone_valid not ng", !phone_valid("ng", PHONESET_ARPABET));
+	{
+		struct pron p = { 0 };
+		g2p_phones_in(&p, "hh ah0 l ow1", "test", PHONESET_ARPABET);
+		CHECK("arpabet phones", !strcmp(str(&p), "HH AH L OW"));
+		pron_free(&p);
+	}
+	return CHECK_DONE();
+}
