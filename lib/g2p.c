@@ -142,7 +142,7 @@ static bool is_kanji(uint32_t cp)
 	       cp == 0x3005 || cp == 0x3006 || cp == 0x3007 || cp == 0x303b;   /* 々 〆 〇 〻 */
 }
 
-static bool is_pause(uint32_t cp)
+bool g2p_is_pause(uint32_t cp)
 {
 	static const char ascii[] = " \t\r\n\f\v!\"'(),-./:;?[]{}~`_|";
 	/* 、。，．・：；？！「」『』（）〔〕［］｛｝〈〉《》【】〖〗〘〙〝〞〟‘’“”…‥―—–‐〜～ and half-width ｡｢｣､･ */
@@ -169,7 +169,7 @@ static enum cls classify(uint32_t cp)
 	if (yomi_digit(cp) >= 0) return C_DIGIT;
 	if (yomi_letter(cp)) return C_LATIN;
 	if (yomi_symbol(cp)) return C_SYMBOL;
-	if (is_pause(cp)) return C_PAUSE;
+	if (g2p_is_pause(cp)) return C_PAUSE;
 	return C_BAD;
 }
 
@@ -185,11 +185,16 @@ static size_t column_of(const struct where *w, size_t offset)
 	return w->col[offset < w->len ? offset : w->len];
 }
 
-static noreturn void die_at(const struct where *w, size_t offset, const char *fmt, const char *arg)
+void g2p_die_at(const char *source, long line, size_t col, const char *fmt, const char *arg)
 {
 	char place[4200];
-	snprintf(place, sizeof place, "%s:%ld:%zu", w->source, w->line, column_of(w, offset));
+	snprintf(place, sizeof place, "%s:%ld:%zu", source, line, col);
 	die_input(place, 0, fmt, arg);
+}
+
+static noreturn void die_at(const struct where *w, size_t offset, const char *fmt, const char *arg)
+{
+	g2p_die_at(w->source, w->line, column_of(w, offset), fmt, arg);
 }
 
 static void bad_character(const struct where *w, size_t offset, uint32_t cp)
@@ -359,11 +364,8 @@ static void normalise_line(struct where *w, const char *s, size_t len, char **bu
 	for (size_t i = 0; i < len; col_no++) {
 		uint32_t cp, v;
 		size_t step = utf8_decode(s + i, len - i, &cp);
-		if (!step) {
-			char place[4200];
-			snprintf(place, sizeof place, "%s:%ld:%zu", w->source, w->line, col_no);
-			die_input(place, 0, "invalid UTF-8");
-		}
+		if (!step)
+			g2p_die_at(w->source, w->line, col_no, "invalid UTF-8%s", "");
 		i += step;
 		cp = kana_widen(cp);
 		if (kana_sound_mark(cp) && last != (size_t)-1) {

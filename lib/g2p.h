@@ -10,6 +10,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 struct pron_unit { char phone[16]; };   /* a phone of the set, or "|" = optional pause */
@@ -53,6 +54,14 @@ bool phone_valid(const char *name, enum phone_set set);
 const char *phone_set_list(enum phone_set set);
 /* Write the units separated by single spaces (no newline). */
 void pron_print(const struct pron *p, FILE *f);
+
+/* True for the characters read as an optional pause: blanks, line breaks,
+ * punctuation (ASCII, full-width and Japanese). */
+bool g2p_is_pause(uint32_t cp);
+
+/* "prog: source:line:col: message" (fmt takes one string), exit 2: the
+ * message of every transcript reader. */
+_Noreturn void g2p_die_at(const char *source, long line, size_t col, const char *fmt, const char *arg);
 
 /* Seconds MeCab took to start in this process (0 before the first use of
  * g2p_text that needed it): for the aligner's start-up report. */

@@ -3,10 +3,13 @@
  * strings and the phone sets. */
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "check.h"
+#include "cmudict.h"
 #include "g2p.h"
 #include "kana.h"
+#include "phonemap.h"
 #include "yomi.h"
 
 static char *str(const struct pron *p)
@@ -172,6 +175,40 @@ int main(void)
 		g2p_phones_in(&p, "hh ah0 l ow1", "test", PHONESET_ARPABET);
 		CHECK("arpabet phones", !strcmp(str(&p), "HH AH L OW"));
 		pron_free(&p);
+	}
+	/* the Japanese -> English map and its origins */
+	{
+		struct pron ja = { 0 }, en = { 0 };
+		size_t *origin = NULL;
+		g2p_phones(&ja, "s a N p o | ts u q t e N", "test");
+		phonemap_ja_to_en(&ja, &en, &origin);
+		CHECK("phonemap phones", !strcmp(str(&en), "S AA M P OW | T S UW T T EH NG"));
+		static const size_t want[] = { 0, 1, 2, 3, 4, 5, 6, 6, 7, 8, 9, 10, 11 };
+		bool same = en.count == sizeof want / sizeof want[0];
+		for (size_t i = 0; same && i < en.count; i++)
+			same = origin[i] == want[i];
+		CHECK("phonemap origins", same);
+		free(origin);
+		pron_free(&ja);
+		pron_free(&en);
+	}
+
+	/* the CMU dictionary (skipped where pocketsphinx-en-us is not installed) */
+	if (access(CMUDICT_DEFAULT, R_OK) == 0) {
+		struct cmudict *d = cmudict_load(NULL);
+		size_t n;
+		const char *p = cmudict_lookup(d, "Hello", 5, &n);
+		CHECK("cmudict hello", p && n == strlen("HH AH L OW") && !strncmp(p, "HH AH L OW", n));
+		CHECK("cmudict first of many", (p = cmudict_lookup(d, "a", 1, &n)) && n == 2 && !strncmp(p, "AH", 2));
+		CHECK("cmudict apostrophe first", cmudict_lookup(d, "'bout", 5, &n) != NULL);
+		CHECK("cmudict miss", cmudict_lookup(d, "zyxwvut", 7, &n) == NULL);
+		struct pron e = { 0 };
+		cmudict_text(d, &e, "Hi there,\nworld", "test", 1);
+		CHECK("cmudict text", !strcmp(str(&e), "HH AY | DH EH R | W ER L D"));
+		pron_free(&e);
+		cmudict_free(d);
+	} else {
+		printf("skip cmudict (no %s)\n", CMUDICT_DEFAULT);
 	}
 	return CHECK_DONE();
 }
