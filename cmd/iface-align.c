@@ -33,6 +33,7 @@ static const char usage[] =
 "  -f, --format FMT      phonemes (default), lab, textgrid, json or htk\n"
 "  -o, --output OUT      write to OUT (atomically) instead of stdout\n"
 "      --info            print the models' sizes and exit\n"
+"      --timing          print where the CPU time went on stderr\n"
 "  -h, --help            show this help\n"
 "      --version         show the version\n";
 
@@ -50,6 +51,7 @@ int main(int argc, char **argv)
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, 'I' },
+		{ "timing", no_argument, 0, 'X' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, 'V' },
 		{ 0, 0, 0, 0 },
@@ -76,6 +78,7 @@ int main(int argc, char **argv)
 			break;
 		case 'o': out_path = optarg; break;
 		case 'I': info = true; break;
+		case 'X': req.timing = true; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
 		default: cli_bad_option(argv);

@@ -12,6 +12,7 @@
 #include "audio.h"
 #include "datadir.h"
 #include "die.h"
+#include "g2p.h"
 #include "mfcc.h"
 #include "textin.h"
 
@@ -60,7 +61,7 @@ void align_request_warps(struct align_request *req, const char *option, const ch
 static double now(void)
 {
 	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
 	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
@@ -93,57 +94,63 @@ void align_request_info(const struct align_request *req, FILE *out)
 	}
 }
 
-/* "-p": phones separated by blanks; "|" and "," (alone or glued) pauses. */
-static void split_phones(const char *spec, char ***out, size_t *n, size_t *cap)
+/* The whole transcript file as one string (lines joined by LF). */
+static char *read_transcript(const char *path, const char **name)
 {
-	const char *p = spec;
-	while (*p) {
-		if (*p == ' ' || *p == '\t' || *p == '\n') { p++; continue; }
-		size_t len = (*p == '|' || *p == ',') ? 1 : strcspn(p, " \t\n|,");
-		GROW(*out, *cap, *n + 1);
-		(*out)[*n] = xmalloc(len + 1);
-		memcpy((*out)[*n], p, len);
-		(*out)[*n][len] = 0;
-		if ((*out)[*n][0] == ',') (*out)[*n][0] = '|';
-		(*n)++;
-		p += len;
+	struct textin in;
+	textin_open(&in, path);
+	size_t len = 0, cap = 256;
+	char *text = xmalloc(cap), *line;
+	text[0] = 0;
+	while ((line = textin_next(&in))) {
+		size_t n = strlen(line);
+		GROW(text, cap, len + n + 2);
+		memcpy(text + len, line, n);
+		len += n;
+		text[len++] = '\n';
+		text[len] = 0;
 	}
+	*name = xstrdup(in.name);
+	textin_close(&in);
+	return text;
 }
 
 size_t align_request_phones(const struct align_request *req, char ***phones)
 {
-	size_t n = 0, cap = 0;
-	*phones = NULL;
+	struct pron pron = { 0 };
+	const char *name = NULL;
+	char *text = NULL;
 	switch (req->kind) {
 	case TRANSCRIPT_NONE:
 		die_usage("no transcript: give -t FILE, --text TEXT or -p PHONES (see --help)");
 	case TRANSCRIPT_PHONES:
-		split_phones(req->transcript, phones, &n, &cap);
+		g2p_phones(&pron, req->transcript, "-p");
+		break;
+	case TRANSCRIPT_TEXT:
+		g2p_text(&pron, req->transcript, "--text", 1);
 		break;
 	case TRANSCRIPT_FILE:
-	case TRANSCRIPT_TEXT:
-		die_usage("text transcripts need the g2p module: use -p PHONES for now");
+		text = read_transcript(req->transcript, &name);
+		g2p_text(&pron, text, name, 1);
+		break;
 	}
-	/* silB/silE/sp typed by hand: the graph has its own */
-	size_t k = 0;
-	for (size_t i = 0; i < n; i++) {
-		if (strcmp((*phones)[i], "silB") == 0 || strcmp((*phones)[i], "silE") == 0) {
-			free((*phones)[i]);
+	pron_trim(&pron);
+	size_t n = 0, real = 0;
+	*phones = xmalloc(sizeof(char *) * (pron.count ? pron.count : 1));
+	for (size_t i = 0; i < pron.count; i++) {
+		if (n == 0 && strcmp(pron.units[i].phone, "|") == 0)
 			continue;
-		}
-		if (strcmp((*phones)[i], "sp") == 0)
-			strcpy((*phones)[i], "|");
-		(*phones)[k++] = (*phones)[i];
+		(*phones)[n++] = xstrdup(pron.units[i].phone);
+		real += strcmp(pron.units[i].phone, "|") != 0;
 	}
-	n = k;
-	size_t real = 0;
-	for (size_t i = 0; i < n; i++)
-		real += strcmp((*phones)[i], "|") != 0;
+	pron_free(&pron);
+	free(text);
 	if (real == 0) {
 		if (req->kind == TRANSCRIPT_FILE)
-			die_input(req->transcript, 0, "the transcript is empty (no phones to align)");
+			die_input(name, 0, "the transcript is empty (no phones to align)");
 		die_usage("the transcript is empty (no phones to align)");
 	}
+	free((char *)name);
 	return n;
 }
 
@@ -197,8 +204,10 @@ static void report_bad(const struct align_result *r, const struct mfcc_config *c
 
 void align_request_run(struct align_request *req, struct phone_seq *seq)
 {
+	double t0 = now();
 	char **phones;
 	size_t nph = align_request_phones(req, &phones);
+	double t_text = now();
 	align_request_load_models(req);
 	for (size_t m = 0; m < req->nmodels; m++)
 		align_check_phones(&req->models[m], (const char *const *)phones, nph);
@@ -254,6 +263,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			j->opt.beam = req->beam;
 		}
 	}
+	double t_feat = now();
 	pthread_t *th = xcalloc(njobs, sizeof *th);
 	for (size_t k = 1; k < njobs; k++)
 		if (pthread_create(&th[k], NULL, run_job, &jobs[k]) != 0)
@@ -263,6 +273,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		pthread_join(th[k], NULL);
 	free(th);
 
+	double t_search = now();
 	size_t best = 0;
 	for (size_t k = 1; k < njobs; k++)
 		if (jobs[k].res.total > jobs[best].res.total)
@@ -291,6 +302,13 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			                  jobs[k].warp, jobs[k].res.total);
 	}
 
+	if (req->timing)
+		fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio+features %.2f ms, search %.2f ms"
+		        " (%zu decodings, %.3f ms per second of audio per decoding), back-pointers %.1f MB\n",
+		        progname(), duration, 1e3 * (t_text - t0), 1e3 * req->load_seconds,
+		        1e3 * (t_feat - t_text - req->load_seconds), 1e3 * (t_search - t_feat), njobs,
+		        1e3 * (t_search - t_text - req->load_seconds) / (duration > 0 ? duration : 1) / (double)njobs,
+		        r->peak_bytes / 1e6);
 	for (size_t k = 0; k < njobs; k++) {
 		mfcc_features_free(&jobs[k].feat);
 		align_result_free(&jobs[k].res);

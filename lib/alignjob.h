@@ -39,10 +39,11 @@ struct align_request {
 	double beam;                  /* 0: align.h's default */
 	const char *audio_path;
 	bool quiet;                   /* no warnings about bad phones */
+	bool timing;                  /* CPU times on stderr */
 
 	struct hmm_set *models;       /* loaded */
 	bool loaded;
-	double load_seconds;          /* wall time spent loading models */
+	double load_seconds;          /* CPU time spent loading models */
 };
 
 void align_request_init(struct align_request *req);

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "die.h"
 
@@ -94,7 +95,10 @@ static unsigned char *slurp(const char *path, size_t *size)
 	FILE *f = fopen(path, "rb");
 	if (!f)
 		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
-	size_t cap = 1 << 20, n = 0;
+	size_t cap = 1 << 16, n = 0;
+	struct stat st;
+	if (fstat(fileno(f), &st) == 0 && st.st_size > 0)
+		cap = (size_t)st.st_size + 1;
 	unsigned char *buf = xmalloc(cap);
 	for (size_t got; (got = fread(buf + n, 1, cap - n, f)) > 0;) {
 		n += got;
@@ -288,6 +292,7 @@ void binhmm_read(struct hmm_set *set, const char *path)
 	struct pdf_tables t = { 0 };
 	t.ngauss = rd_count(&r, 11);
 	t.gauss_map = xmalloc(sizeof(int) * (t.ngauss ? t.ngauss : 1));
+	hmm_reserve_gauss(set, t.ngauss);
 	float *mean = xmalloc(sizeof(float) * (size_t)vec_size);
 	for (uint32_t i = 0; i < t.ngauss; i++) {
 		rd_str(&r);

@@ -41,30 +41,40 @@ void hmm_free(struct hmm_set *set)
 	free(set->logical);
 	free(set->mean);
 	free(set->ivar);
+	free(set->bmean);
+	free(set->bivar);
 	free(set->gconst);
 	free(set->source);
 	memset(set, 0, sizeof *set);
 }
 
+void hmm_reserve_gauss(struct hmm_set *set, size_t n)
+{
+	if (n <= set->gauss_cap)
+		return;
+	size_t d = (size_t)set->dim;
+	set->mean = xrealloc(set->mean, n * d * sizeof(float));
+	set->ivar = xrealloc(set->ivar, n * d * sizeof(float));
+	set->gconst = xrealloc(set->gconst, n * sizeof(float));
+	set->gauss_cap = n;
+}
+
 int hmm_add_gauss(struct hmm_set *set, const float *mean, const float *var, double gconst)
 {
-	size_t d = (size_t)set->dim, old = set->gauss_cap;
-	if (set->ngauss + 1 > set->gauss_cap) {
-		size_t cap = old ? old * 2 : 256;
-		set->mean = xrealloc(set->mean, cap * d * sizeof(float));
-		set->ivar = xrealloc(set->ivar, cap * d * sizeof(float));
-		set->gconst = xrealloc(set->gconst, cap * sizeof(float));
-		set->gauss_cap = cap;
-	}
+	size_t d = (size_t)set->dim;
+	if (set->ngauss + 1 > set->gauss_cap)
+		hmm_reserve_gauss(set, set->gauss_cap ? set->gauss_cap * 2 : 256);
 	size_t g = set->ngauss++;
+	bool given = gconst >= 0;  /* false for NAN too */
 	double gc = (double)d * LOG_2PI;
 	for (size_t i = 0; i < d; i++) {
 		double v = var[i] > 1e-20 ? var[i] : 1e-20;
 		set->mean[g * d + i] = mean[i];
 		set->ivar[g * d + i] = (float)(1.0 / v);
-		gc += log(v);
+		if (!given)
+			gc += log(v);
 	}
-	set->gconst[g] = (float)(gconst >= 0 ? gconst : gc);
+	set->gconst[g] = (float)(given ? gconst : gc);
 	return (int)g;
 }
 
@@ -155,6 +165,18 @@ void hmm_finish(struct hmm_set *set)
 			if (m->state[k] < 0 || (size_t)m->state[k] >= set->nstates)
 				die_input(set->source, 0, "acoustic model: HMM %s refers to a missing state", m->name);
 	}
+	/* the blocked copy of the gaussians */
+	size_t nb = (set->ngauss + HMM_BLOCK - 1) / HMM_BLOCK, d = (size_t)set->dim;
+	free(set->bmean);
+	free(set->bivar);
+	set->bmean = xcalloc(nb * d * HMM_BLOCK + 1, sizeof(float));
+	set->bivar = xcalloc(nb * d * HMM_BLOCK + 1, sizeof(float));
+	for (size_t g = 0; g < set->ngauss; g++)
+		for (size_t i = 0; i < d; i++) {
+			size_t at = ((g / HMM_BLOCK) * d + i) * HMM_BLOCK + g % HMM_BLOCK;
+			set->bmean[at] = set->mean[g * d + i];
+			set->bivar[at] = set->ivar[g * d + i];
+		}
 	/* physical names are logical names too, unless a list already has them */
 	qsort(set->logical, set->nlogical, sizeof *set->logical, cmp_logical);
 	size_t had = set->nlogical;
@@ -200,6 +222,21 @@ float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x)
 	return -0.5f * (set->gconst[g] + acc);
 }
 
+void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float *out)
+{
+	size_t d = (size_t)set->dim;
+	const float *m = set->bmean + b * d * HMM_BLOCK, *iv = set->bivar + b * d * HMM_BLOCK;
+	float acc[HMM_BLOCK] = { 0 };
+	for (size_t i = 0; i < d; i++, m += HMM_BLOCK, iv += HMM_BLOCK)
+		for (int l = 0; l < HMM_BLOCK; l++) {
+			float diff = x[i] - m[l];
+			acc[l] += diff * diff * iv[l];
+		}
+	size_t g0 = b * HMM_BLOCK;
+	for (int l = 0; l < HMM_BLOCK; l++)
+		out[l] = g0 + (size_t)l < set->ngauss ? -0.5f * (set->gconst[g0 + (size_t)l] + acc[l]) : -INFINITY;
+}
+
 /* log sum exp over n terms, n >= 1 */
 static float log_sum(const float *v, int n)
 {
@@ -234,7 +271,7 @@ void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set)
 	sc->set = set;
 	sc->frame = -1;
 	sc->gstamp = xmalloc(sizeof(long) * (set->ngauss + 1));
-	sc->gcache = xmalloc(sizeof(float) * (set->ngauss + 1));
+	sc->gcache = xmalloc(sizeof(float) * (set->ngauss + HMM_BLOCK));
 	sc->sstamp = xmalloc(sizeof(long) * (set->nstates + 1));
 	sc->scache = xmalloc(sizeof(float) * (set->nstates + 1));
 	for (size_t i = 0; i < set->ngauss; i++)
@@ -270,8 +307,12 @@ float hmm_scorer_state(struct hmm_scorer *sc, int state)
 	for (int m = 0; m < s->ncomp; m++) {
 		int g = s->gauss[m];
 		if (sc->gstamp[g] != sc->frame) {
-			sc->gcache[g] = hmm_gauss_loglik(set, g, sc->x);
-			sc->gstamp[g] = sc->frame;
+			/* the whole block: its neighbours are most likely this
+			 * state's (or this codebook's) other components */
+			size_t b = (size_t)g / HMM_BLOCK, g0 = b * HMM_BLOCK;
+			hmm_block_loglik(set, b, sc->x, sc->gcache + g0);
+			for (size_t l = g0; l < g0 + HMM_BLOCK && l < set->ngauss; l++)
+				sc->gstamp[l] = sc->frame;
 		}
 		v[m] = s->logw[m] + sc->gcache[g];
 	}

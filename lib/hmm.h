@@ -28,6 +28,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#define HMM_BLOCK 8
+
 /* HTK parameter kinds (HTK book, "Parameter Kinds"): base | qualifiers. */
 enum {
 	HMM_KIND_WAVEFORM = 0, HMM_KIND_LPC = 1, HMM_KIND_LPREFC = 2,
@@ -93,6 +95,11 @@ struct hmm_set {
 
 	size_t ngauss, gauss_cap;
 	float *mean, *ivar, *gconst;
+	/* made by hmm_finish: the gaussians in blocks of HMM_BLOCK, each block
+	 * stored dimension-major (mean of gaussian b*HMM_BLOCK+l, dimension d at
+	 * bmean[(b*dim + d)*HMM_BLOCK + l]) so that one block's likelihoods are
+	 * computed side by side in vector registers */
+	float *bmean, *bivar;
 
 	size_t nstates, states_cap;
 	struct hmm_state *states;
@@ -110,6 +117,8 @@ void hmm_free(struct hmm_set *set);
 /* Builders.  hmm_add_gauss takes variances (not inverses); gconst < 0
  * (or NAN) computes it.  Returns the new index. */
 int hmm_add_gauss(struct hmm_set *set, const float *mean, const float *var, double gconst);
+/* Room for n gaussians (set->dim must be set): saves regrowing. */
+void hmm_reserve_gauss(struct hmm_set *set, size_t n);
 /* Weights are natural logs; components whose log weight is -INFINITY are
  * dropped.  Arrays are copied. */
 int hmm_add_state(struct hmm_set *set, const char *name, int ncomp, const int *gauss, const float *logw);
@@ -131,6 +140,9 @@ int hmm_find(const struct hmm_set *set, const char *logical);
 
 /* log N(x) of one gaussian, x of set->dim values. */
 float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x);
+/* log N(x) of the HMM_BLOCK gaussians of block b into out[HMM_BLOCK]
+ * (after hmm_finish; past the last gaussian: garbage). */
+void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float *out);
 /* log sum_m w_m N(x; g_m) of one state (log-add of the components). */
 float hmm_state_loglik(const struct hmm_set *set, int state, const float *x);
 

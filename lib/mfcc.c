@@ -153,6 +153,9 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
 		for (int j = 1; j <= cfg->nchan; j++)
 			dct[(i - 1) * cfg->nchan + j - 1] = cos(M_PI * i / cfg->nchan * (j - 0.5));
 	double sqrt2var = sqrt(2.0 / cfg->nchan);
+	double *lift = xmalloc(sizeof(double) * (size_t)cfg->nceps);
+	for (int i = 0; i < cfg->nceps; i++)
+		lift[i] = sqrt2var * (cfg->lifter > 0 ? 1.0 + cfg->lifter / 2.0 * sin((i + 1) * M_PI / cfg->lifter) : 1.0);
 	struct melbank mb;
 	melbank_init_warped(&mb, nfft, cfg->rate, cfg->nchan, cfg->lo_hz, cfg->hi_hz,
 	                    cfg->warp, cfg->warp_lower, cfg->warp_upper);
@@ -190,10 +193,7 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
 			double c = 0;
 			for (int j = 0; j < cfg->nchan; j++)
 				c += fb[j] * dct[i * cfg->nchan + j];
-			c *= sqrt2var;
-			if (cfg->lifter > 0)
-				c *= 1.0 + cfg->lifter / 2.0 * sin((i + 1) * M_PI / cfg->lifter);
-			v[i] = (float)c;
+			v[i] = (float)(c * lift[i]);
 		}
 		int p = cfg->nceps;
 		if (cfg->kind & HMM_QUAL_0) {
@@ -249,5 +249,6 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
 	free(fb);
 	free(ham);
 	free(dct);
+	free(lift);
 	free(work);
 }

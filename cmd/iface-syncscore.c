@@ -1,0 +1,63 @@
+/* iface-syncscore - lip-sync accuracy of phoneme streams against reference
+ * ones: vowel-onset correct-% in [-125 ms, +45 ms], mean absolute error and
+ * share within 20 ms (DESIGN.md "Measuring").  See man/iface-syncscore.1. */
+#include <stdio.h>
+
+#include "cli.h"
+#include "die.h"
+#include "output.h"
+#include "syncscore.h"
+
+static const char usage[] =
+"usage: iface-syncscore [-d] [-o OUT] REF EST [REF EST]...\n"
+"\n"
+"Compare the vowel onsets of each estimated phoneme stream EST with its\n"
+"reference REF (any format iface-visemes reads) and print, over all pairs:\n"
+"vowels, matched, correct-% (error in [-125, +45] ms), MAE in ms and the\n"
+"share within 20 ms.\n"
+"\n"
+"  -d, --detail        also one line per reference vowel: ref est error phone\n"
+"  -o, --output OUT    write to OUT (atomically) instead of stdout\n"
+"  -h, --help          show this help\n"
+"      --version       show the version\n";
+
+int main(int argc, char **argv)
+{
+	static const struct option options[] = {
+		{ "detail", no_argument, 0, 'd' },
+		{ "output", required_argument, 0, 'o' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, 'V' },
+		{ 0, 0, 0, 0 },
+	};
+	const char *out_path = "-";
+	int detail = 0;
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "do:h", options, NULL)) != -1;) {
+		switch (c) {
+		case 'd': detail = 1; break;
+		case 'o': out_path = optarg; break;
+		case 'h': cli_help(usage);
+		case 'V': cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	int n = argc - optind;
+	if (n < 2 || n % 2)
+		die_usage("give reference and estimate files in pairs (see --help)");
+	struct output out;
+	output_open(&out, out_path);
+	struct sync_stats st = { 0 };
+	for (int i = optind; i < argc; i += 2) {
+		struct phone_seq ref, est;
+		phonemes_read(&ref, argv[i]);
+		phonemes_read(&est, argv[i + 1]);
+		sync_score(&ref, &est, &st, detail ? out.mem : NULL);
+		phonemes_free(&ref);
+		phonemes_free(&est);
+	}
+	fprintf(out.mem, "vowels %zu matched %zu correct %.1f%% mae %.1f ms within20 %.1f%%\n",
+	        st.vowels, st.matched, sync_correct_pct(&st), sync_mae_ms(&st), sync_tight_pct(&st));
+	output_commit(&out);
+	return 0;
+}
