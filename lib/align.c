@@ -287,7 +287,6 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 	band_n[0] = 0;
 	band_off[0] = 0;
 	bool ok = hi >= 0;
-	long evals = 0, widths = 0;
 	for (size_t t = 1; t < T && ok; t++) {
 		hmm_scorer_frame(&sc, (long)t, frames + t * (size_t)dim);
 		int nlo = lo, nhi = g->reach[hi];
@@ -315,7 +314,6 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 			bp[v - nlo] = (uint8_t)arg;
 			if (b > -INFINITY && b >= best - beam) {
 				b += hmm_scorer_state(&sc, g->state_hmm[v]);
-				evals++;
 				if (b > fbest) fbest = b;
 			} else {
 				b = -INFINITY;
@@ -339,9 +337,7 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 			if (!(cur[v] >= floor_)) cur[v] = -INFINITY;
 		best = fbest;
 		ok = hi >= 0;
-		widths += hi - lo + 1;
 	}
-	if (getenv("IFACE_ALIGN_STATS")) fprintf(stderr, "beam %g: %.1f evals/frame, %.1f active/frame, %d states\n", beam, (double)evals / T, (double)widths / T, S);
 	int end = -1;
 	if (ok) {
 		double b = -INFINITY;
