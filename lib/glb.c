@@ -110,6 +110,8 @@ static float *smooth_normals(const struct obj_mesh *m)
 
 struct samples { float *t, *w; size_t count; };
 
+#define GLB_JUMP 1e-4
+
 static void push_sample(struct samples *s, int ns, double t, const double *w)
 {
 	float ft = (float)t;
@@ -131,8 +133,19 @@ static void make_samples(const struct key_seq *keys, double duration, struct sam
 	s->count = 0;
 	if (keys->keys[0].time > 0)
 		push_sample(s, ns, 0, keys->keys[0].w);
-	for (size_t k = 0; k < keys->count && keys->keys[k].time <= duration; k++)
-		push_sample(s, ns, keys->keys[k].time, keys->keys[k].w);
+	for (size_t k = 0; k < keys->count && keys->keys[k].time <= duration; k++) {
+		const struct key *key = &keys->keys[k];
+		/* Keys at one time are a jump: keys_at reaches the first of them
+		 * from the left and shows the last from that time on.  glTF times
+		 * must increase, so the first one goes GLB_JUMP seconds earlier. */
+		if (k + 1 < keys->count && keys->keys[k + 1].time == key->time) {
+			float before = (float)(key->time - GLB_JUMP);
+			if (before > 0 && before > s->t[s->count - 1] && (k == 0 || keys->keys[k - 1].time != key->time))
+				push_sample(s, ns, key->time - GLB_JUMP, key->w);
+			continue;
+		}
+		push_sample(s, ns, key->time, key->w);
+	}
 	if (s->t[s->count - 1] < (float)duration || keys->keys[0].time > duration) {
 		double w[MAX_SHAPES];
 		keys_at(keys, duration, w);

@@ -11,7 +11,9 @@
  * are the keys themselves (keys interpolate linearly, so nothing is lost),
  * plus a sample at 0 when the first key is later and one at the duration,
  * so that the animation lasts exactly the duration (the audio's, or the
- * last key's).  Keys after the duration are cut off.
+ * last key's).  Keys after the duration are cut off.  Keys at the same time
+ * (a jump) keep the last one there and put the first 0.1 ms earlier, since
+ * glTF sample times must increase: the curve is the one keys_at draws.
  */
 #ifndef IFACE_GLB_H
 #define IFACE_GLB_H

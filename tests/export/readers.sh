@@ -1,11 +1,12 @@
 # iface-export's files read back by real readers (installed by scripts/setup
 # into tests/node): the Khronos glTF validator must report no error for the
-# .glb files, mmd-parser must parse the .vmd with the expected morph names and
+# .glb files, three.js must play their animation with the key stream's
+# weights, mmd-parser must parse the .vmd with the expected morph names and
 # frame counts, and the JSON files (keys and phonemes) must parse.  What the readers print is
 # compared with tests/export/readers.golden.
 set -eu
 command -v node >/dev/null || { echo "node is not installed (scripts/setup)"; exit 77; }
-[ -d "$TESTS/node/node_modules/gltf-validator" ] && [ -d "$TESTS/node/node_modules/mmd-parser" ] ||
+[ -d "$TESTS/node/node_modules/gltf-validator" ] && [ -d "$TESTS/node/node_modules/mmd-parser" ] && [ -d "$TESTS/node/node_modules/three" ] ||
 	{ echo "tests/node readers are not installed (scripts/setup runs npm ci there)"; exit 77; }
 x=$BIN/iface-export v=$TESTS/export/validate.js k=$TESTS/export/line.keys mouth=$TESTS/fixtures/mouth
 {
@@ -13,9 +14,13 @@ x=$BIN/iface-export v=$TESTS/export/validate.js k=$TESTS/export/line.keys mouth=
 	"$x" -f glb -c "$mouth" -o "$TMP/a.glb" "$k" && node "$v" glb "$TMP/a.glb"
 	echo "== glb --audio (1.3 s, shorter than the keys)"
 	"$x" -f glb -c "$mouth" --audio "$TESTS/fixtures/loudness.wav" -o "$TMP/b.glb" "$k" && node "$v" glb "$TMP/b.glb"
-	echo "== glb, keys starting late"
-	printf '# iface-keys 1\n# shapes O A\n0.500 1 0 o\n0.500 0 1 a\n0.700 0 0 end\n' |
-		"$x" -f glb -c "$mouth" -o "$TMP/c.glb" && node "$v" glb "$TMP/c.glb"
+	echo "== glb, keys starting late, two keys at one time (a jump), two shapes"
+	printf '# iface-keys 1\n# shapes O A\n0.300 0 0 silB\n0.500 1 0 o\n0.500 0 1 a\n0.700 0 0 end\n' >"$TMP/c.keys"
+	"$x" -f glb -c "$mouth" -o "$TMP/c.glb" "$TMP/c.keys" && node "$v" glb "$TMP/c.glb"
+	echo "== three.js plays the glb files (weights against the keys, 30 and 60 fps)"
+	node "$TESTS/export/play.mjs" "$TMP/a.glb" "$k" 30
+	node "$TESTS/export/play.mjs" "$TMP/b.glb" "$k" 60
+	node "$TESTS/export/play.mjs" "$TMP/c.glb" "$TMP/c.keys" 30
 	echo "== vmd"
 	"$x" -f vmd -o "$TMP/a.vmd" "$k" && node "$v" vmd "$TMP/a.vmd"
 	echo "== json"
