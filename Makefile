@@ -49,10 +49,16 @@ CMD_SRC  := $(wildcard cmd/*.c)
 PROGS    := $(CMD_SRC:cmd/%.c=$(BIN)/%)
 UNIT_SRC := $(wildcard tests/unit/*.c)
 UNITS    := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
-SCRIPTS  := $(filter-out %.md,$(wildcard scripts/iface*))
+# shell programs of scripts/ that install as commands beside the C programs
+SCRIPT_NAMES := iface iface-booth
+SCRIPT_PROGS := $(SCRIPT_NAMES:%=$(BIN)/%)
 
 .PHONY: all check bench install models characters clean gmm
-all: $(PROGS) $(UNITS)
+all: $(PROGS) $(SCRIPT_PROGS) $(UNITS)
+
+$(SCRIPT_PROGS): $(BIN)/%: scripts/%
+	@mkdir -p $(@D)
+	install -m 755 $< $@
 
 $(BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
@@ -97,7 +103,8 @@ gmm: $(BIN)/iface-train-gmm
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/iface
-	install -m 755 $(PROGS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 755 $(PROGS) $(SCRIPT_PROGS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 scripts/booth-lines.ja.txt $(DESTDIR)$(PREFIX)/share/iface/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
 	for d in shaders characters acoustic-models; do \
