@@ -321,25 +321,43 @@ static const mecab_node_t *parse_line(const struct where *w, const struct run *r
 	return mecab_lattice_get_bos_node(mc.lattice);
 }
 
-/* The readings of the tokens of a Japanese run [start, end). */
+static bool in_run(const mecab_node_t *node, size_t from, const struct run *run, const struct where *w)
+{
+	return node && node->stat != MECAB_EOS_NODE &&
+	       (size_t)(node->surface - w->text) >= from && (size_t)(node->surface - w->text) < run->end;
+}
+
+/* The number (digits or kanji numerals, s: len bytes) read together with the
+ * token that follows it when that token is a counter we know (三本
+ * サンボン): returns the reading, or NULL. */
+static char *counted(const char *s, size_t len, const mecab_node_t *next)
+{
+	char digits[17];
+	if (!next || next->surface != s + len || !yomi_integer_digits(s, len, digits))
+		return NULL;
+	return yomi_counted(digits, next->surface, next->length);
+}
+
+/* The readings of the tokens of a Japanese run from byte from on. */
 static void read_japanese(FILE *kana, const mecab_node_t **cursor, const struct run *run,
-                          const struct where *w)
+                          size_t from, const struct where *w)
 {
 	const mecab_node_t *node = *cursor;
-	while (node && (node->stat == MECAB_BOS_NODE ||
-	                (size_t)(node->surface - w->text) < run->start))
+	while (node && (node->stat == MECAB_BOS_NODE || (size_t)(node->surface - w->text) < from))
 		node = node->next;
-	while (node && node->stat != MECAB_EOS_NODE &&
-	       (size_t)(node->surface - w->text) < run->end) {
+	while (in_run(node, from, run, w)) {
 		if (is_kanji_numeral_token(node)) {
 			const mecab_node_t *last = node;
-			while (last->next && last->next->stat != MECAB_EOS_NODE &&
-			       (size_t)(last->next->surface - w->text) < run->end &&
-			       is_kanji_numeral_token(last->next) &&
+			while (in_run(last->next, from, run, w) && is_kanji_numeral_token(last->next) &&
 			       last->next->surface == last->surface + last->length)
 				last = last->next;
-			char *r = yomi_kanji_number(node->surface,
-			                            (size_t)(last->surface + last->length - node->surface));
+			size_t len = (size_t)(last->surface + last->length - node->surface);
+			const mecab_node_t *next = in_run(last->next, from, run, w) ? last->next : NULL;
+			char *r = counted(node->surface, len, next);
+			if (r)
+				last = next;
+			else
+				r = yomi_kanji_number(node->surface, len);
 			if (r) {
 				fputs(r, kana);
 				free(r);
@@ -351,6 +369,15 @@ static void read_japanese(FILE *kana, const mecab_node_t **cursor, const struct 
 		node = node->next;
 	}
 	*cursor = node;
+}
+
+/* The first MeCab token of a run, from the cursor on. */
+static const mecab_node_t *first_token(const mecab_node_t *node, const struct run *run,
+                                       const struct where *w)
+{
+	while (node && (node->stat == MECAB_BOS_NODE || (size_t)(node->surface - w->text) < run->start))
+		node = node->next;
+	return in_run(node, run->start, run, w) ? node : NULL;
 }
 
 /* Half-width katakana widened and sound marks composed (ｶﾞ -> ガ, は゜ ->
@@ -391,7 +418,7 @@ static void normalise_line(struct where *w, const char *s, size_t len, char **bu
 
 static void read_line(FILE *kana, const struct where *w, struct run **runs, size_t *cap)
 {
-	size_t n = cut_runs(w, runs, cap);
+	size_t n = cut_runs(w, runs, cap), from = 0;
 	const mecab_node_t *cursor = NULL;
 	for (size_t r = 0; r < n; r++)
 		if ((*runs)[r].cls == C_JP && !cursor)
@@ -402,10 +429,17 @@ static void read_line(FILE *kana, const struct where *w, struct run **runs, size
 		size_t len = run->end - run->start;
 		switch (run->cls) {
 		case C_JP:
-			read_japanese(kana, &cursor, run, w);
+			read_japanese(kana, &cursor, run, from > run->start ? from : run->start, w);
 			break;
 		case C_DIGIT: {
-			char *reading = yomi_number(s, len);
+			/* 3本: the counter is the first token of the next run */
+			const mecab_node_t *next = r + 1 < n && (*runs)[r + 1].cls == C_JP
+				? first_token(cursor, &(*runs)[r + 1], w) : NULL;
+			char *reading = counted(s, len, next);
+			if (reading)
+				from = (size_t)(next->surface - w->text) + next->length;
+			else
+				reading = yomi_number(s, len);
 			fputs(reading, kana);
 			free(reading);
 			break;

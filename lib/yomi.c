@@ -3,8 +3,9 @@
  * Numbers: groups of four digits with マン, オク, チョー; in a group セン,
  * ヒャク, ジュー with the usual sound changes (サンゼン, ハッセン, サンビャク,
  * ロッピャク, ハッピャク; イッチョー, ハッチョー, ジュッチョー); 4 is ヨン, 7
- * ナナ, 9 キュー, 0 ゼロ.  Counter sound changes (一本 イッポン) are not made:
- * the number is read on its own.
+ * ナナ, 9 キュー, 0 ゼロ.  A number followed by a counter we know is read
+ * with the counter's sound changes (yomi_counted: 一本 イッポン, 三本 サンボン,
+ * 二日 フツカ, 四月 シガツ); other counters keep the plain number.
  */
 #include "yomi.h"
 
@@ -153,62 +154,245 @@ char *yomi_number(const char *s, size_t len)
 	return out;
 }
 
-char *yomi_kanji_number(const char *s, size_t len)
+/* The value of kanji numerals: false when s is not one.  *positional is set
+ * when there is no unit (二〇二六): then digits holds them as written. */
+static bool kanji_value(const char *s, size_t len, unsigned long long *value,
+                        bool *positional, char digits[32])
 {
 	static const char numerals[] = "〇一二三四五六七八九";
 	unsigned long long total = 0, section = 0;
 	long long cur = -1;
 	bool any_unit = false;
-	size_t count = 0;
-	char digits[32];
-	size_t nd = 0;
+	size_t count = 0, nd = 0;
 	for (size_t i = 0; i < len; count++) {
 		uint32_t cp;
 		size_t step = utf8_decode(s + i, len - i, &cp);
 		const char *hit;
 		char one[5] = { 0 };
 		if (!step)
-			return NULL;
+			return false;
 		memcpy(one, s + i, step);
 		i += step;
 		if (step == 3 && (hit = strstr(numerals, one)) && (hit - numerals) % 3 == 0) {
 			int d = (int)((hit - numerals) / 3);
-			if (nd < sizeof digits - 1)
-				digits[nd++] = (char)('0' + d);
+			if (nd >= 31)
+				return false;
+			digits[nd++] = (char)('0' + d);
 			cur = cur < 0 ? d : cur * 10 + d;
-			if (cur > 9999)
-				return NULL;
+			if (cur > 9999 && any_unit)
+				return false;
 		} else if (cp == 0x5341 || cp == 0x767e || cp == 0x5343) {   /* 十 百 千 */
 			unsigned u = cp == 0x5341 ? 10 : cp == 0x767e ? 100 : 1000;
+			if (cur > 9999)
+				return false;
 			section += (unsigned long long)(cur < 0 ? 1 : cur) * u;
 			cur = -1;
 			any_unit = true;
 		} else if (cp == 0x4e07 || cp == 0x5104 || cp == 0x5146) {   /* 万 億 兆 */
 			unsigned long long u = cp == 0x4e07 ? 10000ULL : cp == 0x5104 ? 100000000ULL
 				: 1000000000000ULL;
+			if (cur > 9999)
+				return false;
 			section += (unsigned long long)(cur < 0 ? 0 : cur);
 			if (section == 0)
 				section = 1;
 			if (section > 9999)
-				return NULL;
+				return false;
 			total += section * u;
 			section = 0;
 			cur = -1;
 			any_unit = true;
 		} else {
-			return NULL;
+			return false;
 		}
 	}
 	if (count == 0)
-		return NULL;
+		return false;
 	digits[nd] = '\0';
-	if (!any_unit)   /* 二〇二六: positional digits */
-		return yomi_number(digits, nd);
+	*positional = !any_unit;
 	total += section + (unsigned long long)(cur < 0 ? 0 : cur);
-	if (total >= 10000000000000000ULL)
+	*value = total;
+	return total < 10000000000000000ULL;
+}
+
+char *yomi_kanji_number(const char *s, size_t len)
+{
+	unsigned long long v;
+	bool positional;
+	char digits[32];
+	if (!kanji_value(s, len, &v, &positional, digits))
 		return NULL;
-	snprintf(digits, sizeof digits, "%llu", total);
+	if (positional)   /* 二〇二六: the digits as written */
+		return yomi_number(digits, strlen(digits));
+	snprintf(digits, sizeof digits, "%llu", v);
 	return yomi_number(digits, strlen(digits));
+}
+
+bool yomi_integer_digits(const char *s, size_t len, char digits[17])
+{
+	unsigned long long v;
+	bool positional;
+	char kd[32];
+	size_t n = 0;
+	if (len == 0)
+		return false;
+	if (yomi_number_length(s, len) == len) {
+		for (size_t i = 0; i < len;) {
+			uint32_t cp;
+			size_t step = utf8_decode(s + i, len - i, &cp);
+			int d = yomi_digit(cp);
+			if (cp == '.' || cp == 0xff0e || n >= 16)
+				return false;
+			if (d >= 0)
+				digits[n++] = (char)('0' + d);
+			i += step;
+		}
+		digits[n] = '\0';
+		return n > 0 && !(n > 1 && digits[0] == '0');
+	}
+	if (!kanji_value(s, len, &v, &positional, kd))
+		return false;
+	if (positional && strlen(kd) > 1 && kd[0] == '0')
+		return false;
+	snprintf(digits, 17, "%llu", v);
+	return true;
+}
+
+/* ---- counters -------------------------------------------------------- */
+
+enum counter_class {
+	K_H,        /* h-row counter: 1 6 8 10 100 geminate, p after them, b (or p) after ン */
+	K_K,        /* k-row: 1 6 8 10 100 geminate; voiced after ン for some */
+	K_S,        /* s/t-row: 1 8 10 100 geminate */
+	K_PERSON, K_DAY, K_MONTH, K_HOUR, K_YEAR, K_YEN,
+};
+
+static const struct counter {
+	const char *surface;
+	enum counter_class cls;
+	const char *plain, *after_geminate, *after_n;   /* readings of the counter */
+} counters[] = {
+	{ "本", K_H, "ホン", "ポン", "ボン" },
+	{ "杯", K_H, "ハイ", "パイ", "バイ" },
+	{ "匹", K_H, "ヒキ", "ピキ", "ビキ" },
+	{ "分", K_H, "フン", "プン", "プン" },
+	{ "回", K_K, "カイ", "カイ", "カイ" },
+	{ "個", K_K, "コ", "コ", "コ" },
+	{ "階", K_K, "カイ", "カイ", "ガイ" },
+	{ "件", K_K, "ケン", "ケン", "ケン" },
+	{ "軒", K_K, "ケン", "ケン", "ゲン" },
+	{ "ヶ月", K_K, "カゲツ", "カゲツ", "カゲツ" },
+	{ "か月", K_K, "カゲツ", "カゲツ", "カゲツ" },
+	{ "カ月", K_K, "カゲツ", "カゲツ", "カゲツ" },
+	{ "ヵ月", K_K, "カゲツ", "カゲツ", "カゲツ" },
+	{ "歳", K_S, "サイ", "サイ", "サイ" },
+	{ "才", K_S, "サイ", "サイ", "サイ" },
+	{ "冊", K_S, "サツ", "サツ", "サツ" },
+	{ "頭", K_S, "トー", "トー", "トー" },
+	{ "通", K_S, "ツー", "ツー", "ツー" },
+	{ "着", K_S, "チャク", "チャク", "チャク" },
+	{ "足", K_S, "ソク", "ソク", "ゾク" },
+	{ "点", K_S, "テン", "テン", "テン" },
+	{ "週", K_S, "シュー", "シュー", "シュー" },
+	{ "人", K_PERSON, "ニン", NULL, NULL },
+	{ "日", K_DAY, "ニチ", NULL, NULL },
+	{ "月", K_MONTH, "ガツ", NULL, NULL },
+	{ "時", K_HOUR, "ジ", NULL, NULL },
+	{ "年", K_YEAR, "ネン", NULL, NULL },
+	{ "円", K_YEN, "エン", NULL, NULL },
+};
+
+/* If the reading in buf ends with from, replace that ending with to. */
+static bool replace_end(char *buf, const char *from, const char *to)
+{
+	size_t n = strlen(buf), f = strlen(from);
+	if (n < f || strcmp(buf + n - f, from))
+		return false;
+	strcpy(buf + n - f, to);
+	return true;
+}
+
+static bool ends_with(const char *buf, const char *tail)
+{
+	size_t n = strlen(buf), t = strlen(tail);
+	return n >= t && !strcmp(buf + n - t, tail);
+}
+
+/* After ン the counter is voiced (三本 サンボン, 三階 サンガイ), but not after
+ * ヨン (四本 ヨンホン, 四階 ヨンカイ), except 分 (三分 サンプン, 四分 ヨンプン). */
+static bool voiced_after(const char *buf, const struct counter *c)
+{
+	return ends_with(buf, "ン") && (!ends_with(buf, "ヨン") || !strcmp(c->surface, "分"));
+}
+
+/* 1 6 8 10 100 (and, when six is false, not 6) made geminate at the end of
+ * the number's reading in buf; true when it was. */
+static bool geminate(char *buf, bool six)
+{
+	return replace_end(buf, "イチ", "イッ") || (six && replace_end(buf, "ロク", "ロッ")) ||
+	       replace_end(buf, "ハチ", "ハッ") || replace_end(buf, "ジュー", "ジュッ") ||
+	       replace_end(buf, "ヒャク", "ヒャッ");
+}
+
+char *yomi_counted(const char *digits, const char *counter, size_t clen)
+{
+	const struct counter *c = NULL;
+	for (size_t i = 0; i < sizeof counters / sizeof counters[0]; i++)
+		if (strlen(counters[i].surface) == clen && !memcmp(counters[i].surface, counter, clen))
+			c = &counters[i];
+	if (!c)
+		return NULL;
+	static const char *const days[] = { NULL, "ツイタチ", "フツカ", "ミッカ", "ヨッカ", "イツカ",
+		"ムイカ", "ナノカ", "ヨーカ", "ココノカ", "トーカ" };
+	unsigned long v = strtoul(digits, NULL, 10);
+	const char *special = NULL;
+	if (c->cls == K_PERSON && v == 1) special = "ヒトリ";
+	if (c->cls == K_PERSON && v == 2) special = "フタリ";
+	if (c->cls == K_DAY && v >= 1 && v <= 10) special = days[v];
+	if (c->cls == K_DAY && v == 14) special = "ジューヨッカ";
+	if (c->cls == K_DAY && v == 20) special = "ハツカ";
+	if (c->cls == K_DAY && v == 24) special = "ニジューヨッカ";
+	if ((c->cls == K_S && !strcmp(c->surface, "歳")) && v == 20) special = "ハタチ";
+	if (special)
+		return xstrdup(special);
+
+	char *num = yomi_number(digits, strlen(digits));
+	char *buf = xmalloc(strlen(num) + 64);
+	strcpy(buf, num);
+	free(num);
+	const char *tail = c->plain;
+	switch (c->cls) {
+	case K_H:
+		if (geminate(buf, true))
+			tail = c->after_geminate;
+		else if (voiced_after(buf, c))
+			tail = c->after_n;
+		break;
+	case K_K:
+		if (!geminate(buf, true) && voiced_after(buf, c))
+			tail = c->after_n;
+		break;
+	case K_S:
+		if (!geminate(buf, false) && voiced_after(buf, c))
+			tail = c->after_n;
+		break;
+	case K_PERSON:
+	case K_HOUR:
+	case K_YEAR:
+	case K_YEN:
+		replace_end(buf, "ヨン", "ヨ");
+		if (c->cls == K_HOUR && !replace_end(buf, "ナナ", "シチ"))
+			replace_end(buf, "キュー", "ク");
+		break;
+	case K_MONTH:
+		if (!replace_end(buf, "ヨン", "シ") && !replace_end(buf, "ナナ", "シチ"))
+			replace_end(buf, "キュー", "ク");
+		break;
+	case K_DAY:
+		break;
+	}
+	strcat(buf, tail);
+	return buf;
 }
 
 const char *yomi_letter(uint32_t cp)

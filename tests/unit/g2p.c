@@ -135,6 +135,34 @@ int main(void)
 	number("一万二千", "イチマンニセン", true);
 	number("千", "セン", true);
 	number("百万", "ヒャクマン", true);
+	{
+		static const struct { const char *digits, *counter, *want; } cases[] = {
+			{ "1", "本", "イッポン" }, { "3", "本", "サンボン" }, { "4", "本", "ヨンホン" },
+			{ "6", "本", "ロッポン" }, { "8", "本", "ハッポン" }, { "10", "本", "ジュッポン" },
+			{ "100", "本", "ヒャッポン" }, { "1000", "本", "センボン" }, { "2", "本", "ニホン" },
+			{ "3", "分", "サンプン" }, { "4", "分", "ヨンプン" }, { "5", "分", "ゴフン" },
+			{ "3", "階", "サンガイ" }, { "4", "階", "ヨンカイ" }, { "6", "回", "ロッカイ" },
+			{ "6", "歳", "ロクサイ" }, { "8", "歳", "ハッサイ" }, { "20", "歳", "ハタチ" },
+			{ "1", "人", "ヒトリ" }, { "2", "人", "フタリ" }, { "4", "人", "ヨニン" },
+			{ "1", "日", "ツイタチ" }, { "8", "日", "ヨーカ" }, { "24", "日", "ニジューヨッカ" },
+			{ "11", "日", "ジューイチニチ" }, { "4", "月", "シガツ" }, { "9", "月", "クガツ" },
+			{ "7", "時", "シチジ" }, { "4", "年", "ヨネン" }, { "4", "円", "ヨエン" },
+		};
+		for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+			char *got = yomi_counted(cases[i].digits, cases[i].counter, strlen(cases[i].counter));
+			char name[128];
+			snprintf(name, sizeof name, "counter %s%s -> %s", cases[i].digits, cases[i].counter, cases[i].want);
+			CHECK(name, got && !strcmp(got, cases[i].want));
+			if (got && strcmp(got, cases[i].want))
+				printf("# got: %s\n", got);
+			free(got);
+		}
+		CHECK("not a counter", yomi_counted("3", "犬", strlen("犬")) == NULL);
+		char d[17];
+		CHECK("integer digits 1,500", yomi_integer_digits("1,500", 5, d) && !strcmp(d, "1500"));
+		CHECK("integer digits 三百五", yomi_integer_digits("三百五", strlen("三百五"), d) && !strcmp(d, "305"));
+		CHECK("integer digits not 3.5", !yomi_integer_digits("3.5", 3, d));
+	}
 	CHECK("not a kanji number", yomi_kanji_number("三人", strlen("三人")) == NULL);
 	CHECK("number length stops at 1,23", yomi_number_length("1,23", 4) == 1);
 	CHECK("number length takes 1,500.5", yomi_number_length("1,500.5", 7) == 7);
