@@ -3,6 +3,7 @@
 #   make check         run the whole test suite (tests/run)
 #   make SAN=1 check   the same with ASan+UBSan (objects and programs in build/san/)
 #   make bench         run the benchmarks (scripts/bench)
+#   make characters    regenerate characters/woman and characters/man
 #   make install PREFIX=/usr/local
 #
 # Every lib/*.c (and lib/*.cpp, for C++-only libraries such as OpenImageIO)
@@ -49,12 +50,18 @@ CMD_SRC  := $(wildcard cmd/*.c)
 PROGS    := $(CMD_SRC:cmd/%.c=$(BIN)/%)
 UNIT_SRC := $(wildcard tests/unit/*.c)
 UNITS    := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+# The character generator (characters/generator/, one module per concern):
+# built with the programs, not installed; `make characters` runs it.
+GEN_SRC  := $(wildcard characters/generator/*.c)
+GEN_OBJ  := $(GEN_SRC:characters/generator/%.c=$(BUILD)/generator/%.o)
+MKCHAR   := $(BIN)/iface-mkchar
+CHARACTERS := woman man
 # shell programs of scripts/ that install as commands beside the C programs
 SCRIPT_NAMES := iface iface-booth
 SCRIPT_PROGS := $(SCRIPT_NAMES:%=$(BIN)/%)
 
 .PHONY: all check bench install models characters clean gmm
-all: $(PROGS) $(SCRIPT_PROGS) $(UNITS)
+all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR)
 
 $(SCRIPT_PROGS): $(BIN)/%: scripts/%
 	@mkdir -p $(@D)
@@ -71,6 +78,18 @@ $(BUILD)/lib/%.o: lib/%.cpp
 $(BUILD)/cmd/%.o: cmd/%.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/generator/%.o: characters/generator/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(MKCHAR): $(GEN_OBJ) $(BUILD)/libiface.a
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(GEN_OBJ) $(LDLIBS_ALL)
+
+# Regenerate the shipped characters (commit the result).
+characters: $(MKCHAR)
+	for c in $(CHARACTERS); do $(MKCHAR) $$c characters/$$c || exit 1; done
 
 $(BUILD)/tests/%.o: tests/unit/%.c
 	@mkdir -p $(@D)
@@ -117,4 +136,4 @@ models:
 clean:
 	rm -rf build bin
 
--include $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d)
+-include $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d) $(GEN_OBJ:.o=.d)
