@@ -34,6 +34,7 @@ static const char usage[] =
 "  -o, --output OUT      write to OUT (atomically) instead of stdout\n"
 "      --info            print the models' sizes and exit\n"
 "      --timing          print where the CPU time went on stderr\n"
+"  -q, --quiet           do not name badly scoring phones on stderr\n"
 "  -h, --help            show this help\n"
 "      --version         show the version\n";
 
@@ -52,6 +53,7 @@ int main(int argc, char **argv)
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, 'I' },
 		{ "timing", no_argument, 0, 'X' },
+		{ "quiet", no_argument, 0, 'q' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, 'V' },
 		{ 0, 0, 0, 0 },
@@ -62,7 +64,7 @@ int main(int argc, char **argv)
 	enum phone_out_format fmt = PHONE_OUT_NATIVE;
 	bool info = false;
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "t:p:m:f:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "t:p:m:f:o:qh", options, NULL)) != -1;) {
 		switch (c) {
 		case 't': align_request_transcript(&req, TRANSCRIPT_FILE, optarg); break;
 		case 'T': align_request_transcript(&req, TRANSCRIPT_TEXT, optarg); break;
@@ -79,6 +81,7 @@ int main(int argc, char **argv)
 		case 'o': out_path = optarg; break;
 		case 'I': info = true; break;
 		case 'X': req.timing = true; break;
+		case 'q': req.quiet = true; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
 		default: cli_bad_option(argv);

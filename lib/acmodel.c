@@ -15,6 +15,10 @@ void acmodel_read_list(struct hmm_set *set, const char *list)
 {
 	struct textin in;
 	textin_open(&in, list);
+	/* look the physical names up in the finished (sorted) set first, add after */
+	char **names = NULL;
+	int *models = NULL;
+	size_t n_new = 0, cap_names = 0, cap_models = 0;
 	char *line;
 	while ((line = textin_next(&in))) {
 		char *f[3];
@@ -23,10 +27,23 @@ void acmodel_read_list(struct hmm_set *set, const char *list)
 			continue;
 		if (n > 2)
 			die_input(in.name, in.line, "expected \"logical [physical]\"");
-		if (!hmm_add_logical(set, f[0], f[n - 1]))
+		int m = hmm_find(set, f[n - 1]);
+		if (m < 0 || strcmp(set->models[m].name, f[n - 1]) != 0)
 			die_input(in.name, in.line, "'%s' is not an HMM of %s", f[n - 1], set->source);
+		if (n == 1)
+			continue;  /* a physical name: already there */
+		GROW(names, cap_names, n_new + 1);
+		GROW(models, cap_models, n_new + 1);
+		names[n_new] = xstrdup(f[0]);
+		models[n_new++] = m;
 	}
 	textin_close(&in);
+	for (size_t i = 0; i < n_new; i++) {
+		hmm_add_logical_index(set, names[i], models[i]);
+		free(names[i]);
+	}
+	free(names);
+	free(models);
 	hmm_finish(set);
 }
 

@@ -223,14 +223,13 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		mfcc_config_for_model(&base, &req->models[m]);
 		if (base.rate != rate) {
 			audio_free(&audio);
-			free(samples);
 			free(energy);
 			audio_read(&audio, req->audio_path, base.rate);
 			rate = base.rate;
 			duration = audio_duration(&audio);
-			samples = xmalloc(sizeof(float) * (audio.count ? audio.count : 1));
+			samples = audio.samples;
 			for (size_t i = 0; i < audio.count; i++)
-				samples[i] = audio.samples[i] * 32768.0f;  /* Julius works on 16-bit samples */
+				samples[i] *= 32768.0f;  /* Julius works on 16-bit samples */
 			size_t T = audio.count < (size_t)base.window ? 0 : (audio.count - (size_t)base.window) / (size_t)base.shift + 1;
 			if (T == 0)
 				die_input(req->audio_path, 0, "the audio is empty or shorter than one %.0f ms frame",
@@ -317,7 +316,6 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	for (size_t i = 0; i < nph; i++)
 		free(phones[i]);
 	free(phones);
-	free(samples);
 	free(energy);
 	audio_free(&audio);
 }

@@ -134,10 +134,15 @@ bool hmm_add_logical(struct hmm_set *set, const char *name, const char *physical
 	int m = hmm_find_physical(set, physical);
 	if (m < 0)
 		return false;
+	hmm_add_logical_index(set, name, m);
+	return true;
+}
+
+void hmm_add_logical_index(struct hmm_set *set, const char *name, int model)
+{
 	GROW(set->logical, set->logical_cap, set->nlogical + 1);
 	set->logical[set->nlogical].name = xstrdup(name);
-	set->logical[set->nlogical++].model = m;
-	return true;
+	set->logical[set->nlogical++].model = model;
 }
 
 static int cmp_logical(const void *a, const void *b)

@@ -126,8 +126,11 @@ int hmm_add_state(struct hmm_set *set, const char *name, int ncomp, const int *g
 int hmm_add_trans(struct hmm_set *set, const char *name, int n, const float *logp);
 /* state: n-2 indices, copied. */
 int hmm_add_model(struct hmm_set *set, const char *name, int n, const int *state, int trans);
-/* name -> the physical model called physical; false if there is none. */
+/* name -> the physical model called physical; false if there is none
+ * (a linear search: for long lists use hmm_find on a finished set and
+ * hmm_add_logical_index). */
 bool hmm_add_logical(struct hmm_set *set, const char *name, const char *physical);
+void hmm_add_logical_index(struct hmm_set *set, const char *name, int model);
 /* Check indices, add physical names as logical ones, sort: call once after
  * the last hmm_add_*.  Dies (exit 2, naming set->source) on an
  * inconsistent set. */
