@@ -17,6 +17,9 @@ x=$BIN/iface-export v=$TESTS/export/validate.js k=$TESTS/export/line.keys mouth=
 	echo "== glb, keys starting late, two keys at one time (a jump), two shapes"
 	printf '# iface-keys 1\n# shapes O A\n0.300 0 0 silB\n0.500 1 0 o\n0.500 0 1 a\n0.700 0 0 end\n' >"$TMP/c.keys"
 	"$x" -f glb -c "$mouth" -o "$TMP/c.glb" "$TMP/c.keys" && node "$v" glb "$TMP/c.glb"
+	echo "== glb of the bundled character woman"
+	"$x" -f glb -c "$TESTS/../characters/woman" -o "$TMP/w.glb" "$k" && node "$v" glb "$TMP/w.glb"
+	node "$TESTS/export/play.mjs" "$TMP/w.glb" "$k" 30
 	echo "== three.js plays the glb files (weights against the keys, 30 and 60 fps)"
 	node "$TESTS/export/play.mjs" "$TMP/a.glb" "$k" 30
 	node "$TESTS/export/play.mjs" "$TMP/b.glb" "$k" 60
