@@ -9,6 +9,7 @@
 
 #include "binhmm.h"
 #include "die.h"
+#include "sphinxmodel.h"
 #include "textin.h"
 
 void acmodel_read_list(struct hmm_set *set, const char *list)
@@ -57,6 +58,10 @@ static bool has_contexts(const struct hmm_set *set)
 
 void acmodel_load(struct hmm_set *set, const char *path, const char *list)
 {
+	if (sphinx_model_is_dir(path)) {   /* a CMU Sphinx model directory */
+		sphinx_hmm_load(set, path);
+		return;
+	}
 	FILE *f = fopen(path, "rb");
 	if (!f)
 		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));

@@ -1,5 +1,6 @@
 /* acmodel.h - load an acoustic model from any file the readers know:
- * Julius binary HMM (binhmm.h) or HTK MMF text (htkmmf.h), with its list
+ * Julius binary HMM (binhmm.h), HTK MMF text (htkmmf.h) or a CMU Sphinx
+ * model directory (sphinxmodel.h), with its list
  * of logical names (Julius' "logicalTri", HTK's HMMList: "logical
  * [physical]" per line) when one lies beside it or is named.  The one
  * place that chooses a reader, so iface-align and the benchmarks load

@@ -45,6 +45,11 @@ void hmm_free(struct hmm_set *set)
 	free(set->bivar);
 	free(set->gconst);
 	free(set->source);
+	if (set->hooks) {
+		if (set->hooks->free_ctx)
+			set->hooks->free_ctx(set->hooks->ctx);
+		free(set->hooks);
+	}
 	memset(set, 0, sizeof *set);
 }
 
@@ -154,7 +159,8 @@ void hmm_finish(struct hmm_set *set)
 {
 	if (set->dim <= 0 || set->nmodels == 0)
 		die_input(set->source, 0, "acoustic model has no HMMs");
-	for (size_t i = 0; i < set->nstates; i++) {
+	bool own_scores = set->hooks && set->hooks->state_loglik;
+	for (size_t i = 0; i < set->nstates && !own_scores; i++) {
 		const struct hmm_state *s = &set->states[i];
 		if (s->ncomp == 0)
 			die_input(set->source, 0, "acoustic model: state %zu has no mixture component", i);
@@ -212,7 +218,9 @@ int hmm_find(const struct hmm_set *set, const char *logical)
 	struct hmm_logical key = { (char *)logical, 0 };
 	const struct hmm_logical *l = set->nlogical
 		? bsearch(&key, set->logical, set->nlogical, sizeof key, cmp_logical) : NULL;
-	return l ? l->model : -1;
+	if (l)
+		return l->model;
+	return set->hooks && set->hooks->resolve ? set->hooks->resolve(set, logical) : -1;
 }
 
 float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x)
@@ -258,6 +266,8 @@ static float log_sum(const float *v, int n)
 
 float hmm_state_loglik(const struct hmm_set *set, int state, const float *x)
 {
+	if (set->hooks && set->hooks->state_loglik)
+		return set->hooks->state_loglik(set, NULL, -1, x, state);
 	const struct hmm_state *s = &set->states[state];
 	if (s->ncomp <= 0)
 		return -INFINITY;
@@ -283,10 +293,14 @@ void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set)
 		sc->gstamp[i] = -1;
 	for (size_t i = 0; i < set->nstates; i++)
 		sc->sstamp[i] = -1;
+	if (set->hooks && set->hooks->scratch_new)
+		sc->scratch = set->hooks->scratch_new(set);
 }
 
 void hmm_scorer_free(struct hmm_scorer *sc)
 {
+	if (sc->scratch && sc->set->hooks && sc->set->hooks->scratch_free)
+		sc->set->hooks->scratch_free(sc->scratch);
 	free(sc->gstamp);
 	free(sc->gcache);
 	free(sc->sstamp);
@@ -305,6 +319,12 @@ float hmm_scorer_state(struct hmm_scorer *sc, int state)
 	if (sc->sstamp[state] == sc->frame)
 		return sc->scache[state];
 	const struct hmm_set *set = sc->set;
+	if (set->hooks && set->hooks->state_loglik) {
+		float r = set->hooks->state_loglik(set, sc->scratch, sc->frame, sc->x, state);
+		sc->sstamp[state] = sc->frame;
+		sc->scache[state] = r;
+		return r;
+	}
 	const struct hmm_state *s = &set->states[state];
 	if (s->ncomp <= 0)
 		return -INFINITY;

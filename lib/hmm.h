@@ -84,6 +84,33 @@ struct hmm_logical {
 	int model;
 };
 
+/* For readers whose models do not reduce to the arrays below without
+ * great cost (CMU Sphinx: three feature streams whose mixtures multiply,
+ * 137,053 triphones too many to list at start-up): hooks that hmm.c and
+ * the aligner call.  Each is optional (NULL); the reader allocates the
+ * struct, hmm_free calls free_ctx and frees it. */
+struct hmm_set;
+struct hmm_hooks {
+	void *ctx;                 /* the reader's */
+	/* The model for a logical name that is not listed, or -1.  May append
+	 * a model to set->models (the reader reserves models_cap beforehand
+	 * and locks, so that decoders in other threads are safe). */
+	int (*resolve)(const struct hmm_set *set, const char *logical);
+	/* State log-likelihoods instead of the state's mixture.  scratch is
+	 * per scorer (NULL from hmm_state_loglik: no caching); t numbers the
+	 * frame (-1: unknown). */
+	void *(*scratch_new)(const struct hmm_set *set);
+	void (*scratch_free)(void *scratch);
+	float (*state_loglik)(const struct hmm_set *set, void *scratch, long t, const float *x, int state);
+	/* The model's own front end (set->frontend names it): features of n
+	 * samples at analysis.rate on the 16-bit scale, with VTLN factor warp
+	 * (1 = none); exactly as many frames as an HTK front end with
+	 * analysis.window and analysis.shift gives ((n - window)/shift + 1),
+	 * nframes * dim values, malloc'd. */
+	float *(*features)(const struct hmm_set *set, const float *samples, size_t n, double warp, size_t *nframes);
+	void (*free_ctx)(void *ctx);
+};
+
 struct hmm_set {
 	char *source;              /* file it came from, for messages */
 	char frontend[16];         /* "htk" (HTK/Julius MFCC) or "sphinx" */
@@ -109,6 +136,7 @@ struct hmm_set {
 	struct hmm_model *models;
 	size_t nlogical, logical_cap;
 	struct hmm_logical *logical;   /* sorted by name after hmm_finish */
+	struct hmm_hooks *hooks;       /* NULL for plain models */
 };
 
 void hmm_init(struct hmm_set *set, const char *source);
@@ -138,7 +166,8 @@ void hmm_finish(struct hmm_set *set);
 
 /* Model index of a physical name (linear: for readers), or -1. */
 int hmm_find_physical(const struct hmm_set *set, const char *name);
-/* Model index of a logical name (binary search after hmm_finish), or -1. */
+/* Model index of a logical name (binary search after hmm_finish, then
+ * hooks->resolve), or -1. */
 int hmm_find(const struct hmm_set *set, const char *logical);
 
 /* log N(x) of one gaussian, x of set->dim values. */
@@ -160,6 +189,7 @@ struct hmm_scorer {
 	float *gcache;
 	long *sstamp;              /* per state */
 	float *scache;
+	void *scratch;             /* hooks->scratch_new's */
 };
 void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set);
 void hmm_scorer_free(struct hmm_scorer *sc);

@@ -50,6 +50,10 @@ void mfcc_config_for_model(struct mfcc_config *cfg, const struct hmm_set *set)
 		cfg->zero_mean = a->zero_mean;
 		cfg->use_power = a->use_power;
 	}
+	if (set->hooks && set->hooks->features) {
+		cfg->own = set;
+		return;
+	}
 	char kind[64];
 	hmm_kind_name(set->param_kind, kind);
 	unsigned base = set->param_kind & HMM_KIND_BASEMASK;
@@ -76,6 +80,8 @@ static int base_len(const struct mfcc_config *cfg)
 
 int mfcc_dim(const struct mfcc_config *cfg)
 {
+	if (cfg->own)
+		return cfg->own->dim;
 	int b = base_len(cfg), n = b;
 	if (cfg->kind & HMM_QUAL_D) n += b;
 	if (cfg->kind & HMM_QUAL_A) n += b;
@@ -131,6 +137,10 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
 {
 	memset(out, 0, sizeof *out);
 	out->dim = mfcc_dim(cfg);
+	if (cfg->own) {
+		out->data = cfg->own->hooks->features(cfg->own, samples, n, cfg->warp, &out->nframes);
+		return;
+	}
 	size_t T = frame_count(cfg, n);
 	out->nframes = T;
 	if (T == 0)

@@ -32,6 +32,10 @@ struct mfcc_config {
 	double sil_floor, escale;
 	double warp;            /* VTLN factor, 1 = none */
 	double warp_lower, warp_upper;  /* cut-offs of the piecewise-linear warp, Hz */
+	/* A model with a front end of its own (hmm_hooks.features: CMU
+	 * Sphinx): mfcc_compute hands the samples to it; rate, window and
+	 * shift still describe its frames for the energy and the times. */
+	const struct hmm_set *own;
 };
 
 /* Julius' defaults (16 kHz, 25 ms window, 10 ms shift, pre-emphasis 0.97,

@@ -15,6 +15,8 @@
 
 #include <fftw3.h>
 #include <math.h>
+#include <pthread.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -88,6 +90,8 @@ static bool set_param(struct sphinx_feparams *p, const char *name, const char *v
 		return parse_bool(v, &p->round_filters);
 	if (!strcmp(name, "-doublebw"))
 		return parse_bool(v, &p->doublebw);
+	if (!strcmp(name, "-dither"))
+		return parse_bool(v, &p->dither);
 	if (!strcmp(name, "-remove_dc"))
 		return parse_bool(v, &p->remove_dc);
 	if (!strcmp(name, "-varnorm"))
@@ -157,6 +161,10 @@ const char *sphinx_feparams_unsupported(const struct sphinx_feparams *p)
 
 int sphinx_feat_dim(const struct sphinx_feparams *p) { return 3 * p->ncep; }
 
+/* FFTW's planner is not thread-safe: plans are made and destroyed under
+ * this lock (fftwf_execute is safe). */
+static pthread_mutex_t plan_lock = PTHREAD_MUTEX_INITIALIZER;
+
 struct sphinx_fe {
 	struct sphinx_feparams p;
 	int shift, window, nfft;
@@ -189,8 +197,10 @@ static void filter_edges(const struct sphinx_fe *fe, double warp, int i, float m
 static void build_filters(struct sphinx_fe *fe, double warp)
 {
 	int nf = fe->p.nfilt, half = fe->nfft / 2;
-	/* mel of the warped frequency (inverse-linear warp: f -> f * warp) */
-	float melmin = sph_mel((float)(fe->p.lowerf * warp)), melmax = sph_mel((float)(fe->p.upperf * warp));
+	/* VTLN: the whole bank moves to f / warp (warp < 1 reads a child's
+	 * higher formants where an adult's would be), as HTK's WARPFREQ does
+	 * in its linear part; filters past half the rate are cut there */
+	float melmin = sph_mel((float)fe->p.lowerf), melmax = sph_mel((float)fe->p.upperf);
 	float melbw = (melmax - melmin) / (float)(nf + 1);
 	if (fe->p.doublebw) {
 		melmin -= melbw;
@@ -274,7 +284,9 @@ struct sphinx_fe *sphinx_fe_new(const struct sphinx_feparams *p, double warp)
 	fe->spec = fftwf_alloc_complex((size_t)fe->nfft / 2 + 1);
 	if (!fe->frame || !fe->spec)
 		die("out of memory");
+	pthread_mutex_lock(&plan_lock);
 	fe->plan = fftwf_plan_dft_r2c_1d(fe->nfft, fe->frame, fe->spec, FFTW_ESTIMATE);
+	pthread_mutex_unlock(&plan_lock);
 	return fe;
 }
 
@@ -282,7 +294,9 @@ void sphinx_fe_free(struct sphinx_fe *fe)
 {
 	if (!fe)
 		return;
+	pthread_mutex_lock(&plan_lock);
 	fftwf_destroy_plan(fe->plan);
+	pthread_mutex_unlock(&plan_lock);
 	fftwf_free(fe->frame);
 	fftwf_free(fe->spec);
 	free(fe->hamming);
@@ -308,6 +322,19 @@ size_t sphinx_fe_nframes(const struct sphinx_fe *fe, size_t n)
 	return 2 + (n - (size_t)fe->window) / (size_t)fe->shift;
 }
 
+/* The dither of sample i: 1 for about a quarter of the samples, from a
+ * hash of i, so that overlapping frames see the same value. */
+static double dither_at(const struct sphinx_feparams *p, size_t i)
+{
+	if (!p->dither)
+		return 0;
+	uint32_t h = (uint32_t)i * 2654435761u;
+	h ^= h >> 15;
+	h *= 0x2c1b3c6du;
+	h ^= h >> 12;
+	return (h & 3) == 0 ? 1.0 : 0.0;
+}
+
 float *sphinx_fe_cepstra(struct sphinx_fe *fe, const float *x, size_t n, size_t *nframes)
 {
 	size_t T = sphinx_fe_nframes(fe, n);
@@ -320,11 +347,11 @@ float *sphinx_fe_cepstra(struct sphinx_fe *fe, const float *x, size_t n, size_t 
 		int len = fe->window;
 		if (start + (size_t)len > n)
 			len = (int)(n - start);
-		/* pre-emphasis on the 16-bit scale, the sample before the frame
-		 * as the prior (0 at the start) */
-		double prev = start > 0 ? x[start - 1] * 32768.0 : 0.0;
+		/* pre-emphasis, the sample before the frame as the prior (0 at
+		 * the start) */
+		double prev = start > 0 ? x[start - 1] + dither_at(&fe->p, start - 1) : 0.0;
 		for (int i = 0; i < len; i++) {
-			double s = x[start + (size_t)i] * 32768.0;
+			double s = x[start + (size_t)i] + dither_at(&fe->p, start + (size_t)i);
 			fe->frame[i] = (float)(fe->p.alpha > 0 ? s - fe->p.alpha * prev : s);
 			prev = s;
 		}

@@ -44,6 +44,9 @@ struct sphinx_feparams {
 	bool round_filters;     /* -round_filters */
 	bool doublebw;          /* -doublebw */
 	bool remove_dc;         /* -remove_dc */
+	bool dither;            /* -dither: add 1 to a quarter of the samples
+	                           (fe_sigproc.c; the same pseudo-random
+	                           sequence every utterance, so results repeat) */
 	enum sphinx_transform transform;
 	char feat[32];          /* -feat: only 1s_c_d_dd is produced */
 	enum sphinx_cmn cmn;
@@ -64,10 +67,9 @@ const char *sphinx_feparams_unsupported(const struct sphinx_feparams *p);
 int sphinx_feat_dim(const struct sphinx_feparams *p);
 
 /* A front end ready to run: filterbank, window, DCT and FFT plan, built
- * once (the FFTW plan is made here, not per utterance).  warp scales the
- * frequency axis of the filterbank for vocal tract length normalisation,
- * as sphinxbase's inverse_linear warp does (mel filters placed on f/warp);
- * 1.0 is none. */
+ * once (the FFTW plan is made here, not per utterance).  warp is a vocal
+ * tract length factor with HTK's meaning: the filterbank moves to f/warp
+ * (warp < 1 for children's voices); 1.0 is none. */
 struct sphinx_fe;
 struct sphinx_fe *sphinx_fe_new(const struct sphinx_feparams *p, double warp);
 void sphinx_fe_free(struct sphinx_fe *fe);
@@ -76,7 +78,8 @@ int sphinx_fe_window(const struct sphinx_fe *fe);    /* samples */
 /* Number of frames for n samples (0 for none). */
 size_t sphinx_fe_nframes(const struct sphinx_fe *fe, size_t nsamples);
 
-/* Cepstra of samples (mono at p->rate, in [-1, 1]): returns nframes *
+/* Cepstra of samples (mono at p->rate, on the 16-bit scale as
+ * sphinxbase reads int16, like mfcc.h's): returns nframes *
  * ncep values (malloc'd), *nframes set; no normalisation. */
 float *sphinx_fe_cepstra(struct sphinx_fe *fe, const float *samples, size_t n, size_t *nframes);
 /* The model's features: cepstra, CMN (and varnorm), 1s_c_d_dd.  Returns

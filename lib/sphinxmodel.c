@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include "die.h"
+#include "hmm.h"
 #include "textin.h"
 
 /* ---- whole files and little binary readers ---------------------------- */
@@ -930,8 +932,10 @@ void sphinx_model_load(struct sphinx_model *m, const char *dir)
 	buf_open(&b, m, path);
 	if (b.size >= 4 && (!memcmp(b.data, "BMDF", 4) || !memcmp(b.data, "FDMB", 4)))
 		read_bin_mdef(m, &b);
-	else
+	else if (b.size >= 3 && !memcmp(b.data, "0.3", 3))
 		read_text_mdef(m, path);
+	else
+		die_input(path, 0, "not a model definition (neither binary \"BMDF\" nor text version 0.3)");
 	buf_close(&b);
 	free(path);
 	m->sil = sphinx_ciphone(m, "SIL");
@@ -995,4 +999,348 @@ void sphinx_model_free(struct sphinx_model *m)
 	}
 	free(m->dir);
 	memset(m, 0, sizeof *m);
+}
+
+/* ---- scoring ---------------------------------------------------------- */
+
+enum { MAX_TOPN = 16 };
+
+/* The topn best gaussians of stream f of codebook cb for x: indices and
+ * log-likelihoods, best first.  ivar: the codebook's inverse variances,
+ * or NULL to divide. */
+static int eval_stream(const struct sphinx_model *m, int cb, int f, const float *x, const float *ivar, int topn,
+                       int *cw, float *score)
+{
+	int n = 0, len = m->veclen[f];
+	const float *xs = x + m->stream_off[f];
+	const float *gc = m->gconst + ((size_t)cb * (size_t)m->n_stream + (size_t)f) * (size_t)m->n_density;
+	for (int d = 0; d < m->n_density; d++) {
+		size_t off = sphinx_gauss_off(m, cb, f, d);
+		const float *mu = m->mean + off, *v = m->var + off;
+		float acc = 0;
+		if (ivar) {
+			const float *iv = ivar + (off - sphinx_gauss_off(m, cb, 0, 0));
+			for (int i = 0; i < len; i++) {
+				float diff = xs[i] - mu[i];
+				acc += diff * diff * iv[i];
+			}
+		} else {
+			for (int i = 0; i < len; i++) {
+				float diff = xs[i] - mu[i];
+				acc += diff * diff / v[i];
+			}
+		}
+		float g = -0.5f * (gc[d] + acc);
+		if (n == topn && g <= score[n - 1])
+			continue;
+		int k = n < topn ? n++ : n - 1;
+		while (k > 0 && score[k - 1] < g) {
+			score[k] = score[k - 1];
+			cw[k] = cw[k - 1];
+			k--;
+		}
+		score[k] = g;
+		cw[k] = d;
+	}
+	return n;
+}
+
+static float senone_from_top(const struct sphinx_model *m, int s, int f, const int *cw, const float *score, int n)
+{
+	float v[MAX_TOPN], mx = -INFINITY;
+	for (int j = 0; j < n; j++) {
+		v[j] = sphinx_logw(m, s, f, cw[j]) + score[j];
+		if (v[j] > mx) mx = v[j];
+	}
+	float sum = 0;
+	for (int j = 0; j < n; j++)
+		sum += expf(v[j] - mx);
+	return mx + logf(sum);
+}
+
+float sphinx_senone_loglik(const struct sphinx_model *m, int s, const float *x, int topn)
+{
+	if (topn > MAX_TOPN) topn = MAX_TOPN;
+	if (topn > m->n_density) topn = m->n_density;
+	int cb = m->sen2cb[s], cw[MAX_TOPN];
+	float score[MAX_TOPN], total = 0;
+	for (int f = 0; f < m->n_stream; f++) {
+		int n = eval_stream(m, cb, f, x, NULL, topn, cw, score);
+		total += senone_from_top(m, s, f, cw, score, n);
+	}
+	return total;
+}
+
+/* ---- the model as an hmm_set ------------------------------------------ */
+
+enum { SPHINX_TOPN = 4 };
+
+struct sphinx_hmm {
+	struct sphinx_model m;
+	pthread_mutex_t lock;
+	int *ssid_model;           /* per senone sequence: its HMM, or -1 */
+};
+
+static const struct sphinx_model *model_of(const struct hmm_set *set)
+{
+	return &((const struct sphinx_hmm *)set->hooks->ctx)->m;
+}
+
+/* Per scorer: each codebook stream's top gaussians for the current frame,
+ * and the inverse variances of the codebooks in use. */
+struct sphinx_scratch {
+	int n_cb;
+	long *stamp;               /* per (cb, stream): frame of the top list */
+	int *ntop, *cw;            /* per (cb, stream): count, SPHINX_TOPN indices */
+	float *score;
+	float **ivar;              /* per codebook, made on first use */
+};
+
+static void *scratch_new(const struct hmm_set *set)
+{
+	const struct sphinx_model *m = model_of(set);
+	size_t n = (size_t)m->n_cb * (size_t)m->n_stream;
+	struct sphinx_scratch *sc = xcalloc(1, sizeof *sc);
+	sc->n_cb = m->n_cb;
+	sc->stamp = xmalloc(sizeof(long) * n);
+	for (size_t i = 0; i < n; i++)
+		sc->stamp[i] = -1;
+	sc->ntop = xmalloc(sizeof(int) * n);
+	sc->cw = xmalloc(sizeof(int) * n * SPHINX_TOPN);
+	sc->score = xmalloc(sizeof(float) * n * SPHINX_TOPN);
+	sc->ivar = xcalloc((size_t)m->n_cb, sizeof(float *));
+	return sc;
+}
+
+static void scratch_free(void *p)
+{
+	struct sphinx_scratch *sc = p;
+	for (int i = 0; i < sc->n_cb; i++)
+		free(sc->ivar[i]);
+	free(sc->ivar);
+	free(sc->stamp);
+	free(sc->ntop);
+	free(sc->cw);
+	free(sc->score);
+	free(sc);
+}
+
+static float state_loglik(const struct hmm_set *set, void *scratch, long t, const float *x, int state)
+{
+	const struct sphinx_model *m = model_of(set);
+	struct sphinx_scratch *sc = scratch;
+	if (!sc || t < 0)
+		return sphinx_senone_loglik(m, state, x, SPHINX_TOPN);
+	int cb = m->sen2cb[state];
+	if (!sc->ivar[cb]) {
+		size_t n = (size_t)m->n_density * (size_t)m->dim, base = sphinx_gauss_off(m, cb, 0, 0);
+		float *iv = xmalloc(sizeof(float) * n);
+		for (size_t i = 0; i < n; i++)
+			iv[i] = 1.0f / m->var[base + i];
+		sc->ivar[cb] = iv;
+	}
+	float total = 0;
+	for (int f = 0; f < m->n_stream; f++) {
+		size_t k = (size_t)cb * (size_t)m->n_stream + (size_t)f;
+		int *cw = sc->cw + k * SPHINX_TOPN;
+		float *score = sc->score + k * SPHINX_TOPN;
+		if (sc->stamp[k] != t) {
+			sc->ntop[k] = eval_stream(m, cb, f, x, sc->ivar[cb], SPHINX_TOPN, cw, score);
+			sc->stamp[k] = t;
+		}
+		total += senone_from_top(m, state, f, cw, score, sc->ntop[k]);
+	}
+	return total;
+}
+
+/* The CI phone whose name starts name and is followed by stop (or ends
+ * it when stop is 0); its length in *len. */
+static int ci_prefix(const struct sphinx_model *m, const char *name, char stop, size_t *len)
+{
+	int best = -1;
+	for (int i = 0; i < m->n_ciphone; i++) {
+		size_t n = strlen(m->ciname[i]);
+		if (!strncmp(name, m->ciname[i], n) && name[n] == stop && (best < 0 || n > *len)) {
+			best = i;
+			*len = n;
+		}
+	}
+	return best;
+}
+
+/* "p", "p+r", "l-p" or "l-p+r" (names may hold '+': +NSN+) -> CI ids. */
+static bool parse_logical(const struct sphinx_model *m, const char *name, int *l, int *p, int *r)
+{
+	for (int with_left = 1; with_left >= 0; with_left--) {
+		const char *rest = name;
+		size_t n = 0;
+		*l = -1;
+		if (with_left) {
+			*l = ci_prefix(m, name, '-', &n);
+			if (*l < 0)
+				continue;
+			rest = name + n + 1;
+		}
+		for (int with_right = 1; with_right >= 0; with_right--) {
+			*r = -1;
+			*p = ci_prefix(m, rest, with_right ? '+' : 0, &n);
+			if (*p < 0)
+				continue;
+			if (!with_right)
+				return true;
+			size_t rn = 0;
+			*r = ci_prefix(m, rest + n + 1, 0, &rn);
+			if (*r >= 0)
+				return true;
+		}
+	}
+	return false;
+}
+
+static int resolve(const struct hmm_set *cset, const char *logical)
+{
+	struct hmm_set *set = (struct hmm_set *)cset;   /* see hmm_hooks.resolve */
+	struct sphinx_hmm *h = set->hooks->ctx;
+	const struct sphinx_model *m = &h->m;
+	int l, p, r;
+	if (!parse_logical(m, logical, &l, &p, &r))
+		return -1;
+	if (l < 0 && r < 0)
+		return p;   /* CI phone i is HMM i */
+	enum sphinx_wpos wpos = SPHINX_WPOS_INTERNAL;
+	if (l < 0) {
+		l = m->sil;
+		wpos = SPHINX_WPOS_BEGIN;
+	} else if (r < 0) {
+		r = m->sil;
+		wpos = SPHINX_WPOS_END;
+	}
+	if (l < 0 || r < 0)
+		return p;
+	int pid = sphinx_triphone(m, p, l, r, wpos);
+	if (pid < m->n_ciphone)
+		return pid;
+	struct sphinx_phone ph = sphinx_phone(m, pid);
+	pthread_mutex_lock(&h->lock);
+	int idx = h->ssid_model[ph.ssid];
+	if (idx < 0 || set->models[idx].trans != ph.tmat) {
+		if (set->nmodels < set->models_cap) {
+			int st[32];
+			for (int j = 0; j < m->n_emit_state; j++)
+				st[j] = sphinx_senone(m, pid, j);
+			idx = hmm_add_model(set, logical, m->n_emit_state + 2, st, ph.tmat);
+			if (h->ssid_model[ph.ssid] < 0)
+				h->ssid_model[ph.ssid] = idx;
+		} else {
+			idx = p;
+		}
+	}
+	pthread_mutex_unlock(&h->lock);
+	return idx;
+}
+
+static float *features(const struct hmm_set *set, const float *samples, size_t n, double warp, size_t *nframes)
+{
+	const struct sphinx_model *m = model_of(set);
+	/* sphinxtrain computes its training features with -dither yes:
+	 * without it, digital silence (synthetic speech, trimmed files) is
+	 * log(1e-4) in every band, far from any silence the model knows */
+	struct sphinx_feparams p = m->fe;
+	p.dither = true;
+	struct sphinx_fe *fe = sphinx_fe_new(&p, warp);
+	size_t T;
+	float *f = sphinx_fe_features(fe, samples, n, &T);
+	/* pocketsphinx adds a last, partial window; the aligner's frames are
+	 * the whole windows */
+	size_t w = (size_t)sphinx_fe_window(fe), s = (size_t)sphinx_fe_shift(fe);
+	*nframes = n < w ? 0 : (n - w) / s + 1;
+	if (*nframes > T)
+		*nframes = T;
+	sphinx_fe_free(fe);
+	return f;
+}
+
+static void free_ctx(void *ctx)
+{
+	struct sphinx_hmm *h = ctx;
+	sphinx_model_free(&h->m);
+	pthread_mutex_destroy(&h->lock);
+	free(h->ssid_model);
+	free(h);
+}
+
+void sphinx_hmm_load(struct hmm_set *set, const char *dir)
+{
+	struct sphinx_hmm *h = xcalloc(1, sizeof *h);
+	sphinx_model_load(&h->m, dir);
+	const struct sphinx_model *m = &h->m;
+	const char *why = sphinx_feparams_unsupported(&m->fe);
+	if (why)
+		die_input(dir, 0, "feat.params: %s", why);
+	if (m->n_emit_state + 2 > 32)
+		die_input(dir, 0, "too many states per phone");
+	pthread_mutex_init(&h->lock, NULL);
+	h->ssid_model = xmalloc(sizeof(int) * (size_t)m->n_sseq);
+	for (int i = 0; i < m->n_sseq; i++)
+		h->ssid_model[i] = -1;
+
+	hmm_init(set, dir);
+	strcpy(set->frontend, "sphinx");
+	set->param_kind = HMM_KIND_MFCC | HMM_QUAL_0 | HMM_QUAL_D | HMM_QUAL_A | HMM_QUAL_Z;
+	set->dim = m->dim;
+	set->tied_mixture = true;
+	set->has_analysis = true;
+	struct hmm_analysis *a = &set->analysis;
+	a->rate = m->fe.rate;
+	a->window = (int)(m->fe.wlen * m->fe.rate + 0.5);
+	a->shift = (int)((double)m->fe.rate / m->fe.frate + 0.5);
+	a->preemph = m->fe.alpha;
+	a->nchan = m->fe.nfilt;
+	a->nceps = m->fe.ncep;
+	a->lifter = m->fe.lifter;
+	a->delta_window = 2;
+	a->accel_window = 1;
+	a->lo_hz = m->fe.lowerf;
+	a->hi_hz = m->fe.upperf;
+	a->use_power = true;
+
+	/* states: one per senone, scored by the hooks */
+	set->states = xcalloc((size_t)m->n_sen, sizeof *set->states);
+	set->states_cap = (size_t)m->n_sen;
+	set->nstates = (size_t)m->n_sen;
+	int n = m->n_emit_state + 2;
+	float *lp = xmalloc(sizeof(float) * (size_t)(n * n));
+	for (int t = 0; t < m->n_tmat; t++) {
+		for (int i = 0; i < n * n; i++)
+			lp[i] = -INFINITY;
+		lp[1] = 0;   /* entry -> first emitting state */
+		for (int i = 0; i < m->n_emit_state; i++)
+			for (int j = 0; j <= m->n_emit_state; j++) {
+				float p = m->tmat[((size_t)t * (size_t)m->n_emit_state + (size_t)i) * (size_t)(m->n_emit_state + 1) +
+				                  (size_t)j];
+				lp[(i + 1) * n + j + 1] = p > 0 ? logf(p) : -INFINITY;
+			}
+		hmm_add_trans(set, NULL, n, lp);
+	}
+	free(lp);
+	/* room for every senone sequence, reserved now so that resolving a
+	 * triphone never moves the array under another decoder */
+	set->models_cap = (size_t)m->n_ciphone + (size_t)m->n_sseq + 1;
+	set->models = xmalloc(sizeof *set->models * set->models_cap);
+	for (int p = 0; p < m->n_ciphone; p++) {
+		int st[32];
+		for (int j = 0; j < m->n_emit_state; j++)
+			st[j] = sphinx_senone(m, p, j);
+		hmm_add_model(set, m->ciname[p], n, st, sphinx_phone(m, p).tmat);
+		h->ssid_model[sphinx_phone(m, p).ssid] = p;
+	}
+	set->hooks = xcalloc(1, sizeof *set->hooks);
+	set->hooks->ctx = h;
+	set->hooks->resolve = resolve;
+	set->hooks->scratch_new = scratch_new;
+	set->hooks->scratch_free = scratch_free;
+	set->hooks->state_loglik = state_loglik;
+	set->hooks->features = features;
+	set->hooks->free_ctx = free_ctx;
+	hmm_finish(set);
 }

@@ -113,4 +113,22 @@ static inline float sphinx_logw(const struct sphinx_model *m, int s, int f, int 
 /* Number of triphones (n_phone - n_ciphone). */
 int sphinx_n_triphone(const struct sphinx_model *m);
 
+/* Log-likelihood of senone s for a feature vector x (dim values) the way
+ * pocketsphinx's PTM scorer computes it: per stream, the topn best
+ * gaussians of the senone's codebook, log-added with their weights; the
+ * streams' scores added.  Natural logs. */
+float sphinx_senone_loglik(const struct sphinx_model *m, int s, const float *x, int topn);
+
+/* The model as the aligner's HMM set (hmm.h), loaded once: base phones as
+ * HMMs named by their phone (AA ... ZH, SIL, +NSN+, +SPN+), 3 emitting
+ * states (senones) and the phone's transition matrix with an entry state
+ * added; triphones "l-p+r" (word-internal first, then the other word
+ * positions), "p+r" (after silence, word-initial) and "l-p" (before
+ * silence, word-final) resolved on demand through the mdef's tree, not
+ * listed; states scored by sphinx_senone_loglik (top 4, as pocketsphinx's
+ * default -topn), features by sphinxfe.h with the model's feat.params.
+ * frontend "sphinx". */
+struct hmm_set;
+void sphinx_hmm_load(struct hmm_set *set, const char *dir);
+
 #endif
