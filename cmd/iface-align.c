@@ -12,18 +12,24 @@
 #include "phone_formats.h"
 
 static const char usage[] =
-"usage: iface-align [-m MODEL]... (-t TEXTFILE | --text TEXT | -p PHONES)\n"
+"usage: iface-align [-m MODEL]... [--lang ja|en] (-t TEXTFILE | --text TEXT | -p PHONES)\n"
 "                   [--warp LIST | --child] [--format FMT] [-o OUT] [AUDIO|-]\n"
 "\n"
 "Align AUDIO (any format libsndfile reads; default stdin) to its transcript\n"
 "and write one line per phone: start end phone score (iface-phonemes 1).\n"
 "\n"
-"  -t, --text-file FILE  the transcript: Japanese text (kanji, kana, ...)\n"
+"  -t, --text-file FILE  the transcript: Japanese text (kanji, kana, ...), or\n"
+"                        English words with --lang en\n"
 "      --text TEXT       the transcript given on the command line\n"
-"  -p, --phones PHONES   phones of the model's set; '|' or ',' = optional pause\n"
-"  -m, --model MODEL     acoustic model (Julius .binhmm or HTK MMF); repeat it\n"
-"                        to decode with several: the best log-likelihood wins\n"
-"                        (default: the installed Julius monophone model)\n"
+"  -p, --phones PHONES   phones of the language's set; '|' or ',' = optional pause\n"
+"  -l, --lang LANG       ja (default: Japanese, Julius phones) or en (English\n"
+"                        through CMUdict, ARPAbet phones, the Sphinx model)\n"
+"      --dict FILE       CMU pronouncing dictionary for --lang en\n"
+"  -m, --model MODEL     acoustic model (Julius .binhmm, HTK MMF, or a CMU\n"
+"                        Sphinx model directory); repeat it to decode with\n"
+"                        several: the best log-likelihood wins (default: the\n"
+"                        installed Julius monophone model; for --lang en, or\n"
+"                        when it is missing, pocketsphinx-en-us's model)\n"
 "      --hmmlist FILE    logical-to-physical HMM list for the models (default:\n"
 "                        logicalTri beside a triphone model)\n"
 "      --warp LIST       VTLN warp factors to try with every model, e.g.\n"
@@ -45,6 +51,8 @@ int main(int argc, char **argv)
 		{ "text", required_argument, 0, 'T' },
 		{ "phones", required_argument, 0, 'p' },
 		{ "model", required_argument, 0, 'm' },
+		{ "lang", required_argument, 0, 'l' },
+		{ "dict", required_argument, 0, 'D' },
 		{ "hmmlist", required_argument, 0, 'L' },
 		{ "warp", required_argument, 0, 'w' },
 		{ "child", no_argument, 0, 'c' },
@@ -64,12 +72,14 @@ int main(int argc, char **argv)
 	enum phone_out_format fmt = PHONE_OUT_NATIVE;
 	bool info = false;
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "t:p:m:f:o:qh", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "t:p:m:l:f:o:qh", options, NULL)) != -1;) {
 		switch (c) {
 		case 't': align_request_transcript(&req, TRANSCRIPT_FILE, optarg); break;
 		case 'T': align_request_transcript(&req, TRANSCRIPT_TEXT, optarg); break;
 		case 'p': align_request_transcript(&req, TRANSCRIPT_PHONES, optarg); break;
 		case 'm': align_request_model(&req, optarg); break;
+		case 'l': align_request_lang(&req, "--lang", optarg); break;
+		case 'D': req.dict = optarg; break;
 		case 'L': req.hmmlist = optarg; break;
 		case 'w': align_request_warps(&req, "--warp", optarg); break;
 		case 'c': align_request_warps(&req, "--child", ALIGN_CHILD_WARPS); break;

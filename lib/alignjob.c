@@ -7,13 +7,16 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "acmodel.h"
 #include "audio.h"
+#include "cmudict.h"
 #include "datadir.h"
 #include "die.h"
 #include "g2p.h"
 #include "mfcc.h"
+#include "phonemap.h"
 #include "textin.h"
 
 /* a phone this far (natural log per frame) below the median phone is reported */
@@ -70,8 +73,15 @@ void align_request_load_models(struct align_request *req)
 	if (req->loaded)
 		return;
 	double t0 = now();
-	if (req->nmodels == 0)
-		align_request_model(req, data_path_or_die(DEFAULT_MODEL));
+	if (req->nmodels == 0 && req->lang == ALIGN_LANG_EN) {
+		align_request_model(req, ALIGN_SPHINX_EN);
+	} else if (req->nmodels == 0) {
+		char *julius = data_path(DEFAULT_MODEL);
+		if (!julius && access(ALIGN_SPHINX_EN "/mdef", R_OK) == 0)
+			align_request_model(req, ALIGN_SPHINX_EN);   /* warned about in align_request_run */
+		else
+			align_request_model(req, julius ? julius : data_path_or_die(DEFAULT_MODEL));
+	}
 	req->models = xcalloc(req->nmodels, sizeof *req->models);
 	for (size_t i = 0; i < req->nmodels; i++)
 		acmodel_load(&req->models[i], req->model_paths[i], req->hmmlist);
@@ -115,35 +125,46 @@ static char *read_transcript(const char *path, const char **name)
 	return text;
 }
 
-size_t align_request_phones(const struct align_request *req, char ***phones)
+void align_request_lang(struct align_request *req, const char *option, const char *lang)
 {
-	struct pron pron = { 0 };
+	if (strcmp(lang, "ja") == 0)
+		req->lang = ALIGN_LANG_JA;
+	else if (strcmp(lang, "en") == 0)
+		req->lang = ALIGN_LANG_EN;
+	else
+		die_usage("%s: '%s' is not ja or en", option, lang);
+}
+
+/* The transcript in its language's phone set, without a leading pause. */
+static void transcript_pron(const struct align_request *req, struct pron *pron)
+{
 	const char *name = NULL;
 	char *text = NULL;
+	enum phone_set set = req->lang == ALIGN_LANG_EN ? PHONESET_ARPABET : PHONESET_JULIUS;
+	struct cmudict *dict = NULL;
 	switch (req->kind) {
 	case TRANSCRIPT_NONE:
 		die_usage("no transcript: give -t FILE, --text TEXT or -p PHONES (see --help)");
 	case TRANSCRIPT_PHONES:
-		g2p_phones(&pron, req->transcript, "-p");
+		g2p_phones_in(pron, req->transcript, "-p", set);
 		break;
 	case TRANSCRIPT_TEXT:
-		g2p_text(&pron, req->transcript, "--text", 1);
-		break;
 	case TRANSCRIPT_FILE:
-		text = read_transcript(req->transcript, &name);
-		g2p_text(&pron, text, name, 1);
+		if (req->kind == TRANSCRIPT_FILE)
+			text = read_transcript(req->transcript, &name);
+		if (req->lang == ALIGN_LANG_EN) {
+			dict = cmudict_load(req->dict);
+			cmudict_text(dict, pron, text ? text : req->transcript, name ? name : "--text", 1);
+		} else {
+			g2p_text(pron, text ? text : req->transcript, name ? name : "--text", 1);
+		}
 		break;
 	}
-	pron_trim(&pron);
-	size_t n = 0, real = 0;
-	*phones = xmalloc(sizeof(char *) * (pron.count ? pron.count : 1));
-	for (size_t i = 0; i < pron.count; i++) {
-		if (n == 0 && strcmp(pron.units[i].phone, "|") == 0)
-			continue;
-		(*phones)[n++] = xstrdup(pron.units[i].phone);
-		real += strcmp(pron.units[i].phone, "|") != 0;
-	}
-	pron_free(&pron);
+	pron_trim(pron);
+	size_t real = 0;
+	for (size_t i = 0; i < pron->count; i++)
+		real += strcmp(pron->units[i].phone, "|") != 0;
+	cmudict_free(dict);
 	free(text);
 	if (real == 0) {
 		if (req->kind == TRANSCRIPT_FILE)
@@ -151,7 +172,97 @@ size_t align_request_phones(const struct align_request *req, char ***phones)
 		die_usage("the transcript is empty (no phones to align)");
 	}
 	free((char *)name);
+}
+
+/* The units of pron as a phone list, a leading pause dropped; origin (if
+ * not NULL) follows the same dropping. */
+static size_t pron_to_list(const struct pron *pron, const size_t *origin, char ***phones, size_t **origins)
+{
+	size_t n = 0;
+	*phones = xmalloc(sizeof(char *) * (pron->count ? pron->count : 1));
+	if (origins)
+		*origins = xmalloc(sizeof(size_t) * (pron->count ? pron->count : 1));
+	for (size_t i = 0; i < pron->count; i++) {
+		if (n == 0 && strcmp(pron->units[i].phone, "|") == 0)
+			continue;
+		if (origins)
+			(*origins)[n] = origin[i];
+		(*phones)[n++] = xstrdup(pron->units[i].phone);
+	}
 	return n;
+}
+
+size_t align_request_phones(const struct align_request *req, char ***phones)
+{
+	struct pron pron = { 0 };
+	transcript_pron(req, &pron);
+	size_t n = pron_to_list(&pron, NULL, phones, NULL);
+	pron_free(&pron);
+	return n;
+}
+
+/* A model whose phones are ARPAbet (the CMU Sphinx English model). */
+static bool english_model(const struct hmm_set *set) { return strcmp(set->frontend, "sphinx") == 0; }
+
+/* The phones one model aligns: the transcript's, or for Japanese and an
+ * English model the phone map's, with the Japanese unit each stands for. */
+struct model_phones {
+	char **phones;
+	size_t n;
+	size_t *origin;     /* NULL unless mapped */
+};
+
+static void model_phones_for(const struct pron *pron, bool map, struct model_phones *mp)
+{
+	memset(mp, 0, sizeof *mp);
+	if (!map) {
+		mp->n = pron_to_list(pron, NULL, &mp->phones, NULL);
+		return;
+	}
+	struct pron en = { 0 };
+	size_t *origin = NULL;
+	phonemap_ja_to_en(pron, &en, &origin);
+	pron_trim(&en);
+	mp->n = pron_to_list(&en, origin, &mp->phones, &mp->origin);
+	free(origin);
+	pron_free(&en);
+}
+
+static void model_phones_free(struct model_phones *mp)
+{
+	for (size_t i = 0; i < mp->n; i++)
+		free(mp->phones[i]);
+	free(mp->phones);
+	free(mp->origin);
+}
+
+/* An alignment of mapped English phones back in the Japanese ones: the
+ * segments of one Japanese unit joined (score: mean per frame), silences
+ * named silB, sp and silE as the Julius models name them. */
+static void relabel_japanese(struct align_result *r, const struct model_phones *mp, const struct pron *ja)
+{
+	size_t out = 0, next = 0, prev = (size_t)-1;
+	for (size_t i = 0; i < r->count; i++) {
+		struct align_seg g = r->segs[i];
+		while (next < mp->n && strcmp(mp->phones[next], "|") == 0)
+			next++;
+		if (next < mp->n && strcmp(g.name, mp->phones[next]) == 0) {
+			size_t o = mp->origin[next++];
+			if (out && o == prev) {   /* more of the same Japanese unit */
+				struct align_seg *p = &r->segs[out - 1];
+				p->score = (p->score * (double)p->frames + g.score * (double)g.frames) / (double)(p->frames + g.frames);
+				p->frames += g.frames;
+				continue;
+			}
+			snprintf(g.name, sizeof g.name, "%s", ja->units[o].phone);
+			prev = o;
+		} else {
+			snprintf(g.name, sizeof g.name, "%s", i == 0 ? "silB" : i + 1 == r->count ? "silE" : "sp");
+			prev = (size_t)-1;
+		}
+		r->segs[out++] = g;
+	}
+	r->count = out;
 }
 
 struct job {
@@ -205,12 +316,21 @@ static void report_bad(const struct align_result *r, const struct mfcc_config *c
 void align_request_run(struct align_request *req, struct phone_seq *seq)
 {
 	double t0 = now();
-	char **phones;
-	size_t nph = align_request_phones(req, &phones);
+	struct pron pron = { 0 };
+	transcript_pron(req, &pron);
 	double t_text = now();
 	align_request_load_models(req);
-	for (size_t m = 0; m < req->nmodels; m++)
-		align_check_phones(&req->models[m], (const char *const *)phones, nph);
+	struct model_phones *mp = xcalloc(req->nmodels, sizeof *mp);
+	bool mapped = false;
+	for (size_t m = 0; m < req->nmodels; m++) {
+		bool map = req->lang == ALIGN_LANG_JA && english_model(&req->models[m]);
+		mapped |= map;
+		model_phones_for(&pron, map, &mp[m]);
+		align_check_phones(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
+	}
+	if (mapped)
+		warn("aligning Japanese with the English model (%s) through the Japanese-to-English phone map:"
+		     " less accurate than a Japanese model", ALIGN_SPHINX_EN);
 
 	size_t njobs = req->nmodels * (size_t)req->nwarps;
 	struct job *jobs = xcalloc(njobs, sizeof *jobs);
@@ -243,7 +363,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			double rms_db = 10 * log10(exp(peak) / base.window) - 20 * log10(32768.0);
 			if (rms_db < -60)
 				die_input(req->audio_path, 0, "the audio is silent (loudest frame %.0f dBFS): nothing to align", rms_db);
-			long need = align_min_frames(&req->models[m], (const char *const *)phones, nph);
+			long need = align_min_frames(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
 			if ((long)T < need)
 				die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
 				          duration, ((double)(need - 1) * base.shift + base.window) / base.rate);
@@ -256,8 +376,8 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			j->cfg = base;
 			j->cfg.warp = req->warps[w];
 			mfcc_compute(&j->cfg, samples, audio.count, &j->feat);
-			j->phones = (const char *const *)phones;
-			j->nphones = nph;
+			j->phones = (const char *const *)mp[m].phones;
+			j->nphones = mp[m].n;
 			j->energy = energy;
 			j->opt.beam = req->beam;
 		}
@@ -277,6 +397,8 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	for (size_t k = 1; k < njobs; k++)
 		if (jobs[k].res.total > jobs[best].res.total)
 			best = k;
+	if (mp[jobs[best].model_index].origin)
+		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
 	const struct job *j = &jobs[best];
 	const struct align_result *r = &j->res;
 	if (r->fallback)
@@ -313,9 +435,10 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		align_result_free(&jobs[k].res);
 	}
 	free(jobs);
-	for (size_t i = 0; i < nph; i++)
-		free(phones[i]);
-	free(phones);
+	for (size_t m = 0; m < req->nmodels; m++)
+		model_phones_free(&mp[m]);
+	free(mp);
+	pron_free(&pron);
 	free(energy);
 	audio_free(&audio);
 }

@@ -27,10 +27,19 @@
 #define ALIGN_MAX_WARPS 16
 
 enum transcript_kind { TRANSCRIPT_NONE, TRANSCRIPT_FILE, TRANSCRIPT_TEXT, TRANSCRIPT_PHONES };
+/* The transcript's language: Japanese (Julius phones; through the
+ * Japanese->English phone map for an English model, with a warning) or
+ * English (CMUdict's ARPAbet, for the CMU Sphinx model). */
+enum align_lang { ALIGN_LANG_JA, ALIGN_LANG_EN };
+/* The English model that Debian's pocketsphinx-en-us installs: the default
+ * for --lang en, and for Japanese when the Julius models are missing. */
+#define ALIGN_SPHINX_EN "/usr/share/pocketsphinx/model/en-us/en-us"
 
 struct align_request {
 	enum transcript_kind kind;
 	const char *transcript;       /* file name, text or phone string */
+	enum align_lang lang;
+	const char *dict;             /* CMUdict for English (NULL: cmudict.h's default) */
 	const char **model_paths;
 	size_t nmodels, models_cap;
 	const char *hmmlist;
@@ -56,8 +65,11 @@ void align_request_warps(struct align_request *req, const char *option, const ch
 void align_request_load_models(struct align_request *req);
 /* Models, states, gaussians, mixture components and feature kind. */
 void align_request_info(const struct align_request *req, FILE *out);
-/* The transcript as a phone list ("|" = optional pause): pointers into
- * *storage, which the caller frees with free(). */
+/* "ja" or "en"; dies naming option otherwise. */
+void align_request_lang(struct align_request *req, const char *option, const char *lang);
+/* The transcript as a phone list ("|" = optional pause) in the phone set
+ * of its language: pointers into *storage, which the caller frees with
+ * free(). */
 size_t align_request_phones(const struct align_request *req, char ***phones);
 /* Everything: read the audio, align with every model x warp, fill seq
  * with the winner (meta: model=, warp=, loglik=). */

@@ -176,13 +176,13 @@ void hmm_finish(struct hmm_set *set)
 			if (m->state[k] < 0 || (size_t)m->state[k] >= set->nstates)
 				die_input(set->source, 0, "acoustic model: HMM %s refers to a missing state", m->name);
 	}
-	/* the blocked copy of the gaussians */
-	size_t nb = (set->ngauss + HMM_BLOCK - 1) / HMM_BLOCK, d = (size_t)set->dim;
+	/* the blocked copy of the gaussians (none when the hooks score) */
+	size_t nb = own_scores ? 0 : (set->ngauss + HMM_BLOCK - 1) / HMM_BLOCK, d = (size_t)set->dim;
 	free(set->bmean);
 	free(set->bivar);
 	set->bmean = xcalloc(nb * d * HMM_BLOCK + 1, sizeof(float));
 	set->bivar = xcalloc(nb * d * HMM_BLOCK + 1, sizeof(float));
-	for (size_t g = 0; g < set->ngauss; g++)
+	for (size_t g = 0; g < set->ngauss && !own_scores; g++)
 		for (size_t i = 0; i < d; i++) {
 			size_t at = ((g / HMM_BLOCK) * d + i) * HMM_BLOCK + g % HMM_BLOCK;
 			set->bmean[at] = set->mean[g * d + i];

@@ -96,9 +96,11 @@ struct hmm_hooks {
 	 * a model to set->models (the reader reserves models_cap beforehand
 	 * and locks, so that decoders in other threads are safe). */
 	int (*resolve)(const struct hmm_set *set, const char *logical);
-	/* State log-likelihoods instead of the state's mixture.  scratch is
-	 * per scorer (NULL from hmm_state_loglik: no caching); t numbers the
-	 * frame (-1: unknown). */
+	/* State log-likelihoods instead of the state's mixture (the states
+	 * then need no gauss/logw arrays, nor the set mean/ivar/gconst: ngauss
+	 * and ncomp may just count for reports).  scratch is per scorer (NULL
+	 * from hmm_state_loglik: no caching); t numbers the frame (-1:
+	 * unknown). */
 	void *(*scratch_new)(const struct hmm_set *set);
 	void (*scratch_free)(void *scratch);
 	float (*state_loglik)(const struct hmm_set *set, void *scratch, long t, const float *x, int state);

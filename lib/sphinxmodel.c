@@ -1304,10 +1304,14 @@ void sphinx_hmm_load(struct hmm_set *set, const char *dir)
 	a->hi_hz = m->fe.upperf;
 	a->use_power = true;
 
-	/* states: one per senone, scored by the hooks */
+	/* states: one per senone, scored by the hooks; the counts (not the
+	 * arrays) of gaussians and components are there for reports */
 	set->states = xcalloc((size_t)m->n_sen, sizeof *set->states);
 	set->states_cap = (size_t)m->n_sen;
 	set->nstates = (size_t)m->n_sen;
+	for (int i = 0; i < m->n_sen; i++)
+		set->states[i].ncomp = m->n_stream * m->n_density;
+	set->ngauss = (size_t)m->n_cb * (size_t)m->n_stream * (size_t)m->n_density;
 	int n = m->n_emit_state + 2;
 	float *lp = xmalloc(sizeof(float) * (size_t)(n * n));
 	for (int t = 0; t < m->n_tmat; t++) {

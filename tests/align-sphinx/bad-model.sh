@@ -12,7 +12,7 @@ fresh() {  # a copy of the model in $TMP/m
 	for f in "$src"/*; do ln -s "$f" "$TMP/m/${f##*/}"; done
 }
 expect() {  # name pattern
-	"$BIN/iface-align" -m "$TMP/m" -p 'AA' "$wav" >"$TMP/out" 2>"$TMP/err"
+	"$BIN/iface-align" --lang en -m "$TMP/m" -p 'AA' "$wav" >"$TMP/out" 2>"$TMP/err"
 	local rc=$?
 	if [ $rc -ne 2 ] || [ -s "$TMP/out" ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] || ! grep -q -- "$2" "$TMP/err"; then
 		echo "FAIL $1: exit $rc, stderr: $(cat "$TMP/err")"; status=1

@@ -20,7 +20,7 @@ for i in "${!words[@]}"; do
 done
 sox "${parts[@]}" "$TMP/sentence.wav" || exit 1
 dur=$(soxi -D "$TMP/sentence.wav")
-"$BIN/iface-align" -m "$model" -p "$phones" "$TMP/sentence.wav" >"$TMP/out" 2>"$TMP/err" || { cat "$TMP/err"; exit 1; }
+"$BIN/iface-align" --lang en -m "$model" -p "$phones" "$TMP/sentence.wav" >"$TMP/out" 2>"$TMP/err" || { cat "$TMP/err"; exit 1; }
 status=0
 # contiguous, inside the audio, the transcript's phones in order
 awk -v dur="$dur" -v want="$(echo "$phones" | tr -d '|' | tr -s ' ')" '
@@ -44,7 +44,7 @@ awk -v spans="$(printf '%s\n' "${spans[@]}")" -v prons="$(printf '%s\n' "${prons
 # a wrong transcript (the words in reverse order) scores worse
 rev=""
 for ((i = ${#prons[@]} - 1; i >= 0; i--)); do rev+="${rev:+ | }${prons[$i]}"; done
-"$BIN/iface-align" -m "$model" -p "$rev" "$TMP/sentence.wav" >"$TMP/rev" 2>"$TMP/err" || { cat "$TMP/err"; exit 1; }
+"$BIN/iface-align" --lang en -m "$model" -p "$rev" "$TMP/sentence.wav" >"$TMP/rev" 2>"$TMP/err" || { cat "$TMP/err"; exit 1; }
 good=$(sed -n 's/.*loglik=\([-0-9.]*\).*/\1/p' "$TMP/out" | head -1)
 badl=$(sed -n 's/.*loglik=\([-0-9.]*\).*/\1/p' "$TMP/rev" | head -1)
 if [ "$(echo "$good > $badl" | bc)" = 1 ]; then echo "ok loglik $good beats the reversed transcript's $badl"
