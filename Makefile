@@ -60,7 +60,7 @@ CHARACTERS := woman man
 SCRIPT_NAMES := iface iface-booth
 SCRIPT_PROGS := $(SCRIPT_NAMES:%=$(BIN)/%)
 
-.PHONY: all check bench install models characters clean gmm
+.PHONY: all check bench install models characters contact-sheets clean gmm
 all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR)
 
 $(SCRIPT_PROGS): $(BIN)/%: scripts/%
@@ -87,9 +87,13 @@ $(MKCHAR): $(GEN_OBJ) $(BUILD)/libiface.a
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS_ALL) -o $@ $(GEN_OBJ) $(LDLIBS_ALL)
 
-# Regenerate the shipped characters (commit the result).
+# Regenerate the shipped characters (commit the result); their contact
+# sheets are rendered by iface-render (make contact-sheets).
 characters: $(MKCHAR)
 	for c in $(CHARACTERS); do $(MKCHAR) $$c characters/$$c || exit 1; done
+
+contact-sheets: all
+	for c in $(CHARACTERS); do IFACE_BIN=$(BIN) scripts/contact-sheet characters/$$c || exit 1; done
 
 $(BUILD)/tests/%.o: tests/unit/%.c
 	@mkdir -p $(@D)

@@ -154,8 +154,25 @@ static void one_eye(struct mesh *m, const struct spec *s, const struct pose *p,
 	free(xs); free(lo); free(hi);
 }
 
+/* The nose as anime draws it: a small shadow beside and under its tip. */
+static void nose(struct mesh *m, const struct spec *s, const struct facez *fz)
+{
+	enum { N = 12 };
+	double xs[N], lo[N], hi[N];
+	double cx = -0.015, cy = s->nose_y - 0.03, rx = 0.03, ry = 0.013;
+	columns(xs, N, cx - rx, cx + rx);
+	for (int c = 0; c < N; c++) {
+		double u = (xs[c] - cx) / rx;
+		double h = ry * sqrt(fmax(0, 1 - u * u));
+		lo[c] = cy - h + 0.006 * u;
+		hi[c] = cy + h + 0.006 * u;
+	}
+	sheet(m, fz, xs, lo, hi, N, 3, 0.006, 1, MAT_NOSE);
+}
+
 void eyes_build(struct mesh *m, const struct spec *s, const struct pose *p, const struct facez *fz)
 {
 	one_eye(m, s, p, fz, 1);
 	one_eye(m, s, p, fz, -1);
+	nose(m, s, fz);
 }

@@ -13,8 +13,11 @@ static vec3 hp(const struct spec *s, double lon, double lat, double off)
 	return vmad(head_point(s, d), d, off);
 }
 
-/* One lock through ctrl[0..n-1]: half width w at the root, flatness flat. */
-static void lock(struct mesh *m, const struct spec *s, const vec3 *ctrl, int nctrl, double w, double flat)
+/* One lock through ctrl[0..n-1]: half width w at the root, flatness flat;
+ * where it crosses the height band shine[0..1] its outer side is lighter
+ * (together the locks draw anime hair's ring of light). */
+static void lock(struct mesh *m, const struct spec *s, const vec3 *ctrl, int nctrl, double w, double flat,
+                 const double *shine)
 {
 	int n = s->lock_n, k = s->lock_k;
 	vec3 *path = xmalloc(sizeof(vec3) * n), *up = xmalloc(sizeof(vec3) * n);
@@ -32,6 +35,14 @@ static void lock(struct mesh *m, const struct spec *s, const vec3 *ctrl, int nct
 	}
 	size_t first_tri = m->nt;
 	mesh_sweep(m, path, up, sx, sy, n, prof, k, SWEEP_CAP, SWEEP_POINT, false, MAT_HAIR);
+	/* the sweep's strips come first: 2k triangles per ring, 2 per profile edge */
+	for (int i = 0; shine && i + 2 < n; i++)
+		if (path[i].y > shine[0] && path[i].y < shine[1])
+			for (int j = 0; j < k; j++)
+				if (prof[j][1] + prof[(j + 1) % k][1] > 0.1 * flat) {
+					m->mat[first_tri + (size_t)(2 * k * i + 2 * j)] = MAT_SHINE;
+					m->mat[first_tri + (size_t)(2 * k * i + 2 * j + 1)] = MAT_SHINE;
+				}
 	mesh_orient_closed(m, first_tri);
 	free(path); free(up); free(sx); free(sy); free(prof);
 }
@@ -83,7 +94,8 @@ static void bangs(struct mesh *m, const struct spec *s, double spread, double ti
 			hp(s, lon * 0.95 + curl, 0.5, 0.07 + lift),
 			hp(s, lon + curl * 1.8, tl, 0.03 + lift * 0.5),
 		};
-		lock(m, s, c, 4, w * (1 + wobble(i + 3, 0.15)), 0.42);
+		double band[2] = { 0.5 + wobble(i, 0.05), 0.66 + wobble(i + 5, 0.05) };
+		lock(m, s, c, 4, w * (1 + wobble(i + 3, 0.15)), 0.42, band);
 	}
 }
 
@@ -92,7 +104,7 @@ static void ahoge(struct mesh *m, const struct spec *s, double size)
 	vec3 r = hp(s, 0.25, 1.3, 0.0);
 	vec3 c[4] = { r, vadd(r, v3(0.06 * size, 0.3 * size, 0.1 * size)), vadd(r, v3(0.2 * size, 0.42 * size, 0.3 * size)),
 	               vadd(r, v3(0.3 * size, 0.3 * size, 0.42 * size)) };
-	lock(m, s, c, 4, 0.05 * size, 0.5);
+	lock(m, s, c, 4, 0.05 * size, 0.5, NULL);
 }
 
 static void long_hair(struct mesh *m, const struct spec *s)
@@ -109,7 +121,8 @@ static void long_hair(struct mesh *m, const struct spec *s)
 				v3(q.x * 0.95, -1.25, q.z + 0.2), v3(q.x * 0.9, -2.0, q.z + 0.32 - 0.08 * j),
 				v3(q.x * 0.86 + side * 0.05, -2.55 + 0.2 * j, q.z + 0.3 - 0.08 * j),
 			};
-			lock(m, s, c, 6, 0.14 - 0.02 * j, 0.45);
+			double band[2] = { 0.45 + 0.04 * j, 0.6 + 0.03 * j };
+			lock(m, s, c, 6, 0.14 - 0.02 * j, 0.45, band);
 		}
 	/* long back hair, behind the shoulders */
 	int n = s->nlocks;
@@ -123,7 +136,8 @@ static void long_hair(struct mesh *m, const struct spec *s)
 			v3(q.x * 1.02, -1.4, zz), v3(q.x * 0.98, -2.1, zz - 0.06),
 			v3(q.x * 0.9, -len, zz - 0.1),
 		};
-		lock(m, s, c, 7, 0.24, 0.4);
+		double band[2] = { 0.5 + wobble(i, 0.05), 0.66 + wobble(i + 2, 0.05) };
+		lock(m, s, c, 7, 0.24, 0.4, band);
 	}
 	ahoge(m, s, 1.0);
 }
@@ -140,12 +154,13 @@ static void spiky_hair(struct mesh *m, const struct spec *s)
 		double lon = M_PI * (0.28 + 1.44 * ((double)i / (n - 1))) + wobble(i, 0.08);
 		vec3 c[4] = { hp(s, lon, lat + 0.3, 0.02), hp(s, lon, lat, 0.11),
 		              hp(s, lon, lat - 0.3, 0.2), hp(s, lon, lat - 0.55, 0.3 + wobble(i + 1, 0.06)) };
-		lock(m, s, c, 4, 0.24, 0.45);
+		double band[2] = { 0.55 + wobble(i, 0.06), 0.72 + wobble(i + 4, 0.05) };
+		lock(m, s, c, 4, 0.24, 0.45, band);
 	}
 	for (int side = -1; side <= 1; side += 2) {
 		double lon = side * 1.32;
 		vec3 c[3] = { hp(s, lon, 0.45, 0.05), hp(s, lon * 1.02, 0.05, 0.06), hp(s, lon * 1.04, -0.22, 0.03) };
-		lock(m, s, c, 3, 0.08, 0.5);
+		lock(m, s, c, 3, 0.08, 0.5, NULL);
 	}
 	ahoge(m, s, 0.8);
 }

@@ -8,7 +8,7 @@
 #include "cli.h"
 #include "design.h"
 #include "die.h"
-#include "model.h"
+#include "figure.h"
 #include "writer.h"
 
 static const char usage[] =
@@ -52,13 +52,13 @@ int main(int argc, char **argv)
 	const struct spec *design = design_find(argv[optind]);
 	if (!design)
 		die_usage("no character called '%s' (there are: %s)", argv[optind], design_names());
-	static struct model md;
-	model_make(&md, design);
+	static struct figure md;
+	figure_make(&md, design);
 	if (!dry)
 		writer_character(argv[optind + 1], &md);
 	if (!quiet)
 		printf("%s: %zu triangles, %zu vertices, %d poses -> %s\n", md.spec.name, md.mesh[0].nt,
 		       md.mesh[0].nv, npose, dry ? "(dry run)" : argv[optind + 1]);
-	model_free(&md);
+	figure_free(&md);
 	return 0;
 }

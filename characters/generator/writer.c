@@ -37,7 +37,7 @@ static char *join(const char *dir, const char *file)
 	return p;
 }
 
-static void write_obj(const char *dir, const struct model *md, int pose)
+static void write_obj(const char *dir, const struct figure *md, int pose)
 {
 	const struct mesh *m = &md->mesh[pose];
 	char *path = join(dir, poses[pose].file);
@@ -67,7 +67,7 @@ static void write_obj(const char *dir, const struct model *md, int pose)
 	free(path);
 }
 
-static void write_mtl(const char *dir, const struct model *md)
+static void write_mtl(const char *dir, const struct figure *md)
 {
 	const struct spec *s = &md->spec;
 	char file[64];
@@ -88,7 +88,7 @@ static void write_mtl(const char *dir, const struct model *md)
 	free(path);
 }
 
-static void write_conf(const char *dir, const struct model *md)
+static void write_conf(const char *dir, const struct figure *md)
 {
 	const struct spec *s = &md->spec;
 	char *path = join(dir, "character.conf");
@@ -118,7 +118,7 @@ static void write_conf(const char *dir, const struct model *md)
 	free(path);
 }
 
-void writer_character(const char *dir, const struct model *md)
+void writer_character(const char *dir, const struct figure *md)
 {
 	if (mkdir(dir, 0777) != 0 && errno != EEXIST)
 		die_input(dir, 0, "cannot create the character folder: %s", strerror(errno));

@@ -4,10 +4,10 @@
 #ifndef MKCHAR_WRITER_H
 #define MKCHAR_WRITER_H
 
-#include "model.h"
+#include "figure.h"
 
 /* Write dir/neutral.obj, the shapes, the expressions, dir/NAME.mtl and
  * dir/character.conf, each atomically; dir is created if missing. */
-void writer_character(const char *dir, const struct model *md);
+void writer_character(const char *dir, const struct figure *md);
 
 #endif

@@ -1,5 +1,5 @@
-/* model.c - building a character in all its poses (model.h). */
-#include "model.h"
+/* figure.c - building a character in all its poses (figure.h). */
+#include "figure.h"
 
 #include <string.h>
 
@@ -21,7 +21,7 @@ static void build(struct mesh *m, const struct spec *s, const struct pose *p,
 	body_build(m, s);
 }
 
-void model_make(struct model *md, const struct spec *design)
+void figure_make(struct figure *md, const struct spec *design)
 {
 	memset(md, 0, sizeof *md);
 	if (npose > MAX_POSES)
@@ -68,7 +68,7 @@ void model_make(struct model *md, const struct spec *design)
 	facez_free(&fz);
 }
 
-void model_free(struct model *md)
+void figure_free(struct figure *md)
 {
 	for (int i = 0; i < npose; i++)
 		mesh_free(&md->mesh[i]);
