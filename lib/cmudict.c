@@ -25,6 +25,7 @@ struct cmudict {
 	const char *data;
 	size_t size;
 	double load_seconds;
+	int sorted;             /* -1 not known yet, else whether the search can trust a miss */
 };
 
 struct cmudict *cmudict_load(const char *path)
@@ -46,6 +47,7 @@ struct cmudict *cmudict_load(const char *path)
 		die_input(path, 0, "not a pronouncing dictionary (empty or not a file)");
 	struct cmudict *d = xcalloc(1, sizeof *d);
 	d->size = (size_t)st.st_size;
+	d->sorted = -1;
 	d->data = mmap(NULL, d->size, PROT_READ, MAP_PRIVATE, fd, 0);
 	if (d->data == MAP_FAILED)
 		die_errno("cannot map %s", path);
@@ -74,13 +76,37 @@ static size_t line_end(const struct cmudict *d, size_t s)
 	return nl ? (size_t)(nl - d->data) : d->size;
 }
 
-/* Compare the word of the line at s (up to a blank) with key, case folded. */
+/* The length of the word of the line at s (up to a blank). */
+static size_t word_length(const struct cmudict *d, size_t s)
+{
+	size_t i = s;
+	while (i < d->size && !strchr(" \t\r\n", d->data[i]))
+		i++;
+	return i - s;
+}
+
+/* A variant's line ("word(2) ..."): left out of the search, and of the
+ * order (pocketsphinx's file has "one(2)" before "one's"). */
+static bool is_variant(const struct cmudict *d, size_t s)
+{
+	size_t n = word_length(d, s);
+	return n > 2 && d->data[s + n - 1] == ')' && memchr(d->data + s, '(', n);
+}
+
+/* The next line at or after s that is not a variant (or limit). */
+static size_t skip_variants(const struct cmudict *d, size_t s, size_t limit)
+{
+	while (s < limit && is_variant(d, s))
+		s = line_end(d, s) + 1;
+	return s < limit ? s : limit;
+}
+
+/* Compare the word of the line at s with key, case folded. */
 static int compare(const struct cmudict *d, size_t s, const char *key, size_t klen)
 {
-	size_t end = line_end(d, s);
+	size_t wlen = word_length(d, s);
 	for (size_t i = 0;; i++) {
-		int a = s + i < end && d->data[s + i] != ' ' && d->data[s + i] != '\t' &&
-		        d->data[s + i] != '\r' ? fold((unsigned char)d->data[s + i]) : 0;
+		int a = i < wlen ? fold((unsigned char)d->data[s + i]) : 0;
 		int b = i < klen ? fold((unsigned char)key[i]) : 0;
 		if (a != b || a == 0)
 			return a - b;
@@ -99,24 +125,48 @@ static const char *phones_of(const struct cmudict *d, size_t s, size_t klen, siz
 	return end > p ? d->data + p : NULL;
 }
 
+/* Whether the words (variants left out) are in the order the search
+ * assumes: found out once, at the first miss (one pass over the file). */
+static bool is_sorted(struct cmudict *d)
+{
+	if (d->sorted >= 0)
+		return d->sorted;
+	d->sorted = 1;
+	size_t prev = skip_variants(d, 0, d->size);
+	for (size_t s = prev; s < d->size; prev = s) {
+		s = skip_variants(d, line_end(d, s) + 1, d->size);
+		if (s < d->size && compare(d, prev, d->data + s, word_length(d, s)) > 0) {
+			d->sorted = 0;
+			break;
+		}
+	}
+	return d->sorted;
+}
+
 const char *cmudict_lookup(const struct cmudict *d, const char *word, size_t len, size_t *plen)
 {
 	if (len == 0 || memchr(word, ' ', len))
 		return NULL;
 	size_t lo = 0, hi = d->size;
-	while (lo < hi) {   /* the first line whose word is >= the key */
+	while (lo < hi) {   /* the first word (not a variant) >= the key */
 		size_t mid = lo + (hi - lo) / 2, s = mid;
 		while (s > lo && d->data[s - 1] != '\n')
 			s--;
-		if (compare(d, s, word, len) < 0)
-			lo = line_end(d, s) + 1;
+		size_t t = skip_variants(d, s, hi);
+		if (t >= hi)
+			hi = s;     /* only variants in [s, hi) */
+		else if (compare(d, t, word, len) < 0)
+			lo = line_end(d, t) + 1;
 		else
-			hi = s;
+			hi = t;
 	}
+	lo = skip_variants(d, lo, d->size);
 	if (lo < d->size && compare(d, lo, word, len) == 0)
 		return phones_of(d, lo, len, plen);
-	for (size_t s = 0; s < d->size; s = line_end(d, s) + 1)   /* not sorted? */
-		if (compare(d, s, word, len) == 0)
+	if (is_sorted((struct cmudict *)d))
+		return NULL;
+	for (size_t s = 0; s < d->size; s = line_end(d, s) + 1)   /* not sorted: line by line */
+		if (!is_variant(d, s) && compare(d, s, word, len) == 0)
 			return phones_of(d, s, len, plen);
 	return NULL;
 }

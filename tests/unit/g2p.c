@@ -230,6 +230,27 @@ int main(void)
 		CHECK("cmudict first of many", (p = cmudict_lookup(d, "a", 1, &n)) && n == 2 && !strncmp(p, "AH", 2));
 		CHECK("cmudict apostrophe first", cmudict_lookup(d, "'bout", 5, &n) != NULL);
 		CHECK("cmudict miss", cmudict_lookup(d, "zyxwvut", 7, &n) == NULL);
+		CHECK("cmudict one's after one(2)", (p = cmudict_lookup(d, "one's", 5, &n)) && !strncmp(p, "W AH N Z", n));
+		/* every word of the file is found, with its first pronunciation */
+		FILE *f = fopen(CMUDICT_DEFAULT, "r");
+		char line[512], last[256] = "";
+		size_t words = 0, found = 0;
+		while (f && fgets(line, sizeof line, f)) {
+			size_t w = strcspn(line, " \t\n");
+			if (w == 0 || line[w - 1] == ')' || w >= sizeof last)
+				continue;
+			line[strcspn(line, "\r\n")] = '\0';
+			const char *ph = line + w + strspn(line + w, " \t");
+			words++;
+			if ((p = cmudict_lookup(d, line, w, &n)) && n == strlen(ph) && !strncmp(p, ph, n))
+				found++;
+			else if (!last[0])
+				snprintf(last, sizeof last, "%.*s", (int)w, line);
+		}
+		if (f)
+			fclose(f);
+		printf("# %zu of %zu words found%s%s\n", found, words, last[0] ? ", first miss: " : "", last);
+		CHECK("cmudict finds every word", words > 100000 && found == words);
 		struct pron e = { 0 };
 		cmudict_text(d, &e, "Hi there,\nworld", "test", 1);
 		CHECK("cmudict text", !strcmp(str(&e), "HH AY | DH EH R | W ER L D"));
