@@ -26,12 +26,16 @@ static const char usage[] =
 "                       acoustic-models/denoise-gmm.txt)\n"
 "  -p, --particles N    number of particles for pf (1-1024, default 32)\n"
 "  -w, --walk SD        random-walk standard deviation per band and frame,\n"
-"                       natural-log units (0-5, default 0.3)\n"
+"                       natural-log units (0-5, default 0.5)\n"
 "  -a, --polyak BETA    Polyak averaging rate fed back into the transition\n"
 "                       (0-1, default 0.3; 1 = no averaging)\n"
 "  -r, --anchor RHO     pull of the transition toward the minimum-statistics\n"
 "                       noise floor per frame (0-1, default 0.2)\n"
-"  -f, --floor DB       lowest gain in dB (-80 to 0, default -25)\n"
+"  -f, --floor DB       lowest gain in dB (-80 to 0, default -25); for pf,\n"
+"                       in stretches of noise only\n"
+"  -F, --speech-floor DB  pf: lowest gain within 1.5 s of speech (-80 to 0,\n"
+"                       default -10: deeper suppression there costs\n"
+"                       alignment accuracy)\n"
 "  -s, --seed N         random-number seed for pf (default 1)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
@@ -47,6 +51,7 @@ int main(int argc, char **argv)
 		{ "polyak", required_argument, 0, 'a' },
 		{ "anchor", required_argument, 0, 'r' },
 		{ "floor", required_argument, 0, 'f' },
+		{ "speech-floor", required_argument, 0, 'F' },
 		{ "seed", required_argument, 0, 's' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
@@ -59,7 +64,7 @@ int main(int argc, char **argv)
 	pf_default_options(&pf);
 	logmmse_default_options(&lm);
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:s:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:s:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'm': method = optarg; break;
 		case 'g': gmm_path = optarg; break;
@@ -68,6 +73,7 @@ int main(int argc, char **argv)
 		case 'a': pf.polyak = cli_number("--polyak", optarg, 0, 1); break;
 		case 'r': pf.anchor = cli_number("--anchor", optarg, 0, 1); break;
 		case 'f': pf.floor_db = lm.floor_db = cli_number("--floor", optarg, -80, 0); break;
+		case 'F': pf.speech_floor_db = cli_number("--speech-floor", optarg, -80, 0); break;
 		case 's': pf.seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);

@@ -12,14 +12,21 @@
 #include "stft.h"
 
 enum { PF_BURN_IN = 100 };
+/* For the gain floor: the clean-to-noise ratio of the estimates (dB, mean
+ * over +-PF_SMOOTH frames), its maximum over +-PF_CONTEXT frames (1.5 s);
+ * at and below PF_NOISE_SNR a stretch is noise only, at and above
+ * PF_SPEECH_SNR it holds speech. */
+static const double PF_NOISE_SNR = -10, PF_SPEECH_SNR = -3;
+enum { PF_SMOOTH = 5, PF_CONTEXT = 150 };
 
 void pf_default_options(struct pf_options *o)
 {
 	o->particles = 32;
-	o->walk_sd = 0.3;
+	o->walk_sd = 0.5;
 	o->polyak = 0.3;
 	o->anchor = 0.2;
 	o->floor_db = -25;
+	o->speech_floor_db = -10;
 	o->seed = 1;
 }
 
@@ -279,21 +286,22 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 	struct spectrogram sg;
 	struct melbank mb;
 	float *y = front_end(x, count, &s, &sg, &mb);
+	const size_t T = sg.nframes;
 	struct pf f;
-	pf_init(&f, g, o, y, sg.nframes);
-	double nhat[PF_BANDS], xhat[PF_BANDS], gain[PF_BANDS], power[PF_BANDS], anchor[PF_BANDS];
+	pf_init(&f, g, o, y, T);
+	double nhat[PF_BANDS], xhat[PF_BANDS], power[PF_BANDS], anchor[PF_BANDS];
+	double *gain = xmalloc(sizeof(double) * PF_BANDS * (T ? T : 1));
+	double *fsnr = xmalloc(sizeof(double) * (T ? T : 1));
 	struct minstat ms;
 	for (int d = 0; d < PF_BANDS; d++)
 		power[d] = exp(f.nbar[d]);
 	minstat_init(&ms, PF_BANDS, power, MINSTAT_SUBLEN);
-	float *bins = xmalloc(sizeof(float) * (size_t)sg.nbins);
-	double gmin = pow(10.0, o->floor_db / 20.0);
 	/* burn-in: the start (quietest frames) is biased low, so the filter
 	 * first runs over the first second, then starts again at frame 0 from
 	 * where it got to */
-	size_t burn = sg.nframes < PF_BURN_IN ? sg.nframes : PF_BURN_IN;
+	size_t burn = T < PF_BURN_IN ? T : PF_BURN_IN;
 	for (size_t pass = 0; pass < 2; pass++)
-	for (size_t t = 0; t < (pass ? sg.nframes : burn); t++) {
+	for (size_t t = 0; t < (pass ? T : burn); t++) {
 		for (int d = 0; d < PF_BANDS; d++)
 			power[d] = exp(y[t * PF_BANDS + d]);
 		minstat_update(&ms, power, anchor);
@@ -302,18 +310,51 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 		pf_frame(&f, y + t * PF_BANDS, anchor, nhat, xhat);
 		if (!pass)
 			continue;
+		/* Wiener gain S / (S + N); the noise power is exp(n^ + var), n^
+		 * being a mean of log powers (log-normal mean correction, with
+		 * margin).  fsnr: the frame's clean-to-noise ratio in dB. */
+		double se = 0, ne = 0;
+		for (int d = 0; d < PF_BANDS; d++) {
+			double npow = exp(nhat[d] + f.noise_var[d]), xpow = exp(xhat[d]);
+			gain[t * PF_BANDS + d] = xpow / (xpow + npow);
+			se += xpow;
+			ne += npow;
+		}
+		fsnr[t] = 10 * log10((se + 1e-30) / (ne + 1e-30));
+	}
+	/* the floor: shallow (speech_floor) within 1.5 s of speech, so that weak
+	 * parts of speech and the pauses of an utterance keep their shape for the
+	 * aligner (deep suppression there costs alignment accuracy); deep (floor)
+	 * in longer stretches where the estimates say there is only noise */
+	float *bins = xmalloc(sizeof(float) * (size_t)sg.nbins);
+	double band[PF_BANDS];
+	double *smooth = xmalloc(sizeof(double) * (T ? T : 1));
+	for (size_t t = 0; t < T; t++) {
+		/* mean over +-50 ms first: single frames of noise can look like speech */
+		double sum = 0;
+		size_t n = 0;
+		for (size_t u = t > PF_SMOOTH ? t - PF_SMOOTH : 0; u < T && u <= t + PF_SMOOTH; u++, n++)
+			sum += fsnr[u];
+		smooth[t] = sum / (double)n;
+	}
+	for (size_t t = 0; t < T; t++) {
+		double top = -INFINITY;
+		for (size_t u = t > PF_CONTEXT ? t - PF_CONTEXT : 0; u < T && u <= t + PF_CONTEXT; u++)
+			top = fmax(top, smooth[u]);
+		double mix = fmin(fmax((top - PF_NOISE_SNR) / (PF_SPEECH_SNR - PF_NOISE_SNR), 0), 1);
+		double gmin = pow(10.0, (o->floor_db + mix * (o->speech_floor_db - o->floor_db)) / 20.0);
 		for (int d = 0; d < PF_BANDS; d++)
-			/* Wiener gain S / (S + N); the noise power is exp(n^ + var),
-			 * n^ being a mean of log powers (log-normal mean correction,
-			 * with margin) */
-			gain[d] = fmax(1.0 / (1.0 + exp(nhat[d] + f.noise_var[d] - xhat[d])), gmin);
-		melbank_to_bins(&mb, gain, bins);
+			band[d] = fmax(gain[t * PF_BANDS + d], gmin);
+		melbank_to_bins(&mb, band, bins);
 		float complex *X = sg.X + t * (size_t)sg.nbins;
 		for (int k = 0; k < sg.nbins; k++)
 			X[k] *= bins[k];
 	}
 	stft_synthesize(&s, &sg, x, count);
 	free(bins);
+	free(gain);
+	free(fsnr);
+	free(smooth);
 	minstat_free(&ms);
 	pf_free(&f);
 	free(y);

@@ -11,8 +11,9 @@
  * explains y_t; nbar follows n by exponential Polyak averaging.  Systematic
  * resampling when the effective sample size falls under half the particles.
  * The MMSE clean log-mel estimate x^ and noise estimate n^ give a Wiener gain
- * e^x^ / (e^x^ + e^n^) per band, spread onto the FFT bins, applied to the
- * STFT and overlap-added.  man/iface-denoise.1 writes the model out in full.
+ * e^x^ / (e^x^ + e^n^) per band, floored (shallow near speech, deep in long
+ * noise-only stretches), spread onto the FFT bins, applied to the STFT and
+ * overlap-added.  man/iface-denoise.1 writes the model out in full.
  */
 #ifndef IFACE_PFDENOISE_H
 #define IFACE_PFDENOISE_H
@@ -32,7 +33,8 @@ struct pf_options {
 	double walk_sd;       /* random-walk standard deviation per band (nat), 0.3 */
 	double polyak;        /* Polyak averaging rate beta in (0,1], 0.3 */
 	double anchor;        /* pull rho toward the minimum-statistics floor, 0.2 */
-	double floor_db;      /* lowest gain (dB, negative), -25 */
+	double floor_db;      /* lowest gain (dB) in stretches of noise only, -25 */
+	double speech_floor_db; /* lowest gain (dB) within 1.5 s of speech, -10 */
 	unsigned long seed;   /* random-number seed, 1 */
 };
 
