@@ -5,6 +5,9 @@
 
 #include "die.h"
 
+/* Into the head: level, whatever the mouth's direction on the sphere. */
+static const vec3 back = { 0, 0, -1 };
+
 vec3 mouth_deform(const struct spec *s, const struct pose *p, const struct head_frame *f,
                   vec3 P, double d, double phi)
 {
@@ -40,7 +43,7 @@ vec3 mouth_cavity(const struct spec *s, const struct pose *p, const struct head_
 {
 	double drop = p->jaw * s->jaw_max, up = p->upper * s->upper_max;
 	double depth = 0.06 + 0.32 * t;
-	vec3 C = vmad(f->M, f->a, -depth);
+	vec3 C = vmad(f->M, back, depth);
 	C.y -= 0.02 + 0.45 * drop;
 	double wx = 0.95 * f->Wm * (1 + 0.3 * p->spread - 0.35 * p->pucker);
 	double hs = 0.06;
@@ -61,10 +64,10 @@ static void teeth_row(struct mesh *m, const struct head_frame *f, double w, doub
 	profile_superellipse(prof, 16, 5);
 	for (int i = 0; i < n; i++) {
 		double u = -1 + 2.0 * i / (n - 1);
-		path[i] = vmad(v3(f->M.x + w * u, f->M.y + y, f->M.z), f->a, -(depth + 0.10 * u * u));
+		path[i] = vmad(v3(f->M.x + w * u, f->M.y + y, f->M.z), back, depth + 0.05 * u * u);
 		up[i] = v3(0, 1, 0);
 		sx[i] = 0.014;
-		sy[i] = h * (1 - 0.25 * u * u);
+		sy[i] = h * (1 - 0.1 * u * u);
 	}
 	mesh_sweep(m, path, up, sx, sy, n, prof, 16, SWEEP_CAP, SWEEP_CAP, false, mat);
 	mesh_orient_closed(m, first_tri);
@@ -74,11 +77,14 @@ static void teeth_row(struct mesh *m, const struct head_frame *f, double w, doub
 void mouth_teeth_tongue(struct mesh *m, const struct spec *s, const struct pose *p,
                         const struct head_frame *f, int res)
 {
-	double drop = p->jaw * s->jaw_max, up = p->upper * s->upper_max;
+	double drop = p->jaw * s->jaw_max;
 	int n = res / 6 < 12 ? 12 : res / 6;
-	teeth_row(m, f, 0.78 * f->Wm, 0.014 + 0.4 * up, 0.026, 0.055, n, MAT_TEETH);
-	teeth_row(m, f, 0.66 * f->Wm, -0.048 - 0.95 * drop, 0.018, 0.07, n, MAT_TEETH);
-	vec3 c = vmad(f->M, f->a, -0.24);
-	c.y -= 0.08 + 0.95 * drop;
-	mesh_ellipsoid(m, c, v3(0.75 * f->Wm, 0.03, 0.14), 0, -0.2 - 0.3 * p->jaw, n, n / 2, MAT_TONGUE);
+	/* the upper teeth hide behind the closed lips and come down into view
+	 * as the upper lip lifts; the lower ones stay behind the lower lip */
+	teeth_row(m, f, 0.8 * f->Wm, 0.034 - 0.06 * p->upper, 0.026, 0.06, n, MAT_TEETH);
+	teeth_row(m, f, 0.62 * f->Wm, -0.05 - 0.95 * drop, 0.018, 0.1 + 0.2 * drop, n, MAT_TEETH);
+	/* the tongue lies on the floor of the mouth, its tip showing when open */
+	vec3 c = vmad(f->M, back, 0.22);
+	c.y -= 0.09 + 0.6 * drop;
+	mesh_ellipsoid(m, c, v3(0.75 * f->Wm, 0.035, 0.13), 0, -0.1, n, n / 2, MAT_TONGUE);
 }
