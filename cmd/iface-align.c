@@ -14,9 +14,11 @@
 static const char usage[] =
 "usage: iface-align [-m MODEL]... [--lang ja|en] (-t TEXTFILE | --text TEXT | -p PHONES)\n"
 "                   [--warp LIST | --child] [--format FMT] [-o OUT] [AUDIO|-]\n"
+"       iface-align --free [-m MODEL]... [--warp LIST | --child] [AUDIO|-]\n"
 "\n"
 "Align AUDIO (any format libsndfile reads; default stdin) to its transcript\n"
 "and write one line per phone: start end phone score (iface-phonemes 1).\n"
+"With --free, recognise the phones without a transcript instead.\n"
 "\n"
 "  -t, --text-file FILE  the transcript: Japanese text (kanji, kana, ...), or\n"
 "                        English words with --lang en\n"
@@ -35,7 +37,14 @@ static const char usage[] =
 "      --warp LIST       VTLN warp factors to try with every model, e.g.\n"
 "                        1.0,0.94,0.88,0.82 (< 1: shorter vocal tract, child)\n"
 "      --child           the same as --warp 1.0,0.94,0.88,0.82\n"
-"      --beam B          initial Viterbi beam, natural log (default 2000)\n"
+"      --beam B          initial Viterbi beam, natural log (default 2000;\n"
+"                        with --free: the pruning beam, default 150)\n"
+"      --free            no transcript: phoneme recognition under a grammar of\n"
+"                        Japanese syllables weighted by a phone bigram\n"
+"      --bigram FILE     the phone bigram of --free (default: the installed\n"
+"                        acoustic-models/phone-bigram.txt; 'none': grammar only)\n"
+"      --lm-weight W     scale of the bigram's log probabilities (default 4)\n"
+"      --penalty P       log score added at each recognised phone (default -4)\n"
 "  -f, --format FMT      phonemes (default), lab, textgrid, json or htk\n"
 "  -o, --output OUT      write to OUT (atomically) instead of stdout\n"
 "      --info            print the models' sizes and exit\n"
@@ -57,6 +66,10 @@ int main(int argc, char **argv)
 		{ "warp", required_argument, 0, 'w' },
 		{ "child", no_argument, 0, 'c' },
 		{ "beam", required_argument, 0, 'b' },
+		{ "free", no_argument, 0, 'F' },
+		{ "bigram", required_argument, 0, 'G' },
+		{ "lm-weight", required_argument, 0, 'W' },
+		{ "penalty", required_argument, 0, 'P' },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, 'I' },
@@ -84,6 +97,10 @@ int main(int argc, char **argv)
 		case 'w': align_request_warps(&req, "--warp", optarg); break;
 		case 'c': align_request_warps(&req, "--child", ALIGN_CHILD_WARPS); break;
 		case 'b': req.beam = cli_number("--beam", optarg, 1, 1e9); break;
+		case 'F': align_request_free_mode(&req); break;
+		case 'G': req.bigram = optarg; break;
+		case 'W': req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;
+		case 'P': req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

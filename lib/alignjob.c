@@ -21,6 +21,7 @@
 
 /* a phone this far (natural log per frame) below the median phone is reported */
 #define ALIGN_BAD_MARGIN 15.0
+#define DEFAULT_BIGRAM "acoustic-models/phone-bigram.txt"
 #define DEFAULT_MODEL "acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm"
 
 void align_request_init(struct align_request *req)
@@ -28,6 +29,12 @@ void align_request_init(struct align_request *req)
 	memset(req, 0, sizeof *req);
 	req->warps[0] = 1.0;
 	req->nwarps = 1;
+	free_options_default(&req->free_opt);
+}
+
+void align_request_free_mode(struct align_request *req)
+{
+	req->free_mode = true;
 }
 
 void align_request_transcript(struct align_request *req, enum transcript_kind kind, const char *arg)
@@ -265,6 +272,32 @@ static void relabel_japanese(struct align_result *r, const struct model_phones *
 	r->count = out;
 }
 
+/* Free mode's grammar: the bigram file named, none, or the installed one. */
+static void free_grammar(struct align_request *req, struct phone_grammar *g)
+{
+	if (req->kind != TRANSCRIPT_NONE)
+		die_usage("--free takes no transcript (-t, --text, -p)");
+	if (req->bigram && strcmp(req->bigram, "none") == 0) {
+		phone_grammar_build(g, NULL, NULL);
+		return;
+	}
+	const char *path = req->bigram ? req->bigram : data_path_or_die(DEFAULT_BIGRAM);
+	struct phone_counts pc;
+	phone_counts_read(&pc, path);
+	const char *slash = strrchr(path, '/');
+	phone_grammar_build(g, &pc, slash ? slash + 1 : path);
+}
+
+/* A silent input in free mode: one silence over all of it. */
+static void silent_result(struct align_result *r, size_t nframes)
+{
+	memset(r, 0, sizeof *r);
+	r->segs = xcalloc(1, sizeof *r->segs);
+	r->count = 1;
+	snprintf(r->segs[0].name, sizeof r->segs[0].name, "silB");
+	r->segs[0].frames = (long)nframes;
+}
+
 struct job {
 	const struct hmm_set *set;
 	size_t model_index;
@@ -273,6 +306,8 @@ struct job {
 	struct mfcc_features feat;
 	const char *const *phones;
 	size_t nphones;
+	const struct phone_grammar *grammar;   /* free mode */
+	struct free_options free_opt;
 	const float *energy;
 	struct align_options opt;
 	struct align_result res;
@@ -281,7 +316,10 @@ struct job {
 static void *run_job(void *arg)
 {
 	struct job *j = arg;
-	align_run(j->set, j->feat.data, j->feat.nframes, j->phones, j->nphones, j->energy, &j->opt, &j->res);
+	if (j->grammar)
+		free_decode(j->set, j->grammar, j->feat.data, j->feat.nframes, &j->free_opt, &j->res);
+	else
+		align_run(j->set, j->feat.data, j->feat.nframes, j->phones, j->nphones, j->energy, &j->opt, &j->res);
 	return NULL;
 }
 
@@ -317,12 +355,20 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 {
 	double t0 = now();
 	struct pron pron = { 0 };
-	transcript_pron(req, &pron);
+	struct phone_grammar grammar = { 0 };
+	if (req->free_mode)
+		free_grammar(req, &grammar);
+	else
+		transcript_pron(req, &pron);
 	double t_text = now();
 	align_request_load_models(req);
 	struct model_phones *mp = xcalloc(req->nmodels, sizeof *mp);
-	bool mapped = false;
+	bool mapped = false, silent = false;
 	for (size_t m = 0; m < req->nmodels; m++) {
+		if (req->free_mode) {
+			free_check_model(&req->models[m]);
+			continue;
+		}
 		bool map = req->lang == ALIGN_LANG_JA && english_model(&req->models[m]);
 		mapped |= map;
 		model_phones_for(&pron, map, &mp[m]);
@@ -361,9 +407,11 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 				if (energy[t] > peak) peak = energy[t];
 			/* loudest frame's RMS below -60 dBFS: nothing to align */
 			double rms_db = 10 * log10(exp(peak) / base.window) - 20 * log10(32768.0);
-			if (rms_db < -60)
+			if (rms_db < -60 && req->free_mode)
+				silent = true;
+			else if (rms_db < -60)
 				die_input(req->audio_path, 0, "the audio is silent (loudest frame %.0f dBFS): nothing to align", rms_db);
-			long need = align_min_frames(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
+			long need = req->free_mode ? 0 : align_min_frames(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
 			if ((long)T < need)
 				die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
 				          duration, ((double)(need - 1) * base.shift + base.window) / base.rate);
@@ -380,30 +428,37 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			j->nphones = mp[m].n;
 			j->energy = energy;
 			j->opt.beam = req->beam;
+			j->grammar = req->free_mode ? &grammar : NULL;
+			j->free_opt = req->free_opt;
+			if (req->beam > 0)
+				j->free_opt.beam = req->beam;
 		}
 	}
 	double t_feat = now();
 	pthread_t *th = xcalloc(njobs, sizeof *th);
-	for (size_t k = 1; k < njobs; k++)
+	for (size_t k = 1; k < njobs && !silent; k++)
 		if (pthread_create(&th[k], NULL, run_job, &jobs[k]) != 0)
 			die("cannot start a decoding thread");
-	run_job(&jobs[0]);
-	for (size_t k = 1; k < njobs; k++)
+	if (silent)
+		silent_result(&jobs[0].res, jobs[0].feat.nframes);
+	else
+		run_job(&jobs[0]);
+	for (size_t k = 1; k < njobs && !silent; k++)
 		pthread_join(th[k], NULL);
 	free(th);
 
 	double t_search = now();
 	size_t best = 0;
-	for (size_t k = 1; k < njobs; k++)
+	for (size_t k = 1; k < njobs && !silent; k++)
 		if (jobs[k].res.total > jobs[best].res.total)
 			best = k;
 	if (mp[jobs[best].model_index].origin)
 		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
 	const struct job *j = &jobs[best];
 	const struct align_result *r = &j->res;
-	if (r->fallback)
+	if (r->fallback && !req->free_mode)
 		warn("no Viterbi path within the widest beam: phones spread evenly over the speech (check the transcript)");
-	if (!req->quiet)
+	if (!req->quiet && !req->free_mode)
 		report_bad(r, &j->cfg);
 
 	phonemes_init(seq);
@@ -416,8 +471,11 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		seq->phones[seq->count - 1].score = g->score;
 		seq->phones[seq->count - 1].has_score = true;
 	}
+	if (req->free_mode)
+		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f%s", grammar.source,
+		                  req->free_opt.lm_weight, req->free_opt.penalty, silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
-	if (njobs > 1) {
+	if (njobs > 1 && !silent) {
 		for (size_t k = 0; k < njobs; k++)
 			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[jobs[k].model_index]),
 			                  jobs[k].warp, jobs[k].res.total);

@@ -20,6 +20,7 @@
 #include <stdio.h>
 
 #include "align.h"
+#include "freedecode.h"
 #include "hmm.h"
 #include "phonemes.h"
 
@@ -50,6 +51,10 @@ struct align_request {
 	bool quiet;                   /* no warnings about bad phones */
 	bool timing;                  /* CPU times on stderr */
 
+	bool free_mode;               /* --free: recognise, no transcript */
+	const char *bigram;           /* bigram file, "none", NULL: the default */
+	struct free_options free_opt;
+
 	struct hmm_set *models;       /* loaded */
 	bool loaded;
 	double load_seconds;          /* CPU time spent loading models */
@@ -61,6 +66,8 @@ void align_request_transcript(struct align_request *req, enum transcript_kind ki
 void align_request_model(struct align_request *req, const char *path);
 /* "1.0,0.94,..." (each in [0.5, 2]); dies naming option on a bad list. */
 void align_request_warps(struct align_request *req, const char *option, const char *list);
+/* Free mode (freedecode.h) with the default options. */
+void align_request_free_mode(struct align_request *req);
 /* Load the models (the default when none was named); idempotent. */
 void align_request_load_models(struct align_request *req);
 /* Models, states, gaussians, mixture components and feature kind. */

@@ -1,0 +1,135 @@
+/* iface-train-bigram - estimate the phone bigram of iface-align --free
+ * (phonegrammar.h) from the entries of a MeCab IPADIC dictionary: each
+ * entry's pronunciation through our kana rules, weighted by its word cost.
+ * See man/iface-train-bigram.1; `make bigram` runs it on Debian's
+ * mecab-ipadic sources. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "die.h"
+#include "kana.h"
+#include "output.h"
+#include "phonegrammar.h"
+#include "textin.h"
+#include "utf8.h"
+
+static const char usage[] =
+"usage: iface-train-bigram [-F FACTOR] [-o OUT] [CSV...]\n"
+"\n"
+"Read MeCab IPADIC dictionary entries (UTF-8 CSV: surface, left id, right id,\n"
+"cost, six part-of-speech fields, base form, reading, pronunciation; default\n"
+"stdin), turn each pronunciation into Julius phones by iface-g2p's kana rules,\n"
+"weight the entry by exp(-cost / FACTOR) and write the weighted phone bigram\n"
+"counts within words, with word starts and ends (iface-phone-bigram 1).\n"
+"\n"
+"  -F, --cost-factor F  scale of the word costs (default 2000)\n"
+"  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
+"  -h, --help           show this help\n"
+"      --version        show the version\n";
+
+/* The n-th comma-separated field of line (n from 0) into buf, or false. */
+static bool field(const char *line, int n, char *buf, size_t size)
+{
+	for (; n > 0; n--) {
+		line = strchr(line, ',');
+		if (!line) return false;
+		line++;
+	}
+	size_t len = strcspn(line, ",");
+	if (len == 0 || len >= size) return false;
+	memcpy(buf, line, len);
+	buf[len] = 0;
+	return true;
+}
+
+/* True when the surface is not all kana: a kanji word, whose えい is long. */
+static bool has_kanji(const char *s)
+{
+	for (size_t i = 0, len = strlen(s); i < len;) {
+		uint32_t cp;
+		size_t step = utf8_decode(s + i, len - i, &cp);
+		if (!step) return true;
+		if (!kana_is_kana(cp)) return true;
+		i += step;
+	}
+	return false;
+}
+
+int main(int argc, char **argv)
+{
+	static const struct option options[] = {
+		{ "cost-factor", required_argument, 0, 'F' },
+		{ "output", required_argument, 0, 'o' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, 'V' },
+		{ 0, 0, 0, 0 },
+	};
+	double factor = 2000;
+	const char *out_path = "-";
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "F:o:h", options, NULL)) != -1;) {
+		switch (c) {
+		case 'F': factor = cli_number("--cost-factor", optarg, 1, 1e6); break;
+		case 'o': out_path = optarg; break;
+		case 'h': cli_help(usage);
+		case 'V': cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	struct phone_counts *pc = xmalloc(sizeof *pc);
+	phone_counts_init(pc);
+	long used = 0, skipped = 0;
+	for (int a = optind; a < argc || a == optind; a++) {
+		struct textin in;
+		textin_open(&in, a < argc ? argv[a] : "-");
+		char *line, surface[256], cost_s[32], pronun[256];
+		while ((line = textin_next(&in))) {
+			double cost;
+			if (!field(line, 0, surface, sizeof surface) || !field(line, 3, cost_s, sizeof cost_s)
+			    || !parse_double(cost_s, &cost))
+				die_input(in.name, in.line, "not an IPADIC entry (surface,left,right,cost,...)");
+			if (!field(line, 12, pronun, sizeof pronun)) { skipped++; continue; }
+			char *pbuf = NULL;
+			size_t plen = 0;
+			if (has_kanji(surface)) {
+				FILE *m = open_memstream(&pbuf, &plen);
+				kana_put_sino(m, pronun, strlen(pronun));
+				fclose(m);
+			} else {
+				pbuf = xstrdup(pronun);
+				plen = strlen(pbuf);
+			}
+			struct pron p = { 0 };
+			if (kana_to_pron(&p, pbuf, plen) == plen && phone_counts_add(pc, &p, exp(-cost / factor)))
+				used++;
+			else
+				skipped++;
+			pron_free(&p);
+			free(pbuf);
+		}
+		textin_close(&in);
+		if (a >= argc) break;
+	}
+	if (used == 0)
+		die_usage("no dictionary entry with a kana pronunciation was read");
+	/* scale so that the mean entry weighs 1 (the smoothing adds 0.5 a pair) */
+	double scale = (double)used / pc->words;
+	for (int i = 0; i <= pc->n; i++)
+		for (int j = 0; j <= pc->n; j++)
+			pc->c[i][j] *= scale;
+	char comment[512];
+	snprintf(comment, sizeof comment,
+	         "# weighted phone bigram counts from %ld IPADIC entries (%ld skipped: no kana pronunciation),\n"
+	         "# weight exp(-cost/%g), scaled to a mean of 1 per entry; made by iface-train-bigram (make bigram)\n"
+	         "# PREV NEXT WEIGHT; <w> = word start, </w> = word end\n",
+	         used, skipped, factor);
+	struct output out;
+	output_open(&out, out_path);
+	phone_counts_write(pc, out.mem, comment);
+	output_commit(&out);
+	free(pc);
+	return 0;
+}

@@ -1,0 +1,56 @@
+/* freedecode.h - phoneme recognition without a transcript (iface-align
+ * --free, paper §6.1): a time-synchronous Viterbi search, by token passing,
+ * over the acoustic model's context-free phone HMMs connected by the
+ * syllable grammar of phonegrammar.h.
+ *
+ * Network: one node per phone of the grammar that the model has (the
+ * monophone name; a triphone model's logical list maps it to a physical
+ * HMM), its emitting states with the HMM's own transitions.  A token that
+ * leaves phone p at frame t-1 enters phone q at frame t with
+ *     lm_weight * log P(q | p) + penalty
+ * added to its score (penalty < 0 is the phone insertion penalty), where
+ * P(q | p) is the grammar's (-INFINITY: no arc).  The path starts in silB
+ * at frame 0 and must leave silE at the last frame (when beam pruning or a
+ * too-short input leaves no such path, the best token of any phone is
+ * taken).  Pruning: every frame, states more than `beam` below the best are
+ * dropped, and a phone's exit is only propagated when it is within the
+ * beam; likelihoods are computed only for states that hold a token.
+ * Back-pointers are phone-level records (phone, last frame, acoustic score
+ * so far, previous record), made only for exits that won an entry, so the
+ * memory grows with the number of phone hypotheses kept, a few per frame.
+ *
+ * The result is an align_result (align.h), so that iface-align writes it
+ * as it writes a forced alignment: total = path score including the
+ * language-model and penalty terms, acoustic = its acoustic part, each
+ * phone's score = its mean acoustic log-likelihood per frame.
+ */
+#ifndef IFACE_FREEDECODE_H
+#define IFACE_FREEDECODE_H
+
+#include <stddef.h>
+
+#include "align.h"
+#include "hmm.h"
+#include "phonegrammar.h"
+
+/* Defaults tuned on espeak-ng speech (scripts/bench-free, man/iface-align.1). */
+#define FREE_DEFAULT_BEAM 150.0
+#define FREE_DEFAULT_LM_WEIGHT 4.0
+#define FREE_DEFAULT_PENALTY -4.0
+
+struct free_options {
+	double beam;         /* natural log; 0: FREE_DEFAULT_BEAM */
+	double lm_weight;    /* scale of log P(q | p) */
+	double penalty;      /* natural log added at every phone entry */
+};
+
+void free_options_default(struct free_options *opt);
+
+/* Dies (exit 2, naming the model) when the model lacks silB, silE or a vowel. */
+void free_check_model(const struct hmm_set *set);
+
+/* Recognise nframes frames of set->dim values. */
+void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const float *frames, size_t nframes,
+                 const struct free_options *opt, struct align_result *out);
+
+#endif

@@ -1,0 +1,87 @@
+/* phonegrammar.h - the language model of iface-align --free: a finite-state
+ * grammar of Japanese syllable structure over the Julius phone set (paper
+ * §6.1), optionally weighted by a phone bigram estimated from the
+ * pronunciations of the IPADIC dictionary (acoustic-models/phone-bigram.txt,
+ * made by iface-train-bigram).  The decoder (freedecode.h) only sees the
+ * phone-to-phone log probabilities this module builds.
+ *
+ * The grammar (man/iface-align.1, FREE MODE), states and phone classes:
+ *   START    --silB--> BOUND
+ *   BOUND    --C--> ONSET  --V--> NUCLEUS  --silE--> END
+ *   ONSET    --V--> NUCLEUS
+ *   NUCLEUS  --C--> ONSET  --V--> NUCLEUS  --N--> CODA_N  --q--> CODA_Q
+ *            --sp--> PAUSE  --silE--> END
+ *   CODA_N   --C--> ONSET  --V--> NUCLEUS  --sp--> PAUSE  --silE--> END
+ *   CODA_Q   --C--> ONSET
+ *   PAUSE    --C--> ONSET  --V--> NUCLEUS
+ * C: an onset consonant or glide (k s t n h m y r w g z d b p f j ts ch sh
+ * and the palatal ky gy ny hy my ry by py dy), V: a vowel, short or long
+ * (a i u e o a: i: u: e: o:), N: the moraic nasal, q: the geminate.  END is
+ * the only final state.  Every phone leads to one state, so the grammar is
+ * a phone-to-phone relation: next may follow prev when the state after prev
+ * has an arc labelled with next's class.
+ *
+ * The bigram file (text, "# iface-phone-bigram 1", then "PREV NEXT WEIGHT"
+ * lines; PREV may be "<w>" = word start, NEXT "</w>" = word end) holds
+ * weighted counts inside words.  Across words, P(next | prev) =
+ * P_in(next | prev) + P(</w> | prev) P(next | <w>); a pause or the end
+ * silence after prev gets P(</w> | prev); after silB or sp the next phone
+ * has P(next | <w>).  Counts are smoothed by adding 0.5 to every pair the
+ * grammar allows, and each row is renormalised over those pairs.  Without a
+ * bigram every allowed successor is equally likely.
+ */
+#ifndef IFACE_PHONEGRAMMAR_H
+#define IFACE_PHONEGRAMMAR_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "g2p.h"
+
+enum syl_state { SYL_START, SYL_BOUND, SYL_ONSET, SYL_NUCLEUS, SYL_CODA_N, SYL_CODA_Q, SYL_PAUSE, SYL_END, SYL_NSTATES };
+enum syl_class { SYLC_CONS, SYLC_VOWEL, SYLC_N, SYLC_Q, SYLC_SILB, SYLC_SILE, SYLC_PAUSE, SYLC_NCLASSES };
+
+/* The class of a phone name (silB, silE, sp, N, q, a vowel, else a consonant). */
+enum syl_class syl_class_of(const char *phone);
+/* The state an arc labelled c leads to from `from`, or -1 when there is none. */
+int syl_next(enum syl_state from, enum syl_class c);
+/* The state after a phone (every phone has exactly one). */
+enum syl_state syl_state_after(const char *phone);
+/* True when next may follow prev under the grammar. */
+bool syl_allowed(const char *prev, const char *next);
+
+/* The phones of the grammar: the Julius set, then silB, silE and sp. */
+#define PG_MAX_PHONES 48
+struct phone_grammar {
+	int n;
+	char names[PG_MAX_PHONES][16];
+	int silb, sile, sp;               /* their indices */
+	float logp[PG_MAX_PHONES][PG_MAX_PHONES];  /* log P(next | prev), -INFINITY: not allowed */
+	bool bigram;                      /* weighted by a bigram file */
+	char source[64];                  /* its base name, or "none" */
+};
+
+/* Weighted counts being gathered (training) or read. */
+struct phone_counts {
+	/* rows and columns: the grammar's phones, then index n = <w> (row) / </w> (column) */
+	int n;
+	char names[PG_MAX_PHONES][16];
+	double c[PG_MAX_PHONES + 1][PG_MAX_PHONES + 1];
+	double words;                     /* total weight of the words added */
+};
+
+void phone_counts_init(struct phone_counts *pc);
+/* Add one word's phones with a weight (pauses in it are skipped); false when
+ * a phone is not in the set (nothing added). */
+bool phone_counts_add(struct phone_counts *pc, const struct pron *word, double weight);
+/* Write the counts as a bigram file, with the comment lines given. */
+void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment);
+/* Read a bigram file; dies with file:line on a malformed one. */
+void phone_counts_read(struct phone_counts *pc, const char *path);
+
+/* Build the grammar, weighted by counts (NULL: uniform over allowed arcs). */
+void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *counts, const char *source);
+int phone_grammar_index(const struct phone_grammar *g, const char *name);
+
+#endif
