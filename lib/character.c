@@ -4,9 +4,14 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <math.h>
 
 #include "die.h"
+#include "gltf.h"
 #include "textin.h"
 
 char *path_join(const char *dir, const char *file)
@@ -26,7 +31,84 @@ static void load_mesh(struct obj_mesh *m, const char *path)
 		die_input(path, 0, "empty mesh: %zu vertices, %zu faces", m->npositions, m->ntriangles);
 }
 
-static void add_shape(struct character *ch, const char *name, const char *file)
+static int cmp_edge(const void *a, const void *b)
+{
+	const unsigned long long *x = a, *y = b;
+	return *x < *y ? -1 : *x > *y;
+}
+
+/* An edge shared by more than two faces cannot be drawn with one outline and
+ * one inside: reject it (open borders and separate parts are fine). */
+static void check_manifold(const struct obj_mesh *m)
+{
+	size_t n = 3 * m->ntriangles;
+	unsigned long long *e = xmalloc(n * sizeof *e);
+	for (size_t t = 0; t < m->ntriangles; t++)
+		for (int k = 0; k < 3; k++) {
+			unsigned long long a = (unsigned)m->corners[3 * t + k].v;
+			unsigned long long b = (unsigned)m->corners[3 * t + (k + 1) % 3].v;
+			e[3 * t + k] = a < b ? a << 32 | b : b << 32 | a;
+		}
+	qsort(e, n, sizeof *e, cmp_edge);
+	for (size_t i = 0; i < n;) {
+		size_t j = i;
+		while (j < n && e[j] == e[i])
+			j++;
+		if (j - i > 2)
+			die_input(m->path, 0, "non-manifold mesh: the edge between vertices %llu and %llu belongs to %zu faces",
+			          (e[i] >> 32) + 1, (e[i] & 0xffffffffu) + 1, j - i);
+		i = j;
+	}
+	free(e);
+}
+
+float *mesh_smooth_corner_normals(const struct obj_mesh *m, const float *p)
+{
+	float *vn = xcalloc(3 * m->npositions, sizeof *vn);
+	for (size_t t = 0; t < m->ntriangles; t++) {
+		const float *a = p + 3 * m->corners[3 * t].v, *b = p + 3 * m->corners[3 * t + 1].v,
+		            *c = p + 3 * m->corners[3 * t + 2].v;
+		float u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+		float w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+		float n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+		for (int k = 0; k < 3; k++)
+			for (int i = 0; i < 3; i++)
+				vn[3 * m->corners[3 * t + k].v + i] += n[i];   /* |n| = 2 x area */
+	}
+	for (size_t v = 0; v < m->npositions; v++) {
+		float *n = vn + 3 * v;
+		float len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+		if (len > 0)
+			for (int i = 0; i < 3; i++)
+				n[i] /= len;
+		else
+			n[2] = 1;
+	}
+	float *cn = xmalloc(sizeof(float) * 9 * m->ntriangles);
+	for (size_t c = 0; c < 3 * m->ntriangles; c++)
+		memcpy(cn + 3 * c, vn + 3 * m->corners[c].v, 3 * sizeof(float));
+	free(vn);
+	return cn;
+}
+
+/* The mesh's own normals per corner when every corner has one, else NULL. */
+static float *obj_corner_normals(const struct obj_mesh *m)
+{
+	for (size_t c = 0; c < 3 * m->ntriangles; c++)
+		if (m->corners[c].vn < 0)
+			return NULL;
+	float *cn = xmalloc(sizeof(float) * 9 * m->ntriangles);
+	for (size_t c = 0; c < 3 * m->ntriangles; c++) {
+		const float *n = m->normals + 3 * m->corners[c].vn;
+		float len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+		for (int i = 0; i < 3; i++)
+			cn[3 * c + i] = len > 0 ? n[i] / len : (i == 2);
+	}
+	return cn;
+}
+
+void character_add_shape(struct character *ch, const char *name, const char *source,
+                         const float *positions, size_t nvertices, const float *corner_normals)
 {
 	if (ch->nshapes == MAX_SHAPES)
 		die_input(ch->conf.path, 0, "more than %d shapes", MAX_SHAPES);
@@ -34,19 +116,160 @@ static void add_shape(struct character *ch, const char *name, const char *file)
 		die_input(ch->conf.path, 0, "bad shape name '%s'", name);
 	if (character_shape_index(ch, name) >= 0)
 		die_input(ch->conf.path, 0, "shape '%s' is named twice", name);
+	if (nvertices != ch->neutral.npositions)
+		die_input(source, 0, "%zu vertices, but %s has %zu: a shape must have the neutral mesh's vertices in the same order",
+		          nvertices, ch->neutral.path, ch->neutral.npositions);
 	int s = ch->nshapes++;
 	strcpy(ch->shape_names[s], name);
-	ch->shape_paths[s] = path_join(ch->dir, file);
-	struct obj_mesh target;
-	load_mesh(&target, ch->shape_paths[s]);
-	if (target.npositions != ch->neutral.npositions)
-		die_input(ch->shape_paths[s], 0, "%zu vertices, but %s has %zu: a shape must have the neutral mesh's vertices in the same order",
-		          target.npositions, ch->neutral.path, ch->neutral.npositions);
-	size_t n = 3 * target.npositions;
+	ch->shape_paths[s] = xstrdup(source);
+	size_t n = 3 * nvertices;
 	ch->deltas[s] = xmalloc(sizeof(float) * n);
 	for (size_t i = 0; i < n; i++)
-		ch->deltas[s][i] = target.positions[i] - ch->neutral.positions[i];
+		ch->deltas[s][i] = positions[i] - ch->neutral.positions[i];
+	size_t nc = 9 * ch->neutral.ntriangles;
+	float *own = corner_normals ? NULL : mesh_smooth_corner_normals(&ch->neutral, positions);
+	const float *tn = corner_normals ? corner_normals : own;
+	ch->normal_deltas[s] = xmalloc(sizeof(float) * nc);
+	for (size_t i = 0; i < nc; i++)
+		ch->normal_deltas[s][i] = tn[i] - ch->corner_normals[i];
+	free(own);
+}
+
+static void add_shape(struct character *ch, const char *name, const char *file)
+{
+	char *path = path_join(ch->dir, file);
+	struct obj_mesh target;
+	load_mesh(&target, path);
+	float *cn = NULL;
+	if (target.ntriangles == ch->neutral.ntriangles && ch->neutral.nnormals)
+		cn = obj_corner_normals(&target);
+	character_add_shape(ch, name, path, target.positions, target.npositions, cn);
+	free(cn);
 	obj_free(&target);
+	free(path);
+}
+
+/* "NAME=FILE NAME=FILE ..." */
+static void add_shape_list(struct character *ch, const char *key, const char *value)
+{
+	char *list = xstrdup(value);
+	char *f[MAX_SHAPES + 2];
+	int n = split_fields(list, f, MAX_SHAPES + 1);
+	if (n > MAX_SHAPES)
+		die_input(ch->conf.path, 0, "more than %d shapes", MAX_SHAPES);
+	for (int i = 0; i < n; i++) {
+		char *eq = strchr(f[i], '=');
+		if (!eq || eq == f[i] || !eq[1])
+			die_input(ch->conf.path, 0, "%s: '%s' is not NAME=FILE", key, f[i]);
+		*eq = '\0';
+		add_shape(ch, f[i], eq + 1);
+	}
+	free(list);
+}
+
+/* Materials of the neutral OBJ, from its mtllib; unknown ones get the
+ * default grey with a warning. */
+static void load_materials(struct character *ch)
+{
+	struct obj_mesh *m = &ch->neutral;
+	if (m->mtllib) {
+		char *dir = xstrdup(m->path);
+		char *slash = strrchr(dir, '/');
+		if (slash)
+			*slash = '\0';
+		else
+			strcpy(dir, ".");
+		char *mtl = path_join(dir, m->mtllib);
+		if (access(mtl, R_OK) == 0)
+			mtl_read(&ch->materials, mtl);
+		else
+			warn("%s: cannot read the material library %s: %s; using plain colours", m->path, mtl, strerror(errno));
+		free(mtl);
+		free(dir);
+	}
+	ch->material_of = xmalloc(sizeof(int) * (m->nmaterials + 1));
+	for (size_t i = 0; i < m->nmaterials; i++) {
+		int k = material_find(&ch->materials, m->materials[i]);
+		if (k < 0) {
+			if (m->mtllib)
+				warn("%s: material '%s' is not in %s; using grey", m->path, m->materials[i], m->mtllib);
+			material_add(&ch->materials, m->materials[i]);
+			k = (int)ch->materials.count - 1;
+		}
+		ch->material_of[i] = k;
+	}
+}
+
+static bool is_gltf_name(const char *path)
+{
+	const char *dot = strrchr(path, '.');
+	return dot && (!strcasecmp(dot, ".glb") || !strcasecmp(dot, ".gltf") || !strcasecmp(dot, ".vrm"));
+}
+
+static void get_vector(struct conf *c, const char *key, double *out, int n, const double *fallback)
+{
+	if (!conf_get_doubles(c, key, out, n))
+		memcpy(out, fallback, sizeof(double) * n);
+}
+
+static void check_range(struct conf *c, const char *key, const double *v, int n, double min, double max)
+{
+	for (int i = 0; i < n; i++)
+		if (!(v[i] >= min && v[i] <= max))
+			die_input(c->path, 0, "%s: %g is outside [%g, %g]", key, v[i], min, max);
+}
+
+static void read_look(struct character *ch)
+{
+	struct character_look *l = &ch->look;
+	struct conf *c = &ch->conf;
+	double cam[7];
+	l->has_camera = conf_get_doubles(c, "camera", cam, 7);
+	if (l->has_camera) {
+		memcpy(l->eye, cam, sizeof l->eye);
+		memcpy(l->target, cam + 3, sizeof l->target);
+		l->fovy = cam[6];
+		check_range(c, "camera field of view", &l->fovy, 1, 1, 170);
+		if (l->eye[0] == l->target[0] && l->eye[1] == l->target[1] && l->eye[2] == l->target[2])
+			die_input(c->path, 0, "camera: the eye is at the target");
+	}
+	get_vector(c, "light", l->light, 3, (const double[]){ 0.4, 0.6, 1 });
+	if (!l->light[0] && !l->light[1] && !l->light[2])
+		die_input(c->path, 0, "light: the direction is zero");
+	get_vector(c, "toon", l->toon, 2, (const double[]){ 0.35, 0.65 });
+	check_range(c, "toon", l->toon, 2, 0, 1);
+	if (l->toon[0] > l->toon[1])
+		die_input(c->path, 0, "toon: T1 %g is above T2 %g", l->toon[0], l->toon[1]);
+	get_vector(c, "tones", l->tones, 3, (const double[]){ 0.62, 0.86, 1 });
+	check_range(c, "tones", l->tones, 3, 0, 4);
+	double ol[4];
+	get_vector(c, "outline", ol, 4, (const double[]){ 2, 0.16, 0.1, 0.1 });
+	check_range(c, "outline width", ol, 1, 0, 100);
+	check_range(c, "outline colour", ol + 1, 3, 0, 1);
+	l->outline_width = ol[0];
+	memcpy(l->outline_rgb, ol + 1, sizeof l->outline_rgb);
+	get_vector(c, "background", l->background, 3, (const double[]){ 0.86, 0.9, 0.96 });
+	check_range(c, "background", l->background, 3, 0, 1);
+	const char *cull = conf_get(c, "cull");
+	l->cull = !cull || !strcmp(cull, "on");
+	if (cull && strcmp(cull, "on") && strcmp(cull, "off"))
+		die_input(c->path, 0, "cull: '%s' is not on or off", cull);
+}
+
+static void load_obj_character(struct character *ch, const char *neutral_path)
+{
+	load_mesh(&ch->neutral, neutral_path);
+	check_manifold(&ch->neutral);
+	ch->corner_normals = obj_corner_normals(&ch->neutral);
+	if (!ch->corner_normals)
+		ch->corner_normals = mesh_smooth_corner_normals(&ch->neutral, ch->neutral.positions);
+	load_materials(ch);
+	const char *shapes = conf_get(&ch->conf, "shapes");
+	add_shape_list(ch, "shapes", shapes ? shapes : "A=a.obj I=i.obj U=u.obj E=e.obj O=o.obj");
+	ch->nmouth = ch->nshapes;
+	const char *expressions = conf_get(&ch->conf, "expressions");
+	if (expressions)
+		add_shape_list(ch, "expressions", expressions);
 }
 
 void character_load(struct character *ch, const char *dir)
@@ -55,54 +278,68 @@ void character_load(struct character *ch, const char *dir)
 	struct stat st;
 	if (stat(dir, &st) != 0)
 		die_input(dir, 0, "no such character folder: %s", strerror(errno));
-	if (!S_ISDIR(st.st_mode))
-		die_input(dir, 0, "not a character folder (a character is a directory with character.conf and OBJ meshes)");
-	ch->dir = xstrdup(dir);
-	char *conf_path = path_join(dir, "character.conf");
-	conf_read(&ch->conf, conf_path, true);
+	bool single_file = S_ISREG(st.st_mode) && is_gltf_name(dir);
+	if (!S_ISDIR(st.st_mode) && !single_file)
+		die_input(dir, 0, "not a character folder (a character is a directory with character.conf and OBJ meshes, or a .glb/.gltf/.vrm file)");
+	char *conf_path;
+	if (single_file) {
+		ch->dir = xstrdup(dir);
+		char *slash = strrchr(ch->dir, '/');
+		if (slash)
+			*slash = '\0';
+		else
+			strcpy(ch->dir, ".");
+		conf_path = path_join(ch->dir, "character.conf");
+		/* a lone model file has no configuration of its own */
+		conf_read(&ch->conf, conf_path, true);
+		conf_free(&ch->conf);
+		ch->conf.path = xstrdup(dir);
+	} else {
+		ch->dir = xstrdup(dir);
+		conf_path = path_join(dir, "character.conf");
+		conf_read(&ch->conf, conf_path, true);
+	}
 	free(conf_path);
 
 	const char *name = conf_get(&ch->conf, "name");
 	if (name)
 		ch->name = xstrdup(name);
 	else {
-		const char *slash = strrchr(dir, '/');
-		ch->name = xstrdup(slash && slash[1] ? slash + 1 : dir);
+		const char *base = single_file ? dir : ch->dir;
+		size_t len = strlen(base);
+		while (len > 1 && base[len - 1] == '/')
+			len--;
+		const char *slash = memrchr(base, '/', len - 1);
+		const char *start = slash ? slash + 1 : base;
+		ch->name = strndup(start, (size_t)(base + len - start));
 	}
 	const char *neutral = conf_get(&ch->conf, "neutral");
-	char *neutral_path = path_join(dir, neutral ? neutral : "neutral.obj");
-	load_mesh(&ch->neutral, neutral_path);
+	char *neutral_path = single_file ? xstrdup(dir) : path_join(dir, neutral ? neutral : "neutral.obj");
+	if (is_gltf_name(neutral_path))
+		gltf_load_character(ch, neutral_path);
+	else
+		load_obj_character(ch, neutral_path);
 	free(neutral_path);
-
-	const char *shapes = conf_get(&ch->conf, "shapes");
-	char *list = xstrdup(shapes ? shapes : "A=a.obj I=i.obj U=u.obj E=e.obj O=o.obj");
-	char *f[MAX_SHAPES + 2];
-	int n = split_fields(list, f, MAX_SHAPES + 1);
-	if (n > MAX_SHAPES)
-		die_input(ch->conf.path, 0, "more than %d shapes", MAX_SHAPES);
-	for (int i = 0; i < n; i++) {
-		char *eq = strchr(f[i], '=');
-		if (!eq || eq == f[i] || !eq[1])
-			die_input(ch->conf.path, 0, "shapes: '%s' is not NAME=FILE", f[i]);
-		*eq = '\0';
-		add_shape(ch, f[i], eq + 1);
-	}
-	free(list);
 
 	ch->cut = conf_get_double(&ch->conf, "cut", 10, 0, 100);
 	ch->power = conf_get_double(&ch->conf, "power", 30, 0, 100);
 	ch->decay = conf_get_double(&ch->conf, "decay", 30, 0, 100);
 	const char *table = conf_get(&ch->conf, "visemes");
 	if (table)
-		ch->viseme_table = path_join(dir, table);
+		ch->viseme_table = path_join(ch->dir, table);
+	read_look(ch);
 }
 
 void character_free(struct character *ch)
 {
 	for (int s = 0; s < ch->nshapes; s++) {
 		free(ch->deltas[s]);
+		free(ch->normal_deltas[s]);
 		free(ch->shape_paths[s]);
 	}
+	free(ch->corner_normals);
+	free(ch->material_of);
+	material_set_free(&ch->materials);
 	obj_free(&ch->neutral);
 	conf_free(&ch->conf);
 	free(ch->viseme_table);

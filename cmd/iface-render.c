@@ -1,0 +1,157 @@
+/* iface-render - a key stream in, the character speaking out: blendshapes
+ * in the vertex shader, toon shading, outlines (paper §4.4, §5).
+ * See man/iface-render.1. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "audio.h"
+#include "character.h"
+#include "cli.h"
+#include "die.h"
+#include "keys.h"
+#include "model.h"
+#include "progress.h"
+#include "render.h"
+#include "timeline.h"
+#include "video.h"
+
+static const char usage[] =
+"usage: iface-render -c CHARACTER [-o OUT] [--fps N] [--size WxH] [--audio AUDIO]\n"
+"                    [--start S] [--end S] [--expression NAME[:W]]... [--no-blink]\n"
+"                    [--transparent] [--samples N] [-q] [-v] [KEYS|-]\n"
+"\n"
+"Render a key stream (iface-keys 1) with a character: frame n shows time\n"
+"n/fps, weights interpolated linearly between keys; the blendshapes are\n"
+"summed in the vertex shader and drawn with toon shading and outlines\n"
+"through OSMesa (OpenGL 3.3 core).\n"
+"\n"
+"  -c, --character DIR  character folder (character.conf, neutral.obj and the\n"
+"                       shapes), or a .glb/.gltf/.vrm file\n"
+"  -o, --output OUT     - (default): a Y4M stream on stdout; NAME.mp4 (.mkv,\n"
+"                       .mov): H.264 through ffmpeg, with --audio muxed in;\n"
+"                       frames/%05d.png (.exr .tif .jpg): one image per\n"
+"                       frame; NAME.png: a single frame\n"
+"      --fps N          frames per second (default 30)\n"
+"      --size WxH       picture size (default 1280x720, each side 8 to 8192)\n"
+"      --audio AUDIO    the sound: the video is exactly as long as it, and\n"
+"                       .mp4 output carries it\n"
+"      --start S        first time to render, seconds (default 0)\n"
+"      --end S          render up to (not including) S seconds (default: the\n"
+"                       audio's length, else up to the last key)\n"
+"      --expression NAME[:W]  hold an expression (joy anger sorrow surprise)\n"
+"                       at weight W (default 1); may be repeated\n"
+"      --no-blink       do not blink (default: blink if the character can)\n"
+"      --transparent    transparent background (PNG, TIFF, EXR alpha)\n"
+"      --samples N      multisampling: 1 (off), 2 or 4 (default 4)\n"
+"  -q, --quiet          no progress line\n"
+"  -v, --verbose        print the frame rate reached at the end\n"
+"  -h, --help           show this help\n"
+"      --version        show the version\n";
+
+static void parse_size(const char *arg, int *w, int *h)
+{
+	char x;
+	if (sscanf(arg, "%d%c%d", w, &x, h) != 3 || x != 'x' || *w < 8 || *h < 8 || *w > 8192 || *h > 8192)
+		die_usage("--size: '%s' is not WIDTHxHEIGHT with each side from 8 to 8192", arg);
+}
+
+int main(int argc, char **argv)
+{
+	enum { OPT_FPS = 256, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
+	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_VERSION };
+	static const struct option options[] = {
+		{ "character", required_argument, 0, 'c' },
+		{ "output", required_argument, 0, 'o' },
+		{ "fps", required_argument, 0, OPT_FPS },
+		{ "size", required_argument, 0, OPT_SIZE },
+		{ "audio", required_argument, 0, OPT_AUDIO },
+		{ "start", required_argument, 0, OPT_START },
+		{ "end", required_argument, 0, OPT_END },
+		{ "expression", required_argument, 0, OPT_EXPR },
+		{ "no-blink", no_argument, 0, OPT_NOBLINK },
+		{ "transparent", no_argument, 0, OPT_TRANSPARENT },
+		{ "samples", required_argument, 0, OPT_SAMPLES },
+		{ "quiet", no_argument, 0, 'q' },
+		{ "verbose", no_argument, 0, 'v' },
+		{ "help", no_argument, 0, 'h' },
+		{ "version", no_argument, 0, OPT_VERSION },
+		{ 0, 0, 0, 0 },
+	};
+	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL;
+	const char *expressions[MAX_SHAPES];
+	int nexpr = 0, fps = 30;
+	double start = 0, end = -1;
+	bool blink = true, quiet = false, verbose = false;
+	struct render_options ro = { 1280, 720, 4, false };
+	cli_start(argc, argv);
+	for (int c; (c = getopt_long(argc, argv, "c:o:qvh", options, NULL)) != -1;) {
+		switch (c) {
+		case 'c': char_dir = optarg; break;
+		case 'o': out_path = optarg; break;
+		case OPT_FPS: fps = (int)cli_number("--fps", optarg, 1, 240); break;
+		case OPT_SIZE: parse_size(optarg, &ro.width, &ro.height); break;
+		case OPT_AUDIO: audio_path = optarg; break;
+		case OPT_START: start = cli_number("--start", optarg, 0, 1e6); break;
+		case OPT_END: end = cli_number("--end", optarg, 0, 1e6); break;
+		case OPT_EXPR:
+			if (nexpr == MAX_SHAPES)
+				die_usage("too many --expression options");
+			expressions[nexpr++] = optarg;
+			break;
+		case OPT_NOBLINK: blink = false; break;
+		case OPT_TRANSPARENT: ro.transparent = true; break;
+		case OPT_SAMPLES: ro.samples = (int)cli_number("--samples", optarg, 1, 4); break;
+		case 'q': quiet = true; break;
+		case 'v': verbose = true; break;
+		case 'h': cli_help(usage);
+		case OPT_VERSION: cli_version();
+		default: cli_bad_option(argv);
+		}
+	}
+	const char *in_path = cli_one_input(argc, argv);
+	if (!char_dir)
+		die_usage("no character: use -c characters/NAME (see --help)");
+
+	struct key_seq keys;
+	keys_read(&keys, in_path);
+	struct character ch;
+	character_load(&ch, char_dir);
+	double duration = 0;
+	if (audio_path) {
+		struct audio a;
+		audio_read(&a, audio_path, 0);
+		duration = audio_duration(&a);
+		audio_free(&a);
+	}
+	struct timeline tl;
+	timeline_init(&tl, &ch, &keys, fps, start, end, duration, blink);
+	for (int i = 0; i < nexpr; i++)
+		timeline_expression(&tl, &ch, expressions[i]);
+
+	struct model m;
+	model_build(&m, &ch);
+	struct renderer *r = render_open(&ch, &m, &ro);
+	long frames = tl.last - tl.first + 1;
+	double length = (end >= 0 ? end : duration > 0 ? duration : (tl.last + 1) / (double)fps) - start;
+	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start };
+	struct video *v = video_open(out_path, &vo);
+	struct progress p;
+	progress_start(&p, frames, !quiet);
+	float w[MAX_SHAPES];
+	for (long n = tl.first; n <= tl.last; n++) {
+		timeline_weights(&tl, n, w);
+		video_frame(v, n, render_frame(r, w));
+		progress_step(&p);
+	}
+	video_close(v);
+	double seconds = progress_end(&p);
+	if (verbose)
+		fprintf(stderr, "%s: %ld frames of %dx%d, %zu triangles, in %.2f s: %.1f fps\n", progname(), frames,
+		        ro.width, ro.height, m.nindices / 3, seconds, frames / seconds);
+	render_close(r);
+	model_free(&m);
+	character_free(&ch);
+	keys_free(&keys);
+	return 0;
+}

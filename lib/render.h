@@ -1,0 +1,38 @@
+/* render.h - drawing a character offscreen with OpenGL 3.3 core through
+ * OSMesa (llvmpipe): the blendshape sum in a vertex shader (shaders/
+ * blend.vert, by transform feedback, once per frame), toon shading
+ * (toon.vert/toon.frag), inverted-hull outlines (outline.vert/.frag),
+ * multisampling, back-face culling, an optional transparent background.
+ * Shaders are read at run time through data_path("shaders/...").
+ */
+#ifndef IFACE_RENDER_H
+#define IFACE_RENDER_H
+
+#include <stdbool.h>
+
+#include "character.h"
+#include "model.h"
+
+struct renderer;
+
+struct render_options {
+	int width, height;
+	int samples;           /* multisampling: 1, 2 or 4 (0: 4) */
+	bool transparent;      /* background alpha 0 */
+};
+
+/* Create the context and upload the model; dies (exit 2) with one line when
+ * there is no OpenGL 3.3 core context or a shader does not compile.
+ * Textures that cannot be read are a warning (the material colour is used). */
+struct renderer *render_open(const struct character *ch, const struct model *m,
+                             const struct render_options *opt);
+/* Draw the model with weights w[0..m->nshapes) and return the picture:
+ * width x height premultiplied RGBA, rows from the top, valid until the
+ * next call. */
+const unsigned char *render_frame(struct renderer *r, const float *w);
+/* Only the blend pass: the vertex shader's blended positions and normals
+ * (3 floats per vertex each), read back from the GPU (for tests). */
+void render_blend_readback(struct renderer *r, const float *w, float *position, float *normal);
+void render_close(struct renderer *r);
+
+#endif

@@ -1,0 +1,62 @@
+# bad-input.sh - what iface-render refuses: one line on stderr, exit 2, and
+# no output file (not even a temporary one) left behind.  A missing texture
+# is only a warning: the material colour is used.
+set -u
+K=$TESTS/render/face.keys
+F=$TESTS/fixtures/face
+status=0
+out=$TMP/out
+expect() {  # substring of the message, arguments...
+	local want=$1; shift
+	rm -rf "$out"; mkdir -p "$out"
+	"$BIN/iface-render" -q --size 32x24 "$@" >"$TMP/stdout" 2>"$TMP/stderr" <"${STDIN:-$K}"
+	local st=$? lines
+	lines=$(wc -l <"$TMP/stderr")
+	if [ $st != 2 ] || [ "$lines" != 1 ] || ! grep -q -- "$want" "$TMP/stderr"; then
+		echo "FAIL '$want': exit $st, $lines lines: $(cat "$TMP/stderr")"; status=1
+	fi
+	if [ -n "$(ls -A "$out")" ] || [ -s "$TMP/stdout" ]; then
+		echo "FAIL '$want': output left: $(ls -A "$out")"; status=1
+	fi
+}
+copy() { rm -rf "$TMP/$1"; cp -r "$F" "$TMP/$1"; }
+
+expect "no such character folder" -c "$TMP/nowhere" -o "$out/x.png"
+copy count; echo "v 0 0 0" >>"$TMP/count/a.obj"
+expect "vertices, but" -c "$TMP/count" -o "$out/x.png"
+copy manifold; grep -m1 '^f ' "$F/neutral.obj" >"$TMP/f"; cat "$TMP/f" "$TMP/f" >>"$TMP/manifold/neutral.obj"
+expect "non-manifold" -c "$TMP/manifold" -o "$out/x.png"
+copy empty; echo "# nothing" >"$TMP/empty/neutral.obj"
+expect "empty mesh" -c "$TMP/empty" -o "$out/x.png"
+printf 'hello\n' >"$TMP/bad.keys"
+STDIN=$TMP/bad.keys expect "iface-keys" -c "$F" -o "$out/x.png"
+printf '# iface-keys 1\n# shapes A X\n0 0 0 sil\n' >"$TMP/x.keys"
+STDIN=$TMP/x.keys expect "shape 'X'" -c "$F" -o "$out/x.png"
+expect "cannot write" -c "$F" -o "$out/no/such/dir/x.png" --end 0
+chmod 555 "$out"; [ "$(id -u)" = 0 ] || expect "cannot write" -c "$F" -o "$out/x.mp4"; chmod 755 "$out"
+expect "cannot write" -c "$F" -o "/proc/x.mp4"
+expect "pattern" -c "$F" -o "$out/x.png" --end 1
+expect "unknown output" -c "$F" -o "$out/x.xyz"
+expect "--size" -c "$F" -o "$out/x.png" --size 0x0
+expect "--size" -c "$F" -o "$out/x.png" --size 100000x100000
+expect "--size" -c "$F" -o "$out/x.png" --size 64
+expect "no expression 'wink'" -c "$F" -o "$out/x.png" --expression wink
+MESA_GL_VERSION_OVERRIDE=2.1 expect "OpenGL 3.3" -c "$F" -o "$out/x.mp4"
+
+# a missing texture: a warning, and the picture in the material colour
+copy tex; rm "$TMP/tex/skin.png"
+"$BIN/iface-render" -q --size 32x24 -c "$TMP/tex" -o "$out/t.png" --end 0 <"$K" 2>"$TMP/stderr"
+st=$?
+if [ $st != 0 ] || ! grep -q "warning: .*skin.png" "$TMP/stderr" || [ ! -f "$out/t.png" ]; then
+	echo "FAIL missing texture: exit $st: $(cat "$TMP/stderr")"; status=1
+fi
+
+# Ctrl-C in the middle of an .mp4: nothing left
+"$BIN/iface-render" -q --size 64x48 -c "$F" -o "$out/int.mp4" --end 60 <"$K" 2>/dev/null &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid
+st=$?
+[ $st != 0 ] && [ -z "$(ls -A "$out" | grep int)" ] || { echo "FAIL interrupt: exit $st, left $(ls -A "$out")"; status=1; }
+exit $status
