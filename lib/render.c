@@ -47,6 +47,25 @@ static char *read_text(const char *path)
 	return s;
 }
 
+/* Die with the first line of the compiler's or linker's log on failure. */
+static void check_built(GLuint object, bool is_program, const char *what)
+{
+	GLint ok;
+	char log[1024] = "";
+	if (is_program)
+		glGetProgramiv(object, GL_LINK_STATUS, &ok);
+	else
+		glGetShaderiv(object, GL_COMPILE_STATUS, &ok);
+	if (ok)
+		return;
+	if (is_program)
+		glGetProgramInfoLog(object, sizeof log, NULL, log);
+	else
+		glGetShaderInfoLog(object, sizeof log, NULL, log);
+	log[strcspn(log, "\n")] = '\0';
+	die_input(what, 0, "%s: %s", is_program ? "shaders do not link" : "shader does not compile", log);
+}
+
 static GLuint compile(const char *name, GLenum type)
 {
 	char rel[64];
@@ -56,14 +75,7 @@ static GLuint compile(const char *name, GLenum type)
 	GLuint s = glCreateShader(type);
 	glShaderSource(s, 1, (const char *const *)&src, NULL);
 	glCompileShader(s);
-	GLint ok;
-	glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-	if (!ok) {
-		char log[1024];
-		glGetShaderInfoLog(s, sizeof log, NULL, log);
-		log[strcspn(log, "\n")] = '\0';
-		die_input(path, 0, "shader does not compile: %s", log);
-	}
+	check_built(s, false, path);
 	free(src);
 	free(path);
 	return s;
@@ -79,14 +91,7 @@ static GLuint program(const char *vs, const char *fs, const char *const *feedbac
 	if (feedback)
 		glTransformFeedbackVaryings(p, nfeedback, feedback, GL_INTERLEAVED_ATTRIBS);
 	glLinkProgram(p);
-	GLint ok;
-	glGetProgramiv(p, GL_LINK_STATUS, &ok);
-	if (!ok) {
-		char log[1024];
-		glGetProgramInfoLog(p, sizeof log, NULL, log);
-		log[strcspn(log, "\n")] = '\0';
-		die_input(vs, 0, "shaders do not link: %s", log);
-	}
+	check_built(p, true, vs);
 	glDeleteShader(v);
 	if (f)
 		glDeleteShader(f);

@@ -52,9 +52,10 @@ if [ $st != 0 ] || ! grep -q "warning: .*skin.png" "$TMP/stderr" || [ ! -f "$out
 fi
 
 # Ctrl-C in the middle of an .mp4: nothing left
-"$BIN/iface-render" -q --size 64x48 -c "$F" -o "$out/int.mp4" --end 60 <"$K" 2>/dev/null &
+"$BIN/iface-render" -q --size 320x240 -c "$F" -o "$out/int.mp4" --end 3000 <"$K" 2>/dev/null &
 pid=$!
-sleep 1
+for i in $(seq 100); do ls "$out" | grep -q 'int.mp4.tmp' && break; sleep 0.2; done
+sleep 0.5
 kill -INT $pid
 wait $pid
 st=$?
