@@ -296,35 +296,110 @@ static void token_reading(FILE *kana, const mecab_node_t *node, const struct whe
 	       "no reading for '%s' in the MeCab dictionary (write it in kana)", word);
 }
 
-/* Force a token boundary at byte offset pos.  MeCab counts a token from
- * before the blanks it skips (those of IPADIC's char.def class SPACE), so
- * the boundary goes before them. */
-static void set_boundary(const struct where *w, size_t pos)
+/* MeCab's tokens of a line, parsed a piece at a time.  A piece is the text
+ * between two pauses (readings do not depend on context across punctuation
+ * or blanks), cut at PIECE_MAX bytes, because once token boundaries are
+ * forced MeCab's search grows with the square of the sentence (a 14 kB line
+ * took seconds); a piece of one run forces none. */
+enum { PIECE_MAX = 1024 };
+
+struct piece { size_t start, end, run0, run1; };   /* bytes; runs [run0, run1) */
+
+struct tokens {
+	const struct where *w;
+	const struct run *runs;
+	struct piece *pieces;
+	size_t npieces, cap;
+	long current;                   /* the piece parsed now, -1 before the first */
+	const mecab_node_t *node;       /* its next token not yet passed */
+};
+
+static size_t offset_of(const struct tokens *t, const mecab_node_t *node)
 {
-	while (pos > 0 && strchr(" \t\n\v", w->text[pos - 1]))
-		pos--;
-	mecab_lattice_set_boundary_constraint(mc.lattice, pos, MECAB_TOKEN_BOUNDARY);
+	return (size_t)(node->surface - t->w->text);
 }
 
-/* The MeCab tokens of the line, in order, with their byte offsets. */
-static const mecab_node_t *parse_line(const struct where *w, const struct run *runs, size_t n)
+static void add_piece(struct tokens *t, size_t start, size_t end, size_t run0, size_t run1)
+{
+	GROW(t->pieces, t->cap, t->npieces + 1);
+	t->pieces[t->npieces++] = (struct piece){ start, end, run0, run1 };
+}
+
+/* Cut the runs of a line into pieces. */
+static void cut_pieces(struct tokens *t, const struct run *runs, size_t n)
+{
+	const char *text = t->w->text;
+	t->runs = runs;
+	t->npieces = 0;
+	t->current = -1;
+	t->node = NULL;
+	for (size_t r = 0; r < n;) {
+		if (runs[r].cls == C_PAUSE) {
+			r++;
+			continue;
+		}
+		size_t start = runs[r].start, run0 = r;
+		while (r < n && runs[r].cls != C_PAUSE) {
+			if (runs[r].end - start > PIECE_MAX && r > run0) {
+				add_piece(t, start, runs[r].start, run0, r);    /* at a run boundary */
+				start = runs[r].start;
+				run0 = r;
+			}
+			while (runs[r].end - start > PIECE_MAX) {          /* a very long run */
+				size_t cut = start + PIECE_MAX;
+				while ((text[cut] & 0xc0) == 0x80)
+					cut--;
+				add_piece(t, start, cut, run0, r + 1);
+				start = cut;
+				run0 = r;
+			}
+			r++;
+		}
+		add_piece(t, start, runs[r - 1].end, run0, r);
+	}
+}
+
+static void parse_piece(struct tokens *t, const struct piece *p)
 {
 	mecab_start();
-	mecab_lattice_set_sentence2(mc.lattice, w->text, w->len);
-	for (size_t r = 0; r < n; r++)
-		if (runs[r].cls == C_JP) {
-			set_boundary(w, runs[r].start);
-			set_boundary(w, runs[r].end);
-		}
+	mecab_lattice_set_sentence2(mc.lattice, t->w->text + p->start, p->end - p->start);
+	for (size_t r = p->run0 + 1; r < p->run1; r++)   /* forced boundaries between runs */
+		if (t->runs[r].start > p->start && t->runs[r].start < p->end)
+			mecab_lattice_set_boundary_constraint(mc.lattice, t->runs[r].start - p->start,
+			                                      MECAB_TOKEN_BOUNDARY);
 	if (!mecab_parse_lattice(mc.tagger, mc.lattice))
-		die("MeCab failed on %s:%ld: %s", w->source, w->line, mecab_lattice_strerror(mc.lattice));
-	return mecab_lattice_get_bos_node(mc.lattice);
+		die("MeCab failed on %s:%ld: %s", t->w->source, t->w->line, mecab_lattice_strerror(mc.lattice));
+	t->node = mecab_lattice_get_bos_node(mc.lattice)->next;
 }
 
-static bool in_run(const mecab_node_t *node, size_t from, const struct run *run, const struct where *w)
+/* The first token that starts at or after byte pos and before limit (NULL
+ * when none), parsing the pieces it needs, in order. */
+static const mecab_node_t *token_at(struct tokens *t, size_t pos, size_t limit)
 {
-	return node && node->stat != MECAB_EOS_NODE &&
-	       (size_t)(node->surface - w->text) >= from && (size_t)(node->surface - w->text) < run->end;
+	while (pos < limit) {
+		if (t->current < 0 || t->pieces[t->current].end <= pos) {
+			long k = t->current + 1;
+			while ((size_t)k < t->npieces && t->pieces[k].end <= pos)
+				k++;
+			if ((size_t)k >= t->npieces)
+				return NULL;
+			t->current = k;
+			parse_piece(t, &t->pieces[k]);
+		}
+		while (t->node && t->node->stat != MECAB_EOS_NODE && offset_of(t, t->node) < pos)
+			t->node = t->node->next;
+		if (t->node && t->node->stat != MECAB_EOS_NODE)
+			return offset_of(t, t->node) < limit ? t->node : NULL;
+		pos = t->pieces[t->current].end;        /* this piece is done: the next one */
+	}
+	return NULL;
+}
+
+/* The token after node when it starts before limit in the same piece. */
+static const mecab_node_t *next_in(const struct tokens *t, const mecab_node_t *node, size_t limit)
+{
+	const mecab_node_t *next = node->next;
+	return next && next->stat != MECAB_EOS_NODE && offset_of(t, next) < limit ? next : NULL;
 }
 
 /* The number (digits or kanji numerals, s: len bytes) read together with the
@@ -339,20 +414,18 @@ static char *counted(const char *s, size_t len, const mecab_node_t *next)
 }
 
 /* The readings of the tokens of a Japanese run from byte from on. */
-static void read_japanese(FILE *kana, const mecab_node_t **cursor, const struct run *run,
-                          size_t from, const struct where *w)
+static void read_japanese(FILE *kana, struct tokens *t, const struct run *run, size_t from,
+                          const struct where *w)
 {
-	const mecab_node_t *node = *cursor;
-	while (node && (node->stat == MECAB_BOS_NODE || (size_t)(node->surface - w->text) < from))
-		node = node->next;
-	while (in_run(node, from, run, w)) {
+	for (const mecab_node_t *node; (node = token_at(t, from, run->end));) {
+		from = offset_of(t, node) + node->length;
 		if (is_kanji_numeral_token(node)) {
-			const mecab_node_t *last = node;
-			while (in_run(last->next, from, run, w) && is_kanji_numeral_token(last->next) &&
-			       last->next->surface == last->surface + last->length)
-				last = last->next;
+			const mecab_node_t *last = node, *next;
+			while ((next = next_in(t, last, run->end)) && is_kanji_numeral_token(next) &&
+			       next->surface == last->surface + last->length)
+				last = next;
 			size_t len = (size_t)(last->surface + last->length - node->surface);
-			const mecab_node_t *next = in_run(last->next, from, run, w) ? last->next : NULL;
+			next = next_in(t, last, run->end);
 			char *r = counted(node->surface, len, next);
 			if (r)
 				last = next;
@@ -361,23 +434,12 @@ static void read_japanese(FILE *kana, const mecab_node_t **cursor, const struct 
 			if (r) {
 				fputs(r, kana);
 				free(r);
-				node = last->next;
+				from = offset_of(t, last) + last->length;
 				continue;
 			}
 		}
 		token_reading(kana, node, w);
-		node = node->next;
 	}
-	*cursor = node;
-}
-
-/* The first MeCab token of a run, from the cursor on. */
-static const mecab_node_t *first_token(const mecab_node_t *node, const struct run *run,
-                                       const struct where *w)
-{
-	while (node && (node->stat == MECAB_BOS_NODE || (size_t)(node->surface - w->text) < run->start))
-		node = node->next;
-	return in_run(node, run->start, run, w) ? node : NULL;
 }
 
 /* Half-width katakana widened and sound marks composed (ｶﾞ -> ガ, は゜ ->
@@ -416,28 +478,28 @@ static void normalise_line(struct where *w, const char *s, size_t len, char **bu
 	w->col = *col;
 }
 
-static void read_line(FILE *kana, const struct where *w, struct run **runs, size_t *cap)
+static void read_line(FILE *kana, const struct where *w, struct run **runs, size_t *cap,
+                      struct tokens *t)
 {
 	size_t n = cut_runs(w, runs, cap), from = 0;
-	const mecab_node_t *cursor = NULL;
-	for (size_t r = 0; r < n; r++)
-		if ((*runs)[r].cls == C_JP && !cursor)
-			cursor = parse_line(w, *runs, n);
+	t->w = w;
+	cut_pieces(t, *runs, n);
 	for (size_t r = 0; r < n; r++) {
 		const struct run *run = &(*runs)[r];
 		const char *s = w->text + run->start;
 		size_t len = run->end - run->start;
 		switch (run->cls) {
 		case C_JP:
-			read_japanese(kana, &cursor, run, from > run->start ? from : run->start, w);
+			read_japanese(kana, t, run, from > run->start ? from : run->start, w);
 			break;
 		case C_DIGIT: {
 			/* 3本: the counter is the first token of the next run */
-			const mecab_node_t *next = r + 1 < n && (*runs)[r + 1].cls == C_JP
-				? first_token(cursor, &(*runs)[r + 1], w) : NULL;
+			const struct run *after = r + 1 < n ? &(*runs)[r + 1] : NULL;
+			const mecab_node_t *next = after && after->cls == C_JP
+				? token_at(t, after->start, after->end) : NULL;
 			char *reading = counted(s, len, next);
 			if (reading)
-				from = (size_t)(next->surface - w->text) + next->length;
+				from = offset_of(t, next) + next->length;
 			else
 				reading = yomi_number(s, len);
 			fputs(reading, kana);
@@ -465,6 +527,7 @@ void g2p_text(struct pron *out, const char *utf8, const char *source_name, long 
 	char *buf = NULL, *norm = NULL;
 	size_t size = 0, cap = 0, start = out->count, *col = NULL;
 	struct run *runs = NULL;
+	struct tokens tokens = { 0 };
 	FILE *kana = open_memstream(&buf, &size);
 	if (!kana)
 		die_errno("open_memstream");
@@ -472,7 +535,7 @@ void g2p_text(struct pron *out, const char *utf8, const char *source_name, long 
 	for (const char *line = utf8;; w.line++) {
 		const char *nl = strchr(line, '\n');
 		normalise_line(&w, line, nl ? (size_t)(nl - line) : strlen(line), &norm, &col);
-		read_line(kana, &w, &runs, &cap);
+		read_line(kana, &w, &runs, &cap, &tokens);
 		if (!nl)
 			break;
 		fputc('|', kana);
@@ -487,6 +550,7 @@ void g2p_text(struct pron *out, const char *utf8, const char *source_name, long 
 	free(norm);
 	free(col);
 	free(runs);
+	free(tokens.pieces);
 }
 
 /* ---- phone strings ------------------------------------------------------ */
