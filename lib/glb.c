@@ -15,44 +15,98 @@
 
 enum { GL_FLOAT = 5126, GL_UNSIGNED_INT = 5125, GL_ARRAY_BUFFER = 34962, GL_ELEMENT_ARRAY_BUFFER = 34963 };
 
-#define MAX_ITEMS (8 + MAX_SHAPES)
-
 struct view { size_t offset, length; int target; };
-struct accessor { int view, ctype, ncomp; size_t count; bool minmax; float min[3], max[3]; };
+struct accessor {
+	int view;                   /* -1: none (zeros, or sparse values only) */
+	int ctype, ncomp;
+	size_t count;
+	bool minmax;
+	float min[3], max[3];
+	size_t sparse_count;        /* > 0: sparse, with these two views */
+	int sparse_indices, sparse_values;
+};
 
 struct builder {
 	FILE *bin;
 	char *data;
 	size_t size;
-	struct view views[MAX_ITEMS];
-	struct accessor acc[MAX_ITEMS];
-	int nviews, nacc;
+	struct view *views;
+	struct accessor *acc;
+	size_t nviews, nacc, cap_views, cap_acc;
 };
 
-/* Append a buffer view holding data, and one accessor over all of it. */
-static int add_accessor(struct builder *b, const void *data, size_t count, int ncomp, int ctype, int target, bool minmax)
+/* Append data (4-byte components: the offsets stay aligned) as a view. */
+static int add_view(struct builder *b, const void *data, size_t bytes, int target)
 {
 	long at = ftell(b->bin);
-	size_t bytes = count * (size_t)ncomp * 4;     /* every component here is 4 bytes */
 	fwrite(data, 1, bytes, b->bin);                /* host order: little-endian checked below */
-	struct view *v = &b->views[b->nviews];
-	*v = (struct view){ (size_t)at, bytes, target };
-	struct accessor *a = &b->acc[b->nacc];
-	*a = (struct accessor){ b->nviews++, ctype, ncomp, count, minmax, { 0 }, { 0 } };
-	if (minmax && ctype == GL_FLOAT) {
-		const float *f = data;
-		for (int c = 0; c < ncomp; c++) {
-			a->min[c] = INFINITY;
-			a->max[c] = -INFINITY;
-		}
-		for (size_t i = 0; i < count; i++)
-			for (int c = 0; c < ncomp; c++) {
-				float x = f[i * (size_t)ncomp + (size_t)c];
-				if (x < a->min[c]) a->min[c] = x;
-				if (x > a->max[c]) a->max[c] = x;
-			}
+	GROW(b->views, b->cap_views, b->nviews + 1);
+	b->views[b->nviews] = (struct view){ (size_t)at, bytes, target };
+	return (int)b->nviews++;
+}
+
+static struct accessor *new_accessor(struct builder *b, int view, size_t count, int ncomp, int ctype)
+{
+	GROW(b->acc, b->cap_acc, b->nacc + 1);
+	struct accessor *a = &b->acc[b->nacc++];
+	*a = (struct accessor){ .view = view, .ctype = ctype, .ncomp = ncomp, .count = count };
+	return a;
+}
+
+static void set_minmax(struct accessor *a, const float *f)
+{
+	a->minmax = true;
+	for (int c = 0; c < a->ncomp; c++) {
+		a->min[c] = INFINITY;
+		a->max[c] = -INFINITY;
 	}
-	return b->nacc++;
+	for (size_t i = 0; i < a->count; i++)
+		for (int c = 0; c < a->ncomp; c++) {
+			float x = f[i * (size_t)a->ncomp + (size_t)c];
+			if (x < a->min[c]) a->min[c] = x;
+			if (x > a->max[c]) a->max[c] = x;
+		}
+}
+
+/* A buffer view holding data, and one accessor over all of it. */
+static int add_accessor(struct builder *b, const void *data, size_t count, int ncomp, int ctype, int target, bool minmax)
+{
+	int view = add_view(b, data, count * (size_t)ncomp * 4, target);
+	struct accessor *a = new_accessor(b, view, count, ncomp, ctype);
+	if (minmax)
+		set_minmax(a, data);
+	return (int)b->nacc - 1;
+}
+
+/* A morph target's displacements (xyz per vertex): sparse (the indices and
+ * values of the vertices that move) when that is smaller, no data at all
+ * when nothing moves. */
+static int add_target(struct builder *b, const float *delta, size_t nv)
+{
+	size_t moving = 0;
+	for (size_t i = 0; i < nv; i++)
+		moving += delta[3 * i] != 0 || delta[3 * i + 1] != 0 || delta[3 * i + 2] != 0;
+	if (moving * 16 >= nv * 12)
+		return add_accessor(b, delta, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, true);
+	struct accessor *a = new_accessor(b, -1, nv, 3, GL_FLOAT);
+	set_minmax(a, delta);
+	if (moving) {
+		uint32_t *idx = xmalloc(sizeof *idx * moving);
+		float *val = xmalloc(sizeof *val * 3 * moving);
+		for (size_t i = 0, k = 0; i < nv; i++)
+			if (delta[3 * i] != 0 || delta[3 * i + 1] != 0 || delta[3 * i + 2] != 0) {
+				idx[k] = (uint32_t)i;
+				memcpy(val + 3 * k++, delta + 3 * i, 3 * sizeof *val);
+			}
+		int vi = add_view(b, idx, 4 * moving, 0), vv = add_view(b, val, 12 * moving, 0);
+		a = &b->acc[b->nacc - 1];
+		a->sparse_count = moving;
+		a->sparse_indices = vi;
+		a->sparse_values = vv;
+		free(idx);
+		free(val);
+	}
+	return (int)b->nacc - 1;
 }
 
 /* glTF vertices are OBJ corners (position, texcoord, normal) made unique. */
@@ -196,10 +250,16 @@ static void write_json(FILE *j, const struct builder *b, const struct character 
 	        in, outw);
 	json_fixed3(j, duration);
 	fputs("}}],\"accessors\":[", j);
-	for (int i = 0; i < b->nacc; i++) {
+	for (size_t i = 0; i < b->nacc; i++) {
 		const struct accessor *a = &b->acc[i];
-		fprintf(j, "%s{\"bufferView\":%d,\"componentType\":%d,\"count\":%zu,\"type\":\"%s\"",
-		        i ? "," : "", a->view, a->ctype, a->count, types[a->ncomp]);
+		fputs(i ? ",{" : "{", j);
+		if (a->view >= 0)
+			fprintf(j, "\"bufferView\":%d,", a->view);
+		fprintf(j, "\"componentType\":%d,\"count\":%zu,\"type\":\"%s\"", a->ctype, a->count, types[a->ncomp]);
+		if (a->sparse_count)
+			fprintf(j, ",\"sparse\":{\"count\":%zu,\"indices\":{\"bufferView\":%d,\"componentType\":%d},"
+			           "\"values\":{\"bufferView\":%d}}",
+			        a->sparse_count, a->sparse_indices, GL_UNSIGNED_INT, a->sparse_values);
 		if (a->minmax) {
 			fputs(",\"min\":", j);
 			json_floats(j, a->min, a->ncomp);
@@ -209,7 +269,7 @@ static void write_json(FILE *j, const struct builder *b, const struct character 
 		fputc('}', j);
 	}
 	fputs("],\"bufferViews\":[", j);
-	for (int i = 0; i < b->nviews; i++) {
+	for (size_t i = 0; i < b->nviews; i++) {
 		const struct view *v = &b->views[i];
 		fprintf(j, "%s{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu", i ? "," : "", v->offset, v->length);
 		if (v->target)
@@ -292,7 +352,7 @@ void glb_write(FILE *out, const struct character *ch, const struct key_seq *keys
 	for (int s = 0; s < ns; s++) {
 		for (size_t i = 0; i < nv; i++)
 			memcpy(delta + 3 * i, ch->deltas[shape[s]] + 3 * (size_t)verts[i].v, 3 * sizeof *delta);
-		a_target[s] = add_accessor(&b, delta, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, true);
+		a_target[s] = add_target(&b, delta, nv);
 	}
 	int a_idx = add_accessor(&b, indices, ncorners, 1, GL_UNSIGNED_INT, GL_ELEMENT_ARRAY_BUFFER, false);
 	struct samples smp;
@@ -322,6 +382,8 @@ void glb_write(FILE *out, const struct character *ch, const struct key_seq *keys
 
 	free(json);
 	free(b.data);
+	free(b.views);
+	free(b.acc);
 	free(smp.t);
 	free(smp.w);
 	free(delta);

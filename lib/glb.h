@@ -5,7 +5,8 @@
  * built from the character's neutral mesh (POSITION, NORMAL: the OBJ's
  * normals or smooth ones computed from the faces, TEXCOORD_0 when the OBJ
  * has texture coordinates, v flipped to glTF's top-left origin), one morph
- * target per key-stream shape (POSITION displacements shape - neutral) named
+ * target per key-stream shape (POSITION displacements shape - neutral,
+ * stored sparse - only the vertices that move - when that is smaller) named
  * in mesh.extras.targetNames, and one animation "lipsync" whose sampler
  * drives the node's morph weights with LINEAR interpolation.  The samples
  * are the keys themselves (keys interpolate linearly, so nothing is lost),

@@ -17,6 +17,9 @@ x=$BIN/iface-export v=$TESTS/export/validate.js k=$TESTS/export/line.keys mouth=
 	echo "== glb, keys starting late, two keys at one time (a jump), two shapes"
 	printf '# iface-keys 1\n# shapes O A\n0.300 0 0 silB\n0.500 1 0 o\n0.500 0 1 a\n0.700 0 0 end\n' >"$TMP/c.keys"
 	"$x" -f glb -c "$mouth" -o "$TMP/c.glb" "$TMP/c.keys" && node "$v" glb "$TMP/c.glb"
+	echo "== glb of a character whose shape A moves nothing (a target without data)"
+	cp -r "$mouth" "$TMP/still" && cp "$mouth/neutral.obj" "$TMP/still/a.obj"
+	"$x" -f glb -c "$TMP/still" -o "$TMP/s.glb" "$k" && node "$v" glb "$TMP/s.glb" && node "$TESTS/export/play.mjs" "$TMP/s.glb" "$k" 30
 	echo "== glb of the bundled character woman"
 	"$x" -f glb -c "$TESTS/../characters/woman" -o "$TMP/w.glb" "$k" && node "$v" glb "$TMP/w.glb"
 	node "$TESTS/export/play.mjs" "$TMP/w.glb" "$k" 30
