@@ -21,7 +21,10 @@ x=$BIN/iface-export v=$TESTS/export/validate.js k=$TESTS/export/line.keys mouth=
 	cp -r "$mouth" "$TMP/still" && cp "$mouth/neutral.obj" "$TMP/still/a.obj"
 	"$x" -f glb -c "$TMP/still" -o "$TMP/s.glb" "$k" && node "$v" glb "$TMP/s.glb" && node "$TESTS/export/play.mjs" "$TMP/s.glb" "$k" 30
 	echo "== glb of the bundled character woman"
-	"$x" -f glb -c "$TESTS/../characters/woman" -o "$TMP/w.glb" "$k" && node "$v" glb "$TMP/w.glb"
+	# (its vertex count changes whenever the character is regenerated)
+	"$x" -f glb -c "$TESTS/../characters/woman" -o "$TMP/w.glb" "$k" && node "$v" glb "$TMP/w.glb" |
+		sed 's/vertices=[0-9]* triangles=[0-9]*/vertices=N triangles=N/'
+	[ "${PIPESTATUS[0]}" -eq 0 ]
 	node "$TESTS/export/play.mjs" "$TMP/w.glb" "$k" 30
 	echo "== three.js plays the glb files (weights against the keys, 30 and 60 fps)"
 	node "$TESTS/export/play.mjs" "$TMP/a.glb" "$k" 30
