@@ -9,6 +9,7 @@
 
 #include "binhmm.h"
 #include "die.h"
+#include "htkmmf.h"
 #include "sphinxmodel.h"
 #include "textin.h"
 
@@ -69,7 +70,7 @@ void acmodel_load(struct hmm_set *set, const char *path, const char *list)
 	if (binhmm_sniff(path))
 		binhmm_read(set, path);
 	else
-		die_input(path, 0, "not an acoustic model this program reads");
+		htkmmf_read(set, path);
 	char *auto_list = NULL;
 	if (!list && has_contexts(set)) {
 		const char *slash = strrchr(path, '/');
