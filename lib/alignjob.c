@@ -330,22 +330,35 @@ static const char *base_name(const char *path)
 }
 
 /* Phones whose mean log-likelihood per frame is far below the utterance's
- * typical phone: named on stderr so that a user can check them. */
+ * typical phone (the median, by more than ALIGN_BAD_MARGIN or three robust
+ * standard deviations, whichever is more): named on stderr so that a user
+ * can check them. */
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return x < y ? -1 : x > y;
+}
+
 static void report_bad(const struct align_result *r, const struct mfcc_config *cfg)
 {
 	size_t n = r->count;
-	double *s = xmalloc(sizeof(double) * (n ? n : 1));
+	if (n == 0)
+		return;
+	double *s = xmalloc(sizeof(double) * n);
 	for (size_t i = 0; i < n; i++)
 		s[i] = r->segs[i].score;
-	for (size_t i = 1; i < n; i++)
-		for (size_t k = i; k > 0 && s[k - 1] > s[k]; k--) {
-			double t = s[k]; s[k] = s[k - 1]; s[k - 1] = t;
-		}
-	double median = n ? s[n / 2] : 0;
+	qsort(s, n, sizeof *s, cmp_double);
+	double median = s[n / 2];
+	for (size_t i = 0; i < n; i++)
+		s[i] = fabs(s[i] - median);
+	qsort(s, n, sizeof *s, cmp_double);
+	double margin = 3 * 1.4826 * s[n / 2];
+	if (margin < ALIGN_BAD_MARGIN)
+		margin = ALIGN_BAD_MARGIN;
 	free(s);
 	for (size_t i = 0; i < n; i++) {
 		const struct align_seg *g = &r->segs[i];
-		if (g->score < median - ALIGN_BAD_MARGIN)
+		if (g->score < median - margin)
 			warn("phone %zu '%s' at %.3f s scored badly (%.1f per frame, typical %.1f): check the transcript there",
 			     i + 1, g->name, (double)g->first * cfg->shift / cfg->rate, g->score, median);
 	}
