@@ -276,6 +276,10 @@ static const struct counter {
 	{ "杯", K_H, "ハイ", "パイ", "バイ" },
 	{ "匹", K_H, "ヒキ", "ピキ", "ビキ" },
 	{ "分", K_H, "フン", "プン", "プン" },
+	{ "分間", K_H, "フンカン", "プンカン", "プンカン" },
+	{ "歩", K_H, "ホ", "ポ", "ポ" },
+	{ "泊", K_H, "ハク", "パク", "パク" },
+	{ "発", K_H, "ハツ", "パツ", "パツ" },
 	{ "回", K_K, "カイ", "カイ", "カイ" },
 	{ "個", K_K, "コ", "コ", "コ" },
 	{ "階", K_K, "カイ", "カイ", "ガイ" },
@@ -285,6 +289,14 @@ static const struct counter {
 	{ "か月", K_K, "カゲツ", "カゲツ", "カゲツ" },
 	{ "カ月", K_K, "カゲツ", "カゲツ", "カゲツ" },
 	{ "ヵ月", K_K, "カゲツ", "カゲツ", "カゲツ" },
+	{ "ヶ所", K_K, "カショ", "カショ", "カショ" },
+	{ "か所", K_K, "カショ", "カショ", "カショ" },
+	{ "カ所", K_K, "カショ", "カショ", "カショ" },
+	{ "ヵ所", K_K, "カショ", "カショ", "カショ" },
+	{ "箇所", K_K, "カショ", "カショ", "カショ" },
+	{ "曲", K_K, "キョク", "キョク", "キョク" },
+	{ "缶", K_K, "カン", "カン", "カン" },
+	{ "巻", K_K, "カン", "カン", "カン" },
 	{ "歳", K_S, "サイ", "サイ", "サイ" },
 	{ "才", K_S, "サイ", "サイ", "サイ" },
 	{ "冊", K_S, "サツ", "サツ", "サツ" },
@@ -294,11 +306,17 @@ static const struct counter {
 	{ "足", K_S, "ソク", "ソク", "ゾク" },
 	{ "点", K_S, "テン", "テン", "テン" },
 	{ "週", K_S, "シュー", "シュー", "シュー" },
+	{ "週間", K_S, "シューカン", "シューカン", "シューカン" },
+	{ "社", K_S, "シャ", "シャ", "シャ" },
 	{ "人", K_PERSON, "ニン", NULL, NULL },
 	{ "日", K_DAY, "ニチ", NULL, NULL },
+	{ "日間", K_DAY, "ニチカン", NULL, NULL },
 	{ "月", K_MONTH, "ガツ", NULL, NULL },
 	{ "時", K_HOUR, "ジ", NULL, NULL },
+	{ "時間", K_HOUR, "ジカン", NULL, NULL },
 	{ "年", K_YEAR, "ネン", NULL, NULL },
+	{ "年間", K_YEAR, "ネンカン", NULL, NULL },
+	{ "年生", K_YEAR, "ネンセイ", NULL, NULL },
 	{ "円", K_YEN, "エン", NULL, NULL },
 };
 
@@ -348,10 +366,18 @@ char *yomi_counted(const char *digits, const char *counter, size_t clen)
 	const char *special = NULL;
 	if (c->cls == K_PERSON && v == 1) special = "ヒトリ";
 	if (c->cls == K_PERSON && v == 2) special = "フタリ";
+	bool span = c->cls == K_DAY && !strcmp(c->surface, "日間");   /* 二日間 フツカカン */
 	if (c->cls == K_DAY && v >= 1 && v <= 10) special = days[v];
 	if (c->cls == K_DAY && v == 14) special = "ジューヨッカ";
 	if (c->cls == K_DAY && v == 20) special = "ハツカ";
 	if (c->cls == K_DAY && v == 24) special = "ニジューヨッカ";
+	if (span && v == 1) special = "イチニチ";                  /* the length, not the date */
+	if (special && span) {
+		char *r = xmalloc(strlen(special) + sizeof "カン");
+		strcpy(r, special);
+		strcat(r, "カン");
+		return r;
+	}
 	if ((c->cls == K_S && !strcmp(c->surface, "歳")) && v == 20) special = "ハタチ";
 	if (special)
 		return xstrdup(special);

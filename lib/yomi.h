@@ -30,12 +30,10 @@ char *yomi_kanji_number(const char *s, size_t len);
 bool yomi_integer_digits(const char *s, size_t len, char digits[17]);
 /* The reading of an integer (digits as above) together with the counter
  * word that follows it (counter: clen bytes, MeCab's token), for the
- * counters whose sound changes we know: 本 杯 匹 分 (一本 イッポン, 三本
- * サンボン, 六分 ロップン), 回 個 階 ヶ月 件 軒 (一回 イッカイ, 三階 サンガイ),
- * 歳 才 冊 頭 通 着 足 点 週 (一冊 イッサツ, 二十歳 ハタチ), 人 (一人 ヒトリ,
- * 四人 ヨニン), 日 (二日 フツカ, 十四日 ジューヨッカ, other days ニチ), 月
- * (四月 シガツ, 九月 クガツ), 時 (四時 ヨジ, 九時 クジ), 年 (四年 ヨネン), 円
- * (四円 ヨエン).  NULL for another word. */
+ * counters whose sound changes we know (the table in yomi.c: 一本 イッポン,
+ * 三本 サンボン, 六分 ロップン, 三階 サンガイ, 二十歳 ハタチ, 一人 ヒトリ, 二日
+ * フツカ, 二日間 フツカカン, 四月 シガツ, 九時 クジ, 四年 ヨネン ...).  NULL
+ * for another word. */
 char *yomi_counted(const char *digits, const char *counter, size_t clen);
 /* The Japanese name of a Latin letter (ASCII or full-width, either case):
  * A エー, B ビー, ... Z ゼット; NULL for anything else. */
