@@ -41,7 +41,7 @@ vec3 mesh_pos(const struct mesh *m, int v)
 void mesh_tri(struct mesh *m, int a, int b, int c, enum mat mat)
 {
 	GROW(m->tri, m->cap_t, 3 * (m->nt + 1));
-	m->mat = xrealloc(m->mat, m->cap_t);
+	GROW(m->mat, m->cap_m, m->nt + 1);
 	m->tri[3 * m->nt] = a;
 	m->tri[3 * m->nt + 1] = b;
 	m->tri[3 * m->nt + 2] = c;

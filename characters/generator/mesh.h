@@ -28,7 +28,7 @@ enum mat {
 struct mesh {
 	double *p;            size_t nv, cap_v;   /* xyz per vertex */
 	int *tri;             size_t nt, cap_t;   /* 3 vertex indices per triangle */
-	unsigned char *mat;                       /* enum mat per triangle */
+	unsigned char *mat;   size_t cap_m;       /* enum mat per triangle */
 	unsigned char *flips; size_t nparts, cap_parts; /* orientation per part */
 	const unsigned char *ref_flips;           /* replayed from the neutral build */
 	size_t ref_nparts;
