@@ -86,7 +86,7 @@ static const struct spec man = {
 	.description = "a boy with spiky dark blue hair, amber eyes and a black school jacket",
 	.target_triangles = 45316,
 	.head_w = 0.93, .head_h = 1.0, .head_d = 0.97,
-	.jaw_taper = 0.32, .chin_fwd = 0.08, .chin_drop = 0.08, .cheek = 0.0,
+	.jaw_taper = 0.24, .chin_fwd = 0.07, .chin_drop = 0.05, .cheek = 0.02,
 	.nose_y = -0.3, .nose_h = 0.06, .nose_w = 0.05,
 	.mouth_dir_y = 0.6, .mouth_aw = 0.17, .mouth_bh = 0.006, .lip_band = 0.03, .lip_bulge = 0.008,
 	.jaw_max = 0.27, .upper_max = 0.035, .spread_max = 0.42, .pucker_fwd = 0.09,
