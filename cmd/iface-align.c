@@ -37,7 +37,7 @@ static const char usage[] =
 "      --warp LIST       VTLN warp factors to try with every model, e.g.\n"
 "                        1.0,0.94,0.88,0.82 (< 1: shorter vocal tract, child)\n"
 "      --child           the same as --warp 1.0,0.94,0.88,0.82\n"
-"      --beam B          initial Viterbi beam, natural log (default 2000;\n"
+"      --beam B          initial Viterbi beam, natural log (default 600;\n"
 "                        with --free: the pruning beam, default 150)\n"
 "      --free            no transcript: phoneme recognition under a grammar of\n"
 "                        Japanese syllables weighted by a phone bigram\n"

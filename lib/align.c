@@ -414,7 +414,7 @@ void align_run(const struct hmm_set *set, const float *frames, size_t nframes,
 	struct graph g;
 	graph_build(&g, set, phones, n);
 	int *path = xmalloc(sizeof(int) * (nframes ? nframes : 1));
-	double beam = opt && opt->beam > 0 ? opt->beam : 2000;
+	double beam = opt && opt->beam > 0 ? opt->beam : 600;
 	int retries = opt && opt->retries > 0 ? opt->retries : 3;
 	bool ok = false;
 	for (int r = 0; r <= retries && !ok && nframes > 0; r++, beam *= 2) {

@@ -49,7 +49,7 @@ struct align_result {
 };
 
 struct align_options {
-	double beam;         /* initial beam, natural log (default 2000) */
+	double beam;         /* initial beam, natural log (default 600) */
 	int retries;         /* beam doublings before the fallback (default 3) */
 };
 

@@ -235,16 +235,28 @@ float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x)
 	return -0.5f * (set->gconst[g] + acc);
 }
 
+typedef float vec4 __attribute__((vector_size(16)));
+
 void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float *out)
 {
 	size_t d = (size_t)set->dim;
 	const float *m = set->bmean + b * d * HMM_BLOCK, *iv = set->bivar + b * d * HMM_BLOCK;
-	float acc[HMM_BLOCK] = { 0 };
-	for (size_t i = 0; i < d; i++, m += HMM_BLOCK, iv += HMM_BLOCK)
-		for (int l = 0; l < HMM_BLOCK; l++) {
-			float diff = x[i] - m[l];
-			acc[l] += diff * diff * iv[l];
-		}
+	/* two 4-wide accumulators that stay in registers (GCC/Clang vector
+	 * extension; SSE on any x86-64) */
+	vec4 acc0 = { 0 }, acc1 = { 0 };
+	for (size_t i = 0; i < d; i++, m += HMM_BLOCK, iv += HMM_BLOCK) {
+		vec4 m0, m1, v0, v1;
+		memcpy(&m0, m, sizeof m0);
+		memcpy(&m1, m + 4, sizeof m1);
+		memcpy(&v0, iv, sizeof v0);
+		memcpy(&v1, iv + 4, sizeof v1);
+		vec4 d0 = x[i] - m0, d1 = x[i] - m1;
+		acc0 += d0 * d0 * v0;
+		acc1 += d1 * d1 * v1;
+	}
+	float acc[HMM_BLOCK];
+	memcpy(acc, &acc0, sizeof acc0);
+	memcpy(acc + 4, &acc1, sizeof acc1);
 	size_t g0 = b * HMM_BLOCK;
 	for (int l = 0; l < HMM_BLOCK; l++)
 		out[l] = g0 + (size_t)l < set->ngauss ? -0.5f * (set->gconst[g0 + (size_t)l] + acc[l]) : -INFINITY;
@@ -260,7 +272,8 @@ static float log_sum(const float *v, int n)
 		return mx;
 	float s = 0;
 	for (int i = 0; i < n; i++)
-		s += expf(v[i] - mx);
+		if (v[i] - mx > -24.0f)  /* below that a term adds < 4e-11 of the sum */
+			s += expf(v[i] - mx);
 	return mx + logf(s);
 }
 

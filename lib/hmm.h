@@ -28,7 +28,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#define HMM_BLOCK 8
+#define HMM_BLOCK 8   /* hmm_block_loglik is written for 8 (two 4-wide vectors) */
 
 /* HTK parameter kinds (HTK book, "Parameter Kinds"): base | qualifiers. */
 enum {
