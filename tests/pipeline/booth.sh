@@ -1,0 +1,42 @@
+# The booth in a real terminal (tmux): pick line 3, record it from --input,
+# the video is made and the player is started on it (ffprobe as the player:
+# it must read the file), retry makes a second take, q quits.  Needs
+# ../shared and tmux.
+[ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
+command -v tmux >/dev/null || { echo "needs tmux"; exit 77; }
+set -e
+exec 2>&1
+W=$SHARED/data/speech/ja
+cd "$TMP"
+{ echo "# test lines"; echo "一つ目の台詞"; echo "二つ目の台詞"; cat "$W/segkit-sample.txt"; echo "四つ目"; } >lines.txt
+session=iface-booth-test-$$
+export TMUX_TMPDIR=$TMP
+tmux -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
+	"$BIN/iface-booth --lines lines.txt --input '$W/segkit-sample.wav' --out '$TMP/out' \
+	  --player 'ffprobe -v error -show_entries format=duration -of csv=p=0'; echo BOOTH-EXITED \$?; sleep 30"
+trap 'tmux kill-session -t "$session" 2>/dev/null' EXIT
+screen() { tmux capture-pane -p -t "$session"; }
+wait_for() {  # text, seconds
+	for _ in $(seq 1 $(( $2 * 10 ))); do screen | grep -q -- "$1" && return 0; sleep 0.1; done
+	echo "timed out waiting for: $1"; screen; exit 1
+}
+wait_for '\[1-4\] pick a line' 20
+text=$(head -n 1 "$W/segkit-sample.txt")
+screen | grep -qF "3  $text"
+tmux send-keys -t "$session" 3
+wait_for "Line 3: $text" 10
+tmux send-keys -t "$session" r
+wait_for 'press any key to stop' 10
+tmux send-keys -t "$session" x
+wait_for "Playing $TMP/out/take-1.mp4" 300
+wait_for '^2\.[0-9]' 20                           # the player read the file: its duration
+wait_for '\[r\] retry' 10
+[ -s out/take-1.mp4 ]
+tmux send-keys -t "$session" r
+wait_for 'press any key to stop' 10
+tmux send-keys -t "$session" x
+wait_for "Playing $TMP/out/take-2.mp4" 300
+wait_for '\[r\] retry' 10
+tmux send-keys -t "$session" q
+wait_for 'BOOTH-EXITED 0' 10
+[ -s out/take-2.mp4 ]
