@@ -124,12 +124,12 @@ gmm: $(BIN)/iface-train-gmm
 	$(BIN)/iface-train-gmm -o acoustic-models/denoise-gmm.txt \
 	  $(GMM_SPEECH)/librivox/*.wav $(GMM_SPEECH)/cards/*.wav
 
-# The phone bigram of iface-align --free, from the entries of Debian's
+# The mora bigram of iface-align --free, from the entries of Debian's
 # mecab-ipadic (EUC-JP CSV sources).  The result is committed.
 IPADIC_SRC := /usr/share/mecab/dic/ipadic
 bigram: $(BIN)/iface-train-bigram
 	cat $(IPADIC_SRC)/*.csv | iconv -f euc-jp -t utf-8 | \
-	  $(BIN)/iface-train-bigram -o acoustic-models/phone-bigram.txt
+	  $(BIN)/iface-train-bigram -o acoustic-models/mora-bigram.txt
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/iface

@@ -1,4 +1,4 @@
-/* iface-train-bigram - estimate the phone bigram of iface-align --free
+/* iface-train-bigram - estimate the mora bigram of iface-align --free
  * (phonegrammar.h) from the entries of a MeCab IPADIC dictionary: each
  * entry's pronunciation through our kana rules, weighted by its word cost.
  * See man/iface-train-bigram.1; `make bigram` runs it on Debian's
@@ -22,8 +22,8 @@ static const char usage[] =
 "Read MeCab IPADIC dictionary entries (UTF-8 CSV: surface, left id, right id,\n"
 "cost, six part-of-speech fields, base form, reading, pronunciation; default\n"
 "stdin), turn each pronunciation into Julius phones by iface-g2p's kana rules,\n"
-"weight the entry by exp(-cost / FACTOR) and write the weighted phone bigram\n"
-"counts within words, with word starts and ends (iface-phone-bigram 1).\n"
+"weight the entry by exp(-cost / FACTOR) and write the weighted mora bigram\n"
+"counts of morae within words, with word starts and ends (iface-mora-bigram 1).\n"
 "\n"
 "  -F, --cost-factor F  scale of the word costs (default 2000)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
@@ -117,19 +117,19 @@ int main(int argc, char **argv)
 		die_usage("no dictionary entry with a kana pronunciation was read");
 	/* scale so that the mean entry weighs 1 (the smoothing adds 0.5 a pair) */
 	double scale = (double)used / pc->words;
-	for (int i = 0; i <= pc->n; i++)
-		for (int j = 0; j <= pc->n; j++)
-			pc->c[i][j] *= scale;
+	for (size_t i = 0; i < (size_t)(pc->n + 1) * (size_t)(pc->n + 1); i++)
+		pc->c[i] *= scale;
 	char comment[512];
 	snprintf(comment, sizeof comment,
-	         "# weighted phone bigram counts from %ld IPADIC entries (%ld skipped: no kana pronunciation),\n"
+	         "# weighted mora bigram counts from %ld IPADIC entries (%ld skipped: no kana pronunciation),\n"
 	         "# weight exp(-cost/%g), scaled to a mean of 1 per entry; made by iface-train-bigram (make bigram)\n"
-	         "# PREV NEXT WEIGHT; <w> = word start, </w> = word end\n",
+	         "# PREV NEXT WEIGHT: morae C_V, V, N, q; <w> = word start, </w> = word end\n",
 	         used, skipped, factor);
 	struct output out;
 	output_open(&out, out_path);
 	phone_counts_write(pc, out.mem, comment);
 	output_commit(&out);
+	phone_counts_free(pc);
 	free(pc);
 	return 0;
 }

@@ -21,7 +21,7 @@
 
 /* a phone this far (natural log per frame) below the median phone is reported */
 #define ALIGN_BAD_MARGIN 15.0
-#define DEFAULT_BIGRAM "acoustic-models/phone-bigram.txt"
+#define DEFAULT_BIGRAM "acoustic-models/mora-bigram.txt"
 #define DEFAULT_MODEL "acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm"
 
 void align_request_init(struct align_request *req)
@@ -286,6 +286,7 @@ static void free_grammar(struct align_request *req, struct phone_grammar *g)
 	phone_counts_read(&pc, path);
 	const char *slash = strrchr(path, '/');
 	phone_grammar_build(g, &pc, slash ? slash + 1 : path);
+	phone_counts_free(&pc);
 }
 
 /* A silent input in free mode: one silence over all of it. */
@@ -510,6 +511,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		model_phones_free(&mp[m]);
 	free(mp);
 	pron_free(&pron);
+	phone_grammar_free(&grammar);
 	free(energy);
 	audio_free(&audio);
 }

@@ -3,21 +3,25 @@
  * over the acoustic model's context-free phone HMMs connected by the
  * syllable grammar of phonegrammar.h.
  *
- * Network: one node per phone of the grammar that the model has (the
- * monophone name; a triphone model's logical list maps it to a physical
- * HMM), its emitting states with the HMM's own transitions.  A token that
- * leaves phone p at frame t-1 enters phone q at frame t with
+ * Network: one node per unit of the grammar (a mora: C_V, V, N, q, or
+ * silB, silE, sp) whose HMMs the model has, the unit's phone HMMs chained
+ * (exit of the first into the entry of the second) with their own
+ * transitions.  Within a unit a context-dependent model takes the
+ * biphones "C+V" and "C-V" when its logical list has them (the PTM
+ * triphone model does), else the phones themselves; contexts across units
+ * are not modelled.  A token that leaves unit p at frame t-1 enters unit q
+ * at frame t with
  *     lm_weight * log P(q | p) + penalty
- * added to its score (penalty < 0 is the phone insertion penalty), where
- * P(q | p) is the grammar's (-INFINITY: no arc).  The path starts in silB
- * at frame 0 and must leave silE at the last frame (when beam pruning or a
- * too-short input leaves no such path, the best token of any phone is
+ * added to its score (penalty < 0 is the insertion penalty, per mora),
+ * where P(q | p) is the grammar's (-INFINITY: no arc).  The path starts in
+ * silB at frame 0 and must leave silE at the last frame (when beam pruning
+ * or a too-short input leaves no such path, the best token of any unit is
  * taken).  Pruning: every frame, states more than `beam` below the best are
- * dropped, and a phone's exit is only propagated when it is within the
+ * dropped, and a unit's exit is only propagated when it is within the
  * beam; likelihoods are computed only for states that hold a token.
- * Back-pointers are phone-level records (phone, last frame, acoustic score
- * so far, previous record), made only for exits that won an entry, so the
- * memory grows with the number of phone hypotheses kept, a few per frame.
+ * Back-pointers are unit-level records (unit, last frame, the first frame
+ * of its second phone, acoustic scores, previous record), made only for
+ * exits that won an entry: a few per frame.
  *
  * The result is an align_result (align.h), so that iface-align writes it
  * as it writes a forced alignment: total = path score including the
@@ -33,10 +37,10 @@
 #include "hmm.h"
 #include "phonegrammar.h"
 
-/* Defaults tuned on espeak-ng speech (scripts/bench-free, man/iface-align.1). */
+/* Defaults chosen on espeak-ng speech (scripts/bench-free --tune, man/iface-align.1). */
 #define FREE_DEFAULT_BEAM 150.0
 #define FREE_DEFAULT_LM_WEIGHT 4.0
-#define FREE_DEFAULT_PENALTY -4.0
+#define FREE_DEFAULT_PENALTY 0.0
 
 struct free_options {
 	double beam;         /* natural log; 0: FREE_DEFAULT_BEAM */

@@ -1,4 +1,4 @@
-/* phonegrammar.c - the syllable grammar and phone bigram of iface-align
+/* phonegrammar.c - the syllable grammar, its morae and the mora bigram of iface-align
  * --free (see phonegrammar.h). */
 #include "phonegrammar.h"
 
@@ -54,65 +54,120 @@ bool syl_allowed(const char *prev, const char *next)
 	return syl_next(syl_state_after(prev), syl_class_of(next)) >= 0;
 }
 
-/* The grammar's phones: the Julius set, silB, silE, sp. */
-static int list_phones(char names[][16])
+/* Every unit: C_V for each onset and vowel, V, N, q, then silB, silE, sp. */
+static int all_units(struct pg_unit **out)
 {
 	char *list = xstrdup(phone_set_list(PHONESET_JULIUS)), *save = NULL;
-	int n = 0;
-	for (char *t = strtok_r(list, " ", &save); t && n < PG_MAX_PHONES - 3; t = strtok_r(NULL, " ", &save))
-		snprintf(names[n++], 16, "%s", t);
+	char ph[64][8];
+	int np = 0;
+	for (char *t = strtok_r(list, " ", &save); t && np < 64; t = strtok_r(NULL, " ", &save))
+		snprintf(ph[np++], 8, "%s", t);
 	free(list);
-	snprintf(names[n++], 16, "silB");
-	snprintf(names[n++], 16, "silE");
-	snprintf(names[n++], 16, "sp");
+	struct pg_unit *u = xcalloc((size_t)(np * np + 3), sizeof *u);
+	int n = 0;
+	for (int i = 0; i < np; i++) {
+		enum syl_class c = syl_class_of(ph[i]);
+		if (c != SYLC_CONS) {
+			u[n].nph = 1;
+			snprintf(u[n].ph[0], 8, "%.7s", ph[i]);
+			snprintf(u[n].name, 16, "%.7s", ph[i]);
+			n++;
+			continue;
+		}
+		for (int j = 0; j < np; j++)
+			if (syl_class_of(ph[j]) == SYLC_VOWEL) {
+				u[n].nph = 2;
+				snprintf(u[n].ph[0], 8, "%.7s", ph[i]);
+				snprintf(u[n].ph[1], 8, "%.7s", ph[j]);
+				snprintf(u[n].name, 16, "%.7s_%.7s", ph[i], ph[j]);
+				n++;
+			}
+	}
+	static const char *const sil[] = { "silB", "silE", "sp" };
+	for (int k = 0; k < 3; k++, n++) {
+		u[n].nph = 1;
+		snprintf(u[n].ph[0], 8, "%s", sil[k]);
+		snprintf(u[n].name, 16, "%s", sil[k]);
+	}
+	*out = u;
 	return n;
 }
 
-static int find_name(char names[][16], int n, const char *name)
+static int find_unit(const struct pg_unit *u, int n, const char *name)
 {
 	for (int i = 0; i < n; i++)
-		if (strcmp(names[i], name) == 0)
+		if (strcmp(u[i].name, name) == 0)
 			return i;
 	return -1;
+}
+
+bool pg_unit_allowed(const struct pg_unit *a, const struct pg_unit *b)
+{
+	return syl_allowed(a->ph[a->nph - 1], b->ph[0]);
 }
 
 void phone_counts_init(struct phone_counts *pc)
 {
 	memset(pc, 0, sizeof *pc);
-	pc->n = list_phones(pc->names);
+	pc->n = all_units(&pc->units);
+	pc->c = xcalloc((size_t)(pc->n + 1) * (size_t)(pc->n + 1), sizeof *pc->c);
 }
+
+void phone_counts_free(struct phone_counts *pc)
+{
+	free(pc->units);
+	free(pc->c);
+	memset(pc, 0, sizeof *pc);
+}
+
+#define C(pc, i, j) ((pc)->c[(size_t)(i) * (size_t)((pc)->n + 1) + (size_t)(j)])
 
 bool phone_counts_add(struct phone_counts *pc, const struct pron *word, double weight)
 {
-	int idx[256], k = 0;
-	for (size_t i = 0; i < word->count; i++) {
-		if (strcmp(word->units[i].phone, "|") == 0)
-			continue;
-		int p = find_name(pc->names, pc->n, word->units[i].phone);
-		if (p < 0 || k == 256)
+	const char *ph[256];
+	int k = 0, idx[256], m = 0;
+	for (size_t i = 0; i < word->count; i++)
+		if (strcmp(word->units[i].phone, "|") != 0) {
+			if (k == 256) return false;
+			ph[k++] = word->units[i].phone;
+		}
+	for (int i = 0; i < k;) {
+		char name[16];
+		enum syl_class c = syl_class_of(ph[i]);
+		if (c == SYLC_CONS) {
+			if (i + 1 >= k || syl_class_of(ph[i + 1]) != SYLC_VOWEL) return false;
+			snprintf(name, sizeof name, "%.7s_%.7s", ph[i], ph[i + 1]);
+			i += 2;
+		} else if (c == SYLC_VOWEL || c == SYLC_N || c == SYLC_Q) {
+			snprintf(name, sizeof name, "%s", ph[i]);
+			i++;
+		} else {
 			return false;
-		idx[k++] = p;
+		}
+		int u = find_unit(pc->units, pc->n, name);
+		if (u < 0) return false;
+		idx[m++] = u;
 	}
-	if (k == 0)
+	if (m == 0)
 		return false;
 	int prev = pc->n;   /* <w> */
-	for (int i = 0; i < k; prev = idx[i++])
-		pc->c[prev][idx[i]] += weight;
-	pc->c[prev][pc->n] += weight;   /* </w> */
+	for (int i = 0; i < m; prev = idx[i++])
+		C(pc, prev, idx[i]) += weight;
+	C(pc, prev, pc->n) += weight;   /* </w> */
 	pc->words += weight;
 	return true;
 }
 
-static const char *row_name(const struct phone_counts *pc, int i) { return i == pc->n ? "<w>" : pc->names[i]; }
-static const char *col_name(const struct phone_counts *pc, int j) { return j == pc->n ? "</w>" : pc->names[j]; }
+static const char *row_name(const struct phone_counts *pc, int i) { return i == pc->n ? "<w>" : pc->units[i].name; }
+static const char *col_name(const struct phone_counts *pc, int j) { return j == pc->n ? "</w>" : pc->units[j].name; }
 
 void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment)
 {
-	fprintf(out, "# iface-phone-bigram 1\n%s", comment);
+	fprintf(out, "# iface-mora-bigram 1\n%s", comment);
 	for (int i = 0; i <= pc->n; i++)
 		for (int j = 0; j <= pc->n; j++)
-			if (pc->c[i][j] > 0)
-				fprintf(out, "%s %s %.6g\n", row_name(pc, i), col_name(pc, j), pc->c[i][j]);
+			if (C(pc, i, j) > 0)
+				fprintf(out, "%s %s %.6g\n", row_name(pc, i), col_name(pc, j), C(pc, i, j));
 }
 
 void phone_counts_read(struct phone_counts *pc, const char *path)
@@ -124,8 +179,8 @@ void phone_counts_read(struct phone_counts *pc, const char *path)
 	bool header = false;
 	while ((line = textin_next(&in))) {
 		if (!header) {
-			if (strcmp(line, "# iface-phone-bigram 1") != 0)
-				die_input(in.name, in.line, "not a phone bigram (no '# iface-phone-bigram 1' header)");
+			if (strcmp(line, "# iface-mora-bigram 1") != 0)
+				die_input(in.name, in.line, "not a mora bigram (no '# iface-mora-bigram 1' header)");
 			header = true;
 			continue;
 		}
@@ -134,64 +189,97 @@ void phone_counts_read(struct phone_counts *pc, const char *path)
 		char *f[4];
 		if (split_fields(line, f, 4) != 3)
 			die_input(in.name, in.line, "expected 'PREV NEXT WEIGHT'");
-		int i = strcmp(f[0], "<w>") == 0 ? pc->n : find_name(pc->names, pc->n, f[0]);
-		int j = strcmp(f[1], "</w>") == 0 ? pc->n : find_name(pc->names, pc->n, f[1]);
+		int i = strcmp(f[0], "<w>") == 0 ? pc->n : find_unit(pc->units, pc->n, f[0]);
+		int j = strcmp(f[1], "</w>") == 0 ? pc->n : find_unit(pc->units, pc->n, f[1]);
 		double w;
 		if (i < 0 || j < 0)
-			die_input(in.name, in.line, "unknown phone '%s'", i < 0 ? f[0] : f[1]);
+			die_input(in.name, in.line, "unknown unit '%s'", i < 0 ? f[0] : f[1]);
 		if (!parse_double(f[2], &w) || !(w >= 0) || !isfinite(w))
 			die_input(in.name, in.line, "bad weight '%s'", f[2]);
-		pc->c[i][j] += w;
+		C(pc, i, j) += w;
 	}
 	if (!header)
-		die_input(in.name, 0, "empty file: not a phone bigram");
+		die_input(in.name, 0, "empty file: not a mora bigram");
 	textin_close(&in);
 }
 
 int phone_grammar_index(const struct phone_grammar *g, const char *name)
 {
-	return find_name((char (*)[16])g->names, g->n, name);
+	return find_unit(g->units, g->n, name);
 }
 
-/* P(next | prev) from counts (row prev, or the <w> row), smoothed; q a phone
- * index, or n for </w>. */
-static double cond(const struct phone_counts *pc, int prev, int q)
+/* P(next | prev) from counts (row prev, or the <w> row), smoothed; q a unit
+ * index of pc, or pc->n for </w>. */
+static double cond(const struct phone_counts *pc, const double *rowsum, int prev, int q)
 {
-	double tot = 0;
-	for (int j = 0; j <= pc->n; j++)
-		tot += pc->c[prev][j] + SMOOTH;
-	return (pc->c[prev][q] + SMOOTH) / tot;
+	return (C(pc, prev, q) + SMOOTH) / rowsum[prev];
 }
 
 void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *pc, const char *source)
 {
 	memset(g, 0, sizeof *g);
-	g->n = list_phones(g->names);
+	struct pg_unit *all;
+	int nall = all_units(&all);
+	/* the units used, and where each is in pc */
+	int *from = xmalloc(sizeof(int) * (size_t)nall);
+	g->units = xcalloc((size_t)nall, sizeof *g->units);
+	for (int i = 0; i < nall; i++) {
+		enum syl_class c0 = syl_class_of(all[i].ph[0]);
+		int pi = pc ? find_unit(pc->units, pc->n, all[i].name) : -1;
+		bool used = !pc || c0 == SYLC_SILB || c0 == SYLC_SILE || c0 == SYLC_PAUSE;
+		for (int k = 0; k <= (pc ? pc->n : -1) && !used; k++)
+			used = C(pc, k, pi) > 0;
+		if (!used) continue;
+		from[g->n] = pi;
+		g->units[g->n++] = all[i];
+	}
+	free(all);
 	g->silb = phone_grammar_index(g, "silB");
 	g->sile = phone_grammar_index(g, "silE");
 	g->sp = phone_grammar_index(g, "sp");
 	g->bigram = pc != NULL;
 	snprintf(g->source, sizeof g->source, "%s", source ? source : "none");
+	double *rowsum = NULL;
+	if (pc) {
+		rowsum = xcalloc((size_t)pc->n + 1, sizeof *rowsum);
+		for (int i = 0; i <= pc->n; i++)
+			for (int j = 0; j <= pc->n; j++)
+				rowsum[i] += C(pc, i, j) + SMOOTH;
+	}
+	g->logp = xmalloc(sizeof(float) * (size_t)g->n * (size_t)g->n);
+	double *row = xmalloc(sizeof(double) * (size_t)g->n);
 	for (int i = 0; i < g->n; i++) {
-		double row[PG_MAX_PHONES], sum = 0;
-		enum syl_class ci = syl_class_of(g->names[i]);
+		double sum = 0;
+		enum syl_class ci = syl_class_of(g->units[i].ph[0]);
 		bool at_start = ci == SYLC_SILB || ci == SYLC_PAUSE;
+		int pi = from[i];
 		for (int j = 0; j < g->n; j++) {
 			row[j] = 0;
-			if (!syl_allowed(g->names[i], g->names[j]))
+			if (!pg_unit_allowed(&g->units[i], &g->units[j]))
 				continue;
-			enum syl_class cj = syl_class_of(g->names[j]);
+			enum syl_class cj = syl_class_of(g->units[j].ph[0]);
+			int pj = from[j];
 			if (!pc)
 				row[j] = 1;
 			else if (cj == SYLC_SILE || cj == SYLC_PAUSE)
-				row[j] = at_start ? 1.0 / g->n : cond(pc, i, pc->n);
+				row[j] = at_start ? 1.0 / g->n : cond(pc, rowsum, pi, pc->n);
 			else if (at_start)
-				row[j] = cond(pc, pc->n, j);
+				row[j] = cond(pc, rowsum, pc->n, pj);
 			else
-				row[j] = cond(pc, i, j) + cond(pc, i, pc->n) * cond(pc, pc->n, j);
+				row[j] = cond(pc, rowsum, pi, pj) + cond(pc, rowsum, pi, pc->n) * cond(pc, rowsum, pc->n, pj);
 			sum += row[j];
 		}
 		for (int j = 0; j < g->n; j++)
-			g->logp[i][j] = row[j] > 0 ? (float)log(row[j] / sum) : -INFINITY;
+			g->logp[(size_t)i * (size_t)g->n + (size_t)j] = row[j] > 0 ? (float)log(row[j] / sum) : -INFINITY;
 	}
+	free(row);
+	free(rowsum);
+	free(from);
+}
+
+void phone_grammar_free(struct phone_grammar *g)
+{
+	free(g->units);
+	free(g->logp);
+	memset(g, 0, sizeof *g);
 }

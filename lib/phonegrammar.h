@@ -1,9 +1,10 @@
 /* phonegrammar.h - the language model of iface-align --free: a finite-state
  * grammar of Japanese syllable structure over the Julius phone set (paper
- * §6.1), optionally weighted by a phone bigram estimated from the
- * pronunciations of the IPADIC dictionary (acoustic-models/phone-bigram.txt,
- * made by iface-train-bigram).  The decoder (freedecode.h) only sees the
- * phone-to-phone log probabilities this module builds.
+ * §6.1), whose units are morae, optionally weighted by a mora bigram
+ * estimated from the pronunciations of the IPADIC dictionary
+ * (acoustic-models/mora-bigram.txt, made by iface-train-bigram).  The
+ * decoder (freedecode.h) only sees the units and the unit-to-unit log
+ * probabilities this module builds.
  *
  * The grammar (man/iface-align.1, FREE MODE), states and phone classes:
  *   START    --silB--> BOUND
@@ -21,14 +22,19 @@
  * a phone-to-phone relation: next may follow prev when the state after prev
  * has an arc labelled with next's class.
  *
- * The bigram file (text, "# iface-phone-bigram 1", then "PREV NEXT WEIGHT"
- * lines; PREV may be "<w>" = word start, NEXT "</w>" = word end) holds
- * weighted counts inside words.  Across words, P(next | prev) =
+ * Units: the morae the grammar's paths are made of, "C_V" (onset and
+ * vowel, e.g. ky_o:), "V", "N", "q", and silB, silE, sp; a unit may follow
+ * another when the grammar lets its first phone follow the other's last.
+ *
+ * The bigram file (text, "# iface-mora-bigram 1", then "PREV NEXT WEIGHT"
+ * lines of units; PREV may be "<w>" = word start, NEXT "</w>" = word end)
+ * holds weighted counts inside words.  Across words, P(next | prev) =
  * P_in(next | prev) + P(</w> | prev) P(next | <w>); a pause or the end
- * silence after prev gets P(</w> | prev); after silB or sp the next phone
+ * silence after prev gets P(</w> | prev); after silB or sp the next unit
  * has P(next | <w>).  Counts are smoothed by adding 0.5 to every pair the
- * grammar allows, and each row is renormalised over those pairs.  Without a
- * bigram every allowed successor is equally likely.
+ * grammar allows, and each row is renormalised over those pairs.  With a
+ * bigram, only the units that occur in it (and the silences) are used;
+ * without one every unit is, and every allowed successor is equally likely.
  */
 #ifndef IFACE_PHONEGRAMMAR_H
 #define IFACE_PHONEGRAMMAR_H
@@ -51,37 +57,45 @@ enum syl_state syl_state_after(const char *phone);
 /* True when next may follow prev under the grammar. */
 bool syl_allowed(const char *prev, const char *next);
 
-/* The phones of the grammar: the Julius set, then silB, silE and sp. */
-#define PG_MAX_PHONES 48
-struct phone_grammar {
-	int n;
-	char names[PG_MAX_PHONES][16];
-	int silb, sile, sp;               /* their indices */
-	float logp[PG_MAX_PHONES][PG_MAX_PHONES];  /* log P(next | prev), -INFINITY: not allowed */
-	bool bigram;                      /* weighted by a bigram file */
-	char source[64];                  /* its base name, or "none" */
+struct pg_unit {
+	char name[16];       /* "k_a", "a:", "N", "silB" */
+	int nph;             /* 1 or 2 */
+	char ph[2][8];
 };
 
-/* Weighted counts being gathered (training) or read. */
+/* Weighted unit counts being gathered (training) or read. */
 struct phone_counts {
-	/* rows and columns: the grammar's phones, then index n = <w> (row) / </w> (column) */
-	int n;
-	char names[PG_MAX_PHONES][16];
-	double c[PG_MAX_PHONES + 1][PG_MAX_PHONES + 1];
-	double words;                     /* total weight of the words added */
+	int n;                       /* every possible unit */
+	struct pg_unit *units;
+	double *c;                   /* (n+1) x (n+1): row n = <w>, column n = </w> */
+	double words;                /* total weight of the words added */
 };
 
 void phone_counts_init(struct phone_counts *pc);
-/* Add one word's phones with a weight (pauses in it are skipped); false when
- * a phone is not in the set (nothing added). */
+void phone_counts_free(struct phone_counts *pc);
+/* Add one word's phones with a weight (pauses skipped), split into morae;
+ * false when a phone is not in the set or the phones are not a sequence
+ * of morae (nothing added then). */
 bool phone_counts_add(struct phone_counts *pc, const struct pron *word, double weight);
 /* Write the counts as a bigram file, with the comment lines given. */
 void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment);
 /* Read a bigram file; dies with file:line on a malformed one. */
 void phone_counts_read(struct phone_counts *pc, const char *path);
 
+struct phone_grammar {
+	int n;                       /* units used */
+	struct pg_unit *units;
+	float *logp;                 /* n x n: log P(next | prev), -INFINITY: not allowed */
+	int silb, sile, sp;          /* their indices */
+	bool bigram;                 /* weighted by a bigram file */
+	char source[64];             /* its base name, or "none" */
+};
+
 /* Build the grammar, weighted by counts (NULL: uniform over allowed arcs). */
 void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *counts, const char *source);
-int phone_grammar_index(const struct phone_grammar *g, const char *name);
+void phone_grammar_free(struct phone_grammar *g);
+int phone_grammar_index(const struct phone_grammar *g, const char *unit_name);
+/* True when unit b may follow unit a. */
+bool pg_unit_allowed(const struct pg_unit *a, const struct pg_unit *b);
 
 #endif

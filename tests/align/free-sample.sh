@@ -1,8 +1,8 @@
 # iface-align --free on the segmentation kit's sample, without its
 # transcript: the recognised phones (silences and pauses left out) must be
 # close to the transcript's "ky o: w a i i t e N k i d a".  Phone accuracy
-# (N - S - D - I)/N by minimum edit distance; measured 75% (9 of 12:
-# "ky o: w a i e N ch i d a"), asserted >= 65%.
+# (N - S - D - I)/N by minimum edit distance; measured 84.6% (11 of 13:
+# "ky o: w a r i t e N ch i d a"), asserted >= 75%.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 set -e
 "$BIN/iface-align" --free "$SHARED/data/speech/ja/segkit-sample.wav" >"$TMP/out"
@@ -23,5 +23,5 @@ END {
 	}
 	acc = 100 * (n - d[n, m]) / n
 	printf "phone accuracy %.1f%% (%d phones recognised)\n", acc, m
-	exit acc < 65
+	exit acc < 75
 }'

@@ -38,38 +38,49 @@ int main(void)
 	      && !syl_allowed("N", "N") && syl_allowed("a", "N") && !syl_allowed("silB", "N") && syl_allowed("silB", "ky")
 	      && syl_allowed("o:", "sp") && !syl_allowed("sp", "silE") && !syl_allowed("sh", "sp"));
 
-	/* the uniform grammar: rows sum to one over exactly the allowed arcs */
+	/* the uniform grammar: every unit, rows sum to one over exactly the allowed arcs */
 	struct phone_grammar g;
 	phone_grammar_build(&g, NULL, NULL);
-	bool ok = g.silb >= 0 && g.sile >= 0 && g.sp >= 0 && !g.bigram;
+	bool ok = g.silb >= 0 && g.sile >= 0 && g.sp >= 0 && !g.bigram && g.n == 28 * 10 + 10 + 2 + 3;
 	for (int i = 0; i < g.n; i++) {
 		double sum = 0;
 		int allowed = 0;
 		for (int j = 0; j < g.n; j++) {
-			bool a = syl_allowed(g.names[i], g.names[j]);
-			ok &= a == (g.logp[i][j] > -INFINITY);
-			if (a) { sum += exp(g.logp[i][j]); allowed++; }
+			bool a = syl_allowed(g.units[i].ph[g.units[i].nph - 1], g.units[j].ph[0]);
+			float lp = g.logp[i * g.n + j];
+			ok &= a == (lp > -INFINITY);
+			if (a) { sum += exp(lp); allowed++; }
 		}
-		if (allowed) ok &= fabs(sum - 1) < 1e-5;
+		if (allowed) ok &= fabs(sum - 1) < 1e-4;
 	}
 	CHECK("uniform grammar", ok);
+	int ka = phone_grammar_index(&g, "k_a"), q = phone_grammar_index(&g, "q"), N = phone_grammar_index(&g, "N"),
+	    a = phone_grammar_index(&g, "a");
+	CHECK("units", ka >= 0 && g.units[ka].nph == 2 && strcmp(g.units[ka].ph[0], "k") == 0
+	      && phone_grammar_index(&g, "ky_o:") >= 0 && phone_grammar_index(&g, "a:") >= 0 && phone_grammar_index(&g, "k") < 0);
+	CHECK("unit arcs", g.logp[q * g.n + ka] > -INFINITY && g.logp[q * g.n + a] == -INFINITY
+	      && g.logp[N * g.n + N] == -INFINITY && g.logp[g.silb * g.n + N] == -INFINITY && g.logp[ka * g.n + N] > -INFINITY
+	      && g.logp[g.sp * g.n + g.sile] == -INFINITY && g.logp[g.silb * g.n + g.sile] > -INFINITY);
+	phone_grammar_free(&g);
 
-	/* a bigram from two words: k a and a N */
+	/* a bigram from two words: k a N and a k a */
 	struct phone_counts pc;
 	phone_counts_init(&pc);
-	struct pron w1 = { 0 }, w2 = { 0 };
-	pron_add(&w1, "k"); pron_add(&w1, "a");
-	pron_add(&w2, "a"); pron_add(&w2, "N");
-	CHECK("counts add", phone_counts_add(&pc, &w1, 3) && phone_counts_add(&pc, &w2, 1));
-	struct pron bad = { 0 };
+	struct pron w1 = { 0 }, w2 = { 0 }, bad = { 0 }, bad2 = { 0 };
+	pron_add(&w1, "k"); pron_add(&w1, "a"); pron_add(&w1, "N");
+	pron_add(&w2, "a"); pron_add(&w2, "k"); pron_add(&w2, "a");
 	pron_add(&bad, "xx");
-	CHECK("unknown phone refused", !phone_counts_add(&pc, &bad, 1));
+	pron_add(&bad2, "k"); pron_add(&bad2, "k");
+	CHECK("counts add", phone_counts_add(&pc, &w1, 3) && phone_counts_add(&pc, &w2, 1));
+	CHECK("not morae refused", !phone_counts_add(&pc, &bad, 1) && !phone_counts_add(&pc, &bad2, 1));
 	phone_grammar_build(&g, &pc, "test");
-	int k = phone_grammar_index(&g, "k"), a = phone_grammar_index(&g, "a"), n = phone_grammar_index(&g, "N"),
-	    i_ = phone_grammar_index(&g, "i");
-	CHECK("bigram prefers seen pairs", g.logp[k][a] > g.logp[k][i_] && g.logp[a][n] > g.logp[a][i_]
-	      && g.logp[g.silb][k] > g.logp[g.silb][i_]);
-	CHECK("bigram keeps the grammar", g.logp[k][k] == -INFINITY && g.logp[n][n] == -INFINITY);
-	pron_free(&w1); pron_free(&w2); pron_free(&bad);
+	ka = phone_grammar_index(&g, "k_a"); N = phone_grammar_index(&g, "N"); a = phone_grammar_index(&g, "a");
+	CHECK("only units seen", g.n == 6 && ka >= 0 && N >= 0 && a >= 0 && phone_grammar_index(&g, "k_i") < 0);
+	CHECK("bigram prefers seen pairs", g.logp[ka * g.n + N] > g.logp[ka * g.n + a] && g.logp[a * g.n + ka] > g.logp[a * g.n + a]
+	      && g.logp[g.silb * g.n + ka] > g.logp[g.silb * g.n + N]);
+	CHECK("bigram keeps the grammar", g.logp[N * g.n + N] == -INFINITY && g.logp[g.silb * g.n + N] == -INFINITY);
+	phone_grammar_free(&g);
+	phone_counts_free(&pc);
+	pron_free(&w1); pron_free(&w2); pron_free(&bad); pron_free(&bad2);
 	return CHECK_DONE();
 }
