@@ -120,6 +120,7 @@ int main(int argc, char **argv)
 		output_open(&out, out_path);
 		align_request_info(&req, out.mem);
 		output_commit(&out);
+		align_request_free(&req);
 		return 0;
 	}
 	req.audio_path = cli_one_input(argc, argv);

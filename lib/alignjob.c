@@ -83,11 +83,11 @@ void align_request_load_models(struct align_request *req)
 	if (req->nmodels == 0 && req->lang == ALIGN_LANG_EN) {
 		align_request_model(req, ALIGN_SPHINX_EN);
 	} else if (req->nmodels == 0) {
-		char *julius = data_path(DEFAULT_MODEL);
-		if (!julius && access(ALIGN_SPHINX_EN "/mdef", R_OK) == 0)
+		req->default_model = data_path(DEFAULT_MODEL);
+		if (!req->default_model && access(ALIGN_SPHINX_EN "/mdef", R_OK) == 0)
 			align_request_model(req, ALIGN_SPHINX_EN);   /* warned about in align_request_run */
 		else
-			align_request_model(req, julius ? julius : data_path_or_die(DEFAULT_MODEL));
+			align_request_model(req, req->default_model ? req->default_model : data_path_or_die(DEFAULT_MODEL));
 	}
 	req->models = xcalloc(req->nmodels, sizeof *req->models);
 	for (size_t i = 0; i < req->nmodels; i++)
@@ -522,5 +522,6 @@ void align_request_free(struct align_request *req)
 		hmm_free(&req->models[i]);
 	free(req->models);
 	free(req->model_paths);
+	free(req->default_model);
 	memset(req, 0, sizeof *req);
 }

@@ -55,6 +55,7 @@ struct align_request {
 	const char *bigram;           /* bigram file, "none", NULL: the default */
 	struct free_options free_opt;
 
+	char *default_model;          /* the installed model's path, when none was named */
 	struct hmm_set *models;       /* loaded */
 	bool loaded;
 	double load_seconds;          /* CPU time spent loading models */

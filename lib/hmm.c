@@ -189,7 +189,8 @@ void hmm_finish(struct hmm_set *set)
 			set->bivar[at] = set->ivar[g * d + i];
 		}
 	/* physical names are logical names too, unless a list already has them */
-	qsort(set->logical, set->nlogical, sizeof *set->logical, cmp_logical);
+	if (set->nlogical)
+		qsort(set->logical, set->nlogical, sizeof *set->logical, cmp_logical);
 	size_t had = set->nlogical;
 	for (size_t i = 0; i < set->nmodels; i++) {
 		struct hmm_logical key = { set->models[i].name, 0 };

@@ -392,9 +392,10 @@ static void read_text_mdef(struct sphinx_model *m, const char *path)
 {
 	struct textin in;
 	textin_open(&in, path);
-	char *line = textin_next(&in);
+	char *line;
+	while ((line = textin_next(&in)) && (line[0] == '#' || is_blank(line))) {}
 	if (!line || strcmp(trim(line), "0.3"))
-		die_input(path, 1, "not a model definition (version 0.3 expected)");
+		die_input(path, in.line, "not a model definition (version 0.3 expected)");
 	long n_base = -1, n_tri = -1, n_map = -1, n_sen = -1, n_ci_sen = -1, n_tmat = -1;
 	char *f[64];
 	int p = 0;
@@ -932,7 +933,7 @@ void sphinx_model_load(struct sphinx_model *m, const char *dir)
 	buf_open(&b, m, path);
 	if (b.size >= 4 && (!memcmp(b.data, "BMDF", 4) || !memcmp(b.data, "FDMB", 4)))
 		read_bin_mdef(m, &b);
-	else if (b.size >= 3 && !memcmp(b.data, "0.3", 3))
+	else if (b.size > 0 && !memchr(b.data, 0, b.size < 4096 ? b.size : 4096))
 		read_text_mdef(m, path);
 	else
 		die_input(path, 0, "not a model definition (neither binary \"BMDF\" nor text version 0.3)");
@@ -964,6 +965,9 @@ void sphinx_model_load(struct sphinx_model *m, const char *dir)
 	if (exists(path))
 		sphinx_feparams_read(&m->fe, path);
 	free(path);
+	const char *why = sphinx_feparams_unsupported(&m->fe);
+	if (why)
+		die_input(dir, 0, "feat.params: %s", why);
 	if (sphinx_feat_dim(&m->fe) != m->dim)
 		die_input(dir, 0, "the front end makes %d values a frame, the model wants %d", sphinx_feat_dim(&m->fe),
 		          m->dim);
@@ -1274,9 +1278,6 @@ void sphinx_hmm_load(struct hmm_set *set, const char *dir)
 	struct sphinx_hmm *h = xcalloc(1, sizeof *h);
 	sphinx_model_load(&h->m, dir);
 	const struct sphinx_model *m = &h->m;
-	const char *why = sphinx_feparams_unsupported(&m->fe);
-	if (why)
-		die_input(dir, 0, "feat.params: %s", why);
 	if (m->n_emit_state + 2 > 32)
 		die_input(dir, 0, "too many states per phone");
 	pthread_mutex_init(&h->lock, NULL);

@@ -94,8 +94,34 @@ static void front_end(const struct sphinx_feparams *p)
 	free(x);
 }
 
+/* pocketsphinx-testdata's an4_ci_cont: the text mdef, a continuous model
+ * (one gaussian a state) and mixture_weights instead of sendump */
+static void an4(void)
+{
+	const char *dir = "/usr/share/pocketsphinx/test/data/an4_ci_cont";
+	FILE *f = fopen("/usr/share/pocketsphinx/test/data/an4_ci_cont/mdef", "r");
+	if (!f) {
+		printf("skip an4: pocketsphinx-testdata is not installed\n");
+		return;
+	}
+	fclose(f);
+	struct sphinx_model m;
+	sphinx_model_load(&m, dir);
+	CHECK("an4 text mdef: 34 base phones, no triphones, 102 senones, 34 matrices",
+	      m.n_ciphone == 34 && m.n_phone == 34 && m.n_sen == 102 && m.n_tmat == 34 && m.n_emit_state == 3);
+	CHECK("an4: continuous, 102 codebooks of one 39-value gaussian", m.n_cb == 102 && m.n_stream == 1 &&
+	      m.n_density == 1 && m.dim == 39 && m.sen2cb[57] == 57);
+	CHECK("an4: mixture_weights, normalised", !m.from_sendump && fabs(exp(sphinx_logw(&m, 10, 0, 0)) - 1) < 1e-6);
+	CHECK("an4: feat.params 40 filters, legacy DCT", m.fe.nfilt == 40 && m.fe.transform == SPHINX_DCT_LEGACY);
+	int ae = sphinx_ciphone(&m, "AE");
+	CHECK("an4: no triphones: lookups give the CI phone",
+	      sphinx_triphone(&m, ae, sphinx_ciphone(&m, "K"), sphinx_ciphone(&m, "T"), SPHINX_WPOS_INTERNAL) == ae);
+	sphinx_model_free(&m);
+}
+
 int main(void)
 {
+	an4();
 	FILE *f = fopen(MODEL "/mdef", "rb");
 	if (!f) {
 		printf("skip sphinx: pocketsphinx-en-us is not installed\n");
