@@ -20,7 +20,8 @@ struct renderer {
 	unsigned char *pixels;           /* the context's colour buffer */
 	const struct model *m;
 	const struct character *ch;
-	GLuint blend, toon, outline;     /* programs */
+	GLuint blend, outline;           /* programs */
+	GLuint toon[4];                  /* variants: 1 textured, 2 unlit */
 	GLuint base_vbo, uv_vbo, blended_vbo, ibo, delta_buf, delta_tex;
 	GLuint vao_blend, vao_draw;
 	GLuint fbo, colour_rb, depth_rb;
@@ -66,14 +67,20 @@ static void check_built(GLuint object, bool is_program, const char *what)
 	die_input(what, 0, "%s: %s", is_program ? "shaders do not link" : "shader does not compile", log);
 }
 
-static GLuint compile(const char *name, GLenum type)
+/* Compile shaders/name; defines ("#define X 1\n" lines) go after its
+ * #version line. */
+static GLuint compile(const char *name, GLenum type, const char *defines)
 {
 	char rel[64];
 	snprintf(rel, sizeof rel, "shaders/%s", name);
 	char *path = data_path_or_die(rel);
 	char *src = read_text(path);
+	char *body = strstr(src, "#version");
+	body = body ? body + strcspn(body, "\n") + (body[strcspn(body, "\n")] != 0) : src;
+	const char *parts[3] = { src, defines ? defines : "", body };
+	GLint lengths[3] = { (GLint)(body - src), -1, -1 };
 	GLuint s = glCreateShader(type);
-	glShaderSource(s, 1, (const char *const *)&src, NULL);
+	glShaderSource(s, 3, parts, lengths);
 	glCompileShader(s);
 	check_built(s, false, path);
 	free(src);
@@ -81,10 +88,10 @@ static GLuint compile(const char *name, GLenum type)
 	return s;
 }
 
-static GLuint program(const char *vs, const char *fs, const char *const *feedback, int nfeedback)
+static GLuint program(const char *vs, const char *fs, const char *defines, const char *const *feedback, int nfeedback)
 {
 	GLuint p = glCreateProgram();
-	GLuint v = compile(vs, GL_VERTEX_SHADER), f = fs ? compile(fs, GL_FRAGMENT_SHADER) : 0;
+	GLuint v = compile(vs, GL_VERTEX_SHADER, NULL), f = fs ? compile(fs, GL_FRAGMENT_SHADER, defines) : 0;
 	glAttachShader(p, v);
 	if (f)
 		glAttachShader(p, f);
@@ -297,9 +304,13 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	OSMesaPixelStore(OSMESA_Y_UP, 0);   /* rows from the top, as images want */
 
 	static const char *const feedback[] = { "blended_position", "blended_normal" };
-	r->blend = program("blend.vert", NULL, feedback, 2);
-	r->toon = program("toon.vert", "toon.frag", NULL, 0);
-	r->outline = program("outline.vert", "outline.frag", NULL, 0);
+	r->blend = program("blend.vert", NULL, NULL, feedback, 2);
+	static const char *const variant[4] = {
+		"", "#define TEXTURED 1\n", "#define UNLIT 1\n", "#define TEXTURED 1\n#define UNLIT 1\n",
+	};
+	for (int k = 0; k < 4; k++)
+		r->toon[k] = program("toon.vert", "toon.frag", variant[k], NULL, 0);
+	r->outline = program("outline.vert", "outline.frag", NULL, NULL, 0);
 	upload(r);
 
 	int samples = opt->samples ? opt->samples : 4;
@@ -324,12 +335,16 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	double l[3];
 	memcpy(l, ch->look.light, sizeof l);
 	normalize3(l);
-	glUseProgram(r->toon);
-	glUniformMatrix4fv(glGetUniformLocation(r->toon, "view_projection"), 1, GL_FALSE, r->view_projection);
-	glUniform3f(glGetUniformLocation(r->toon, "light_direction"), (float)l[0], (float)l[1], (float)l[2]);
-	glUniform2f(glGetUniformLocation(r->toon, "thresholds"), (float)ch->look.toon[0], (float)ch->look.toon[1]);
-	glUniform3f(glGetUniformLocation(r->toon, "tones"), (float)ch->look.tones[0], (float)ch->look.tones[1], (float)ch->look.tones[2]);
-	glUniform1i(glGetUniformLocation(r->toon, "map"), 0);
+	for (int k = 0; k < 4; k++) {
+		GLuint p = r->toon[k];
+		glUseProgram(p);
+		glUniformMatrix4fv(glGetUniformLocation(p, "view_projection"), 1, GL_FALSE, r->view_projection);
+		glUniform3f(glGetUniformLocation(p, "light_direction"), (float)l[0], (float)l[1], (float)l[2]);
+		glUniform2f(glGetUniformLocation(p, "thresholds"), (float)ch->look.toon[0], (float)ch->look.toon[1]);
+		glUniform3f(glGetUniformLocation(p, "tones"), (float)ch->look.tones[0], (float)ch->look.tones[1],
+		            (float)ch->look.tones[2]);
+		glUniform1i(glGetUniformLocation(p, "map"), 0);
+	}
 	glUseProgram(r->outline);
 	glUniformMatrix4fv(glGetUniformLocation(r->outline, "view_projection"), 1, GL_FALSE, r->view_projection);
 	glUniform2f(glGetUniformLocation(r->outline, "viewport"), (float)r->w, (float)r->h);
@@ -389,22 +404,19 @@ static void draw_range(size_t first, size_t count)
 static void draw_groups(struct renderer *r, size_t from, size_t to)
 {
 	const struct model *m = r->m;
-	glUseProgram(r->toon);
-	GLint colour = glGetUniformLocation(r->toon, "colour");
-	GLint textured = glGetUniformLocation(r->toon, "textured");
-	GLint unlit = glGetUniformLocation(r->toon, "unlit");
 	for (size_t g = 0; g < m->ngroups; g++) {
 		const struct model_group *gr = &m->groups[g];
 		if (gr->first < from || gr->first >= to)
 			continue;
 		const struct material *mt = gr->material >= 0 ? &r->ch->materials.items[gr->material] : NULL;
+		GLuint tex = mt ? r->textures[gr->material] : 0;
+		GLuint p = r->toon[(tex != 0) | (mt && mt->unlit) << 1];
+		glUseProgram(p);
+		GLint colour = glGetUniformLocation(p, "colour");
 		if (mt)
 			glUniform4f(colour, mt->kd[0], mt->kd[1], mt->kd[2], mt->d);
 		else
 			glUniform4f(colour, 0.8f, 0.8f, 0.8f, 1);
-		GLuint tex = mt ? r->textures[gr->material] : 0;
-		glUniform1i(textured, tex != 0);
-		glUniform1i(unlit, mt && mt->unlit);
 		glBindTexture(GL_TEXTURE_2D, tex);
 		draw_range(gr->first, gr->count);
 	}
