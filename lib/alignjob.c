@@ -393,6 +393,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		     " less accurate than a Japanese model", ALIGN_SPHINX_EN);
 
 	size_t njobs = req->nmodels * (size_t)req->nwarps;
+	double t_audio = 0;
 	struct job *jobs = xcalloc(njobs, sizeof *jobs);
 	struct audio audio = { 0 };
 	float *samples = NULL, *energy = NULL;
@@ -404,7 +405,9 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		if (base.rate != rate) {
 			audio_free(&audio);
 			free(energy);
+			double ta = now();
 			audio_read(&audio, req->audio_path, base.rate);
+			t_audio += now() - ta;
 			rate = base.rate;
 			duration = audio_duration(&audio);
 			samples = audio.samples;
@@ -496,11 +499,11 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	}
 
 	if (req->timing)
-		fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio+features %.2f ms, search %.2f ms"
+		fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio read %.2f ms, features %.2f ms, search %.2f ms"
 		        " (%zu decodings, %.3f ms per second of audio per decoding), back-pointers %.1f MB\n",
 		        progname(), duration, 1e3 * (t_text - t0), 1e3 * req->load_seconds,
-		        1e3 * (t_feat - t_text - req->load_seconds), 1e3 * (t_search - t_feat), njobs,
-		        1e3 * (t_search - t_text - req->load_seconds) / (duration > 0 ? duration : 1) / (double)njobs,
+		        1e3 * t_audio, 1e3 * (t_feat - t_text - req->load_seconds - t_audio), 1e3 * (t_search - t_feat), njobs,
+		        1e3 * (t_search - t_text - req->load_seconds - t_audio) / (duration > 0 ? duration : 1) / (double)njobs,
 		        r->peak_bytes / 1e6);
 	for (size_t k = 0; k < njobs; k++) {
 		mfcc_features_free(&jobs[k].feat);
