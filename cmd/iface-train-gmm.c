@@ -88,6 +88,8 @@ int main(int argc, char **argv)
 		}
 		audio_free(&a);
 	}
+	if (n < (size_t)k)
+		die_usage("%zu frames of speech are too few for %d components", n, k);
 	struct gmm g;
 	gmm_train(&g, data, n, PF_BANDS, k, iters, 0.01, seed);
 	char line[256];

@@ -73,7 +73,8 @@ void stft_analyze(struct stft *s, const float *x, size_t count, struct spectrogr
 
 void stft_synthesize(struct stft *s, const struct spectrogram *sg, float *y, size_t count)
 {
-	memset(y, 0, sizeof(float) * count);
+	if (count)
+		memset(y, 0, sizeof(float) * count);
 	float norm = 1.0f / (float)s->nfft;  /* FFTW's c2r is unnormalised */
 	for (size_t t = 0; t < sg->nframes; t++) {
 		memcpy(s->spec, sg->X + t * (size_t)s->nbins, sizeof(float complex) * (size_t)s->nbins);
