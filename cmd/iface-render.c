@@ -43,9 +43,10 @@ static const char usage[] =
 "                       at weight W (default 1); may be repeated\n"
 "      --no-blink       do not blink (default: blink if the character can)\n"
 "      --transparent    transparent background (PNG, TIFF, EXR alpha)\n"
-"      --samples N      multisampling: 1 (off), 2 or 4 (default 4)\n"
+"      --samples N      multisampling: 1 (off, twice as fast: previews), 2 or 4\n"
+"                       (default 4)\n"
 "  -q, --quiet          no progress line\n"
-"  -v, --verbose        print the frame rate reached at the end\n"
+"  -v, --verbose        print the CPU time per frame and the frame rate at the end\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
 
@@ -147,8 +148,9 @@ int main(int argc, char **argv)
 	video_close(v);
 	double seconds = progress_end(&p);
 	if (verbose)
-		fprintf(stderr, "%s: %ld frames of %dx%d, %zu triangles, in %.2f s: %.1f fps\n", progname(), frames,
-		        ro.width, ro.height, m.nindices / 3, seconds, frames / seconds);
+		fprintf(stderr, "%s: %ld frames of %dx%d, %zu triangles, in %.2f s, %.1f ms of CPU per frame: %.1f fps\n",
+		        progname(), frames, ro.width, ro.height, m.nindices / 3, seconds,
+		        1e3 * progress_cpu_seconds(&p) / frames, frames / seconds);
 	render_close(r);
 	model_free(&m);
 	character_free(&ch);

@@ -2,6 +2,7 @@
 #include "progress.h"
 
 #include <stdio.h>
+#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -14,8 +15,21 @@ double now_seconds(void)
 	return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+static double cpu_now(void)
+{
+	struct rusage ru;
+	getrusage(RUSAGE_SELF, &ru);
+	return (double)ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + (double)ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
+}
+
+double progress_cpu_seconds(const struct progress *p)
+{
+	return cpu_now() - p->cpu_start;
+}
+
 void progress_start(struct progress *p, long total, bool show)
 {
+	p->cpu_start = cpu_now();
 	p->total = total;
 	p->done = 0;
 	p->start = p->last_print = now_seconds();

@@ -8,6 +8,7 @@
 struct progress {
 	long total, done;
 	double start, last_print;
+	double cpu_start;       /* CPU seconds of the process (all threads) at the start */
 	bool show;
 };
 
@@ -18,5 +19,7 @@ void progress_step(struct progress *p);
 double progress_end(struct progress *p);
 /* Seconds on a monotonic clock. */
 double now_seconds(void);
+/* CPU seconds (user + system, all threads) used since progress_start. */
+double progress_cpu_seconds(const struct progress *p);
 
 #endif

@@ -42,7 +42,7 @@ static void cleanup(void)
 	if (committed)
 		return;
 	if (cleanup_child > 0) {
-		kill(cleanup_child, SIGTERM);
+		kill(cleanup_child, SIGKILL);   /* not TERM: it may wait on our pipe */
 		waitpid(cleanup_child, NULL, 0);
 		cleanup_child = 0;
 	}
