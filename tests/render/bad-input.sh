@@ -53,7 +53,9 @@ if [ $st != 0 ] || ! grep -q "warning: .*skin.png" "$TMP/stderr" || [ ! -f "$out
 fi
 
 # Ctrl-C in the middle of an .mp4: nothing left
-"$BIN/iface-render" -q --size 320x240 -c "$F" -o "$out/int.mp4" --end 3000 <"$K" 2>/dev/null &
+# (a background job of a script starts with SIGINT ignored: give it back its
+# default, as a terminal's Ctrl-C finds it; timeout is the safety net)
+timeout -s KILL 300 env --default-signal=INT "$BIN/iface-render" -q --size 320x240 -c "$F" -o "$out/int.mp4" --end 600 <"$K" 2>/dev/null &
 pid=$!
 for i in $(seq 100); do ls "$out" | grep -q 'int.mp4.tmp' && break; sleep 0.2; done
 sleep 0.5
