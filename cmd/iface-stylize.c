@@ -68,7 +68,7 @@ int main(int argc, char **argv)
 	struct character ch;
 	double gram[MAX_SHAPES * MAX_SHAPES];
 	if (char_dir) {
-		character_load(&ch, char_dir);
+		character_load_mouth(&ch, char_dir);
 		character_gram(&ch, &keys, gram);
 		p.gram = gram;
 		p.nvertices = (double)ch.neutral.npositions;

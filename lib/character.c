@@ -256,7 +256,7 @@ static void read_look(struct character *ch)
 		die_input(c->path, 0, "cull: '%s' is not on or off", cull);
 }
 
-static void load_obj_character(struct character *ch, const char *neutral_path)
+static void load_obj_character(struct character *ch, const char *neutral_path, bool with_expressions)
 {
 	load_mesh(&ch->neutral, neutral_path);
 	check_manifold(&ch->neutral);
@@ -267,12 +267,12 @@ static void load_obj_character(struct character *ch, const char *neutral_path)
 	const char *shapes = conf_get(&ch->conf, "shapes");
 	add_shape_list(ch, "shapes", shapes ? shapes : "A=a.obj I=i.obj U=u.obj E=e.obj O=o.obj");
 	ch->nmouth = ch->nshapes;
-	const char *expressions = conf_get(&ch->conf, "expressions");
+	const char *expressions = with_expressions ? conf_get(&ch->conf, "expressions") : NULL;
 	if (expressions)
 		add_shape_list(ch, "expressions", expressions);
 }
 
-void character_load(struct character *ch, const char *dir)
+static void load(struct character *ch, const char *dir, bool with_expressions)
 {
 	memset(ch, 0, sizeof *ch);
 	struct stat st;
@@ -318,7 +318,7 @@ void character_load(struct character *ch, const char *dir)
 	if (is_gltf_name(neutral_path))
 		gltf_load_character(ch, neutral_path);
 	else
-		load_obj_character(ch, neutral_path);
+		load_obj_character(ch, neutral_path, with_expressions);
 	free(neutral_path);
 
 	ch->cut = conf_get_double(&ch->conf, "cut", 10, 0, 100);
@@ -329,6 +329,10 @@ void character_load(struct character *ch, const char *dir)
 		ch->viseme_table = path_join(ch->dir, table);
 	read_look(ch);
 }
+
+void character_load(struct character *ch, const char *dir) { load(ch, dir, true); }
+
+void character_load_mouth(struct character *ch, const char *dir) { load(ch, dir, false); }
 
 void character_free(struct character *ch)
 {

@@ -76,6 +76,9 @@ struct character {
  * or non-manifold mesh, vertex counts that differ between neutral and a
  * shape, a bad key in character.conf). */
 void character_load(struct character *ch, const char *dir);
+/* The same without the expression and blink shapes (OBJ characters), for
+ * programs that only need the mouth, such as iface-stylize's metric G. */
+void character_load_mouth(struct character *ch, const char *dir);
 void character_free(struct character *ch);
 /* Index of the shape called name, or -1. */
 int character_shape_index(const struct character *ch, const char *name);
