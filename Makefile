@@ -137,8 +137,14 @@ install: all
 	install -m 644 scripts/booth-lines.ja.txt $(DESTDIR)$(PREFIX)/share/iface/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
-	for d in shaders characters acoustic-models; do \
+	for d in shaders acoustic-models; do \
 	  [ -d $$d ] && cp -R $$d $(DESTDIR)$(PREFIX)/share/iface/ || true; \
+	done
+	# the characters and viseme tables, not the generator's sources
+	install -d $(DESTDIR)$(PREFIX)/share/iface/characters
+	install -m 644 characters/*.table $(DESTDIR)$(PREFIX)/share/iface/characters/
+	for d in characters/*/; do \
+	  [ -f $$d/character.conf ] && cp -R $${d%/} $(DESTDIR)$(PREFIX)/share/iface/characters/ || true; \
 	done
 
 models:

@@ -10,6 +10,7 @@
 
 #include <math.h>
 
+#include "datadir.h"
 #include "die.h"
 #include "gltf.h"
 #include "textin.h"
@@ -272,12 +273,31 @@ static void load_obj_character(struct character *ch, const char *neutral_path, b
 		add_shape_list(ch, "expressions", expressions);
 }
 
-static void load(struct character *ch, const char *dir, bool with_expressions)
+/* A bare name that is not a folder here ("woman") names an installed
+ * character: characters/NAME in the data directory. */
+static const char *resolve_name(const char *dir, char **installed)
+{
+	*installed = NULL;
+	struct stat st;
+	if (stat(dir, &st) == 0 || strchr(dir, '/') || !*dir)
+		return dir;
+	size_t n = strlen("characters/") + strlen(dir) + 1;
+	char *rel = xmalloc(n);
+	snprintf(rel, n, "characters/%s", dir);
+	*installed = data_path(rel);
+	free(rel);
+	return *installed ? *installed : dir;
+}
+
+static void load(struct character *ch, const char *name_or_dir, bool with_expressions)
 {
 	memset(ch, 0, sizeof *ch);
+	char *installed;
+	const char *dir = resolve_name(name_or_dir, &installed);
 	struct stat st;
 	if (stat(dir, &st) != 0)
-		die_input(dir, 0, "no such character folder: %s", strerror(errno));
+		die_input(dir, 0, "no such character folder%s: %s",
+		          strchr(dir, '/') ? "" : " (nor an installed character of that name)", strerror(errno));
 	bool single_file = S_ISREG(st.st_mode) && is_gltf_name(dir);
 	if (!S_ISDIR(st.st_mode) && !single_file)
 		die_input(dir, 0, "not a character folder (a character is a directory with character.conf and OBJ meshes, or a .glb/.gltf/.vrm file)");
@@ -328,6 +348,7 @@ static void load(struct character *ch, const char *dir, bool with_expressions)
 	if (table)
 		ch->viseme_table = path_join(ch->dir, table);
 	read_look(ch);
+	free(installed);
 }
 
 void character_load(struct character *ch, const char *dir) { load(ch, dir, true); }
