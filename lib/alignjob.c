@@ -281,12 +281,14 @@ static void free_grammar(struct align_request *req, struct phone_grammar *g)
 		phone_grammar_build(g, NULL, NULL);
 		return;
 	}
-	const char *path = req->bigram ? req->bigram : data_path_or_die(DEFAULT_BIGRAM);
+	char *installed = req->bigram ? NULL : data_path_or_die(DEFAULT_BIGRAM);
+	const char *path = installed ? installed : req->bigram;
 	struct phone_counts pc;
 	phone_counts_read(&pc, path);
 	const char *slash = strrchr(path, '/');
 	phone_grammar_build(g, &pc, slash ? slash + 1 : path);
 	phone_counts_free(&pc);
+	free(installed);
 }
 
 /* A silent input in free mode: one silence over all of it. */
