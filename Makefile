@@ -61,6 +61,9 @@ SCRIPT_NAMES := iface iface-booth
 SCRIPT_PROGS := $(SCRIPT_NAMES:%=$(BIN)/%)
 
 .PHONY: all check bench install models characters contact-sheets clean gmm bigram
+# keep the programs' object files: make would delete them as intermediates,
+# and every build would then recompile cmd/*.c
+.SECONDARY:
 all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR)
 
 $(SCRIPT_PROGS): $(BIN)/%: scripts/%
