@@ -7,9 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "die.h"
+#include "mapfile.h"
 
 #define MAXSTREAMNUM 50
 
@@ -90,28 +90,6 @@ static uint32_t rd_id(struct rd *r, uint32_t limit, bool none_ok)
 	return id;
 }
 
-static unsigned char *slurp(const char *path, size_t *size)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
-	size_t cap = 1 << 16, n = 0;
-	struct stat st;
-	if (fstat(fileno(f), &st) == 0 && st.st_size > 0)
-		cap = (size_t)st.st_size + 1;
-	unsigned char *buf = xmalloc(cap);
-	for (size_t got; (got = fread(buf + n, 1, cap - n, f)) > 0;) {
-		n += got;
-		if (n == cap)
-			buf = xrealloc(buf, cap *= 2);
-	}
-	if (ferror(f))
-		die_input(path, 0, "cannot read acoustic model: %s", strerror(errno));
-	fclose(f);
-	*size = n;
-	return buf;
-}
-
 bool binhmm_sniff(const char *path)
 {
 	FILE *f = fopen(path, "rb");
@@ -164,8 +142,11 @@ static int rd_pdf(struct rd *r, struct hmm_set *set, const struct pdf_tables *t,
 
 void binhmm_read(struct hmm_set *set, const char *path)
 {
-	size_t size;
-	unsigned char *data = slurp(path, &size);
+	struct mapfile file;
+	if (!mapfile_open(&file, path))
+		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
+	const unsigned char *data = file.data;
+	size_t size = file.size;
 	struct rd r = { data, data + size, path, "header" };
 	hmm_init(set, path);
 
@@ -393,6 +374,6 @@ void binhmm_read(struct hmm_set *set, const char *path)
 	free(t.gauss_map);
 	free(pdf_state);
 	free(state_map);
-	free(data);
+	mapfile_close(&file);
 	hmm_finish(set);
 }

@@ -5,7 +5,8 @@
  * these through the hmm_add_* calls below, and the aligner only sees this.
  *
  * Layout (indices, not pointers, so that readers can build in any order):
- *   gaussians  mean[g*dim ...], ivar[g*dim ...] (1/variance), gconst[g]
+ *   gaussians  means and inverse variances in blocks of HMM_BLOCK (below;
+ *              hmm_gauss_mean/hmm_gauss_ivar read one value), gconst[g]
  *              gconst = dim*ln(2 pi) + sum ln(variance)   (HTK's GCONST)
  *              log N(x; g) = -0.5 * (gconst + sum (x-mean)^2 * ivar)
  *   states     a mixture: ncomp components, each a gaussian index and a
@@ -123,15 +124,20 @@ struct hmm_set {
 	bool tied_mixture;         /* informative: states share codebooks */
 
 	size_t ngauss, gauss_cap;
-	float *mean, *ivar, *gconst;
-	/* made by hmm_finish: the gaussians in blocks of HMM_BLOCK, each block
-	 * stored dimension-major (mean of gaussian b*HMM_BLOCK+l, dimension d at
+	float *gconst;
+	/* the gaussians in blocks of HMM_BLOCK, each block stored
+	 * dimension-major (mean of gaussian b*HMM_BLOCK+l, dimension d at
 	 * bmean[(b*dim + d)*HMM_BLOCK + l]) so that one block's likelihoods are
-	 * computed side by side in vector registers */
+	 * computed side by side in vector registers; the only copy (a model's
+	 * start-up is mostly the first touch of fresh memory) */
 	float *bmean, *bivar;
 
 	size_t nstates, states_cap;
 	struct hmm_state *states;
+	/* made by hmm_finish: the distinct gaussian blocks each state's
+	 * components lie in, state i's at state_block[state_block_at[i] ..
+	 * state_block_at[i+1]) (what a scorer computes for it) */
+	size_t *state_block_at, *state_block;
 	size_t ntrans, trans_cap;
 	struct hmm_trans *trans;
 	size_t nmodels, models_cap;
@@ -172,11 +178,19 @@ int hmm_find_physical(const struct hmm_set *set, const char *name);
  * hooks->resolve), or -1. */
 int hmm_find(const struct hmm_set *set, const char *logical);
 
+/* Dimension i of gaussian g's mean and inverse variance. */
+float hmm_gauss_mean(const struct hmm_set *set, int g, int i);
+float hmm_gauss_ivar(const struct hmm_set *set, int g, int i);
 /* log N(x) of one gaussian, x of set->dim values. */
 float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x);
 /* log N(x) of the HMM_BLOCK gaussians of block b into out[HMM_BLOCK]
- * (after hmm_finish; past the last gaussian: garbage). */
+ * (past the last gaussian: -INFINITY).  The same numbers as
+ * hmm_gauss_loglik, to the bit, with SSE, AVX2 or AVX-512 (no FMA: each
+ * lane adds its dimensions in order, exactly like the scalar loop). */
 void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float *out);
+/* log sum_i exp(v[i]) over n >= 1 terms (terms 24 or more below the
+ * largest left out): the log-add of mixture components. */
+float hmm_log_sum(const float *v, int n);
 /* log sum_m w_m N(x; g_m) of one state (log-add of the components). */
 float hmm_state_loglik(const struct hmm_set *set, int state, const float *x);
 
@@ -187,7 +201,7 @@ struct hmm_scorer {
 	const struct hmm_set *set;
 	const float *x;            /* current frame */
 	long frame;                /* stamp of the current frame */
-	long *gstamp;              /* per gaussian: frame its cache is for */
+	long *gstamp;              /* per gaussian block: frame its cache is for */
 	float *gcache;
 	long *sstamp;              /* per state */
 	float *scache;

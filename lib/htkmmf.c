@@ -375,10 +375,10 @@ void htkmmf_write(const struct hmm_set *set, FILE *out)
 			int g = st->gauss[k];
 			fprintf(out, "<MIXTURE> %d %.8e\n<MEAN> %d\n", k + 1, exp(st->logw[k]), d);
 			for (int i = 0; i < d; i++)
-				fprintf(out, "%.8e%c", set->mean[(size_t)g * d + i], i + 1 < d ? ' ' : '\n');
+				fprintf(out, "%.8e%c", hmm_gauss_mean(set, g, i), i + 1 < d ? ' ' : '\n');
 			fprintf(out, "<VARIANCE> %d\n", d);
 			for (int i = 0; i < d; i++)
-				fprintf(out, "%.8e%c", 1.0 / set->ivar[(size_t)g * d + i], i + 1 < d ? ' ' : '\n');
+				fprintf(out, "%.8e%c", 1.0 / hmm_gauss_ivar(set, g, i), i + 1 < d ? ' ' : '\n');
 			fprintf(out, "<GCONST> %.8e\n", set->gconst[g]);
 		}
 	}

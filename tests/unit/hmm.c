@@ -35,6 +35,27 @@ int main(void)
 	hmm_scorer_frame(&sc, 0, x);
 	check(fabs(hmm_scorer_state(&sc, s) - mix) < 1e-5 && fabs(hmm_scorer_state(&sc, s) - mix) < 1e-5, "scorer cache");
 	hmm_scorer_free(&sc);
+	/* the log-add (vectorised where the machine can) gives the scalar
+	 * formula's float to the bit: the goldens depend on it */
+	unsigned seed = 12345;
+	long differ = 0;
+	for (int k = 0; k < 200000; k++) {
+		float v[21];
+		int n = 1 + k % 21;
+		for (int i = 0; i < n; i++) {
+			seed = seed * 1103515245u + 12345u;
+			v[i] = -(float)(seed >> 8) / (float)(1 << 24) * (k % 3 ? 40.0f : 90.0f) - 30.0f * (k % 5);
+		}
+		float mx = v[0], sum = 0;
+		for (int i = 1; i < n; i++)
+			if (v[i] > mx) mx = v[i];
+		for (int i = 0; i < n; i++)
+			if (v[i] - mx > -24.0f)
+				sum += expf(v[i] - mx);
+		float want = mx + logf(sum), got = hmm_log_sum(v, n);
+		differ += memcmp(&want, &got, sizeof got) != 0;
+	}
+	check(differ == 0, "log-add identical to the scalar formula");
 	check(hmm_find(&set, "k-a+i") == 0 && hmm_find(&set, "a") == 0 && hmm_find(&set, "b") == -1, "logical names");
 	char buf[64];
 	unsigned k = 0;
