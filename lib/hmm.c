@@ -344,11 +344,17 @@ static void blocks_loglik(const struct hmm_set *set, const size_t *bs, int n, co
 
 /* log sum exp over n terms, n >= 1: the reference, and the fallback on
  * machines without AVX2 and FMA */
-static float log_sum_scalar(const float *v, int n)
+static float max_of(const float *v, int n)
 {
 	float mx = v[0];
 	for (int i = 1; i < n; i++)
 		if (v[i] > mx) mx = v[i];
+	return mx;
+}
+
+static float log_sum_scalar(const float *v, int n)
+{
+	float mx = max_of(v, n);
 	if (!(mx > -INFINITY))
 		return mx;
 	float s = 0;
@@ -403,9 +409,7 @@ static __m128 expf4(__m128 x)
 __attribute__((target("avx2,fma")))
 static float log_sum_avx2(const float *v, int n)
 {
-	float mx = v[0];
-	for (int i = 1; i < n; i++)
-		if (v[i] > mx) mx = v[i];
+	float mx = max_of(v, n);
 	if (!(mx > -INFINITY))
 		return mx;
 	float s = 0, e[4];
