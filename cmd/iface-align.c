@@ -45,6 +45,8 @@ static const char usage[] =
 "                        acoustic-models/mora-bigram.txt; 'none': grammar only)\n"
 "      --lm-weight W     scale of the bigram's log probabilities (default 4)\n"
 "      --penalty P       log score added at each recognised mora (default 0)\n"
+"      --exact-contexts  with a triphone model, a copy of each mora per right\n"
+"                        context instead of pseudo-phones (slower)\n"
 "  -f, --format FMT      phonemes (default), lab, textgrid, json or htk\n"
 "  -o, --output OUT      write to OUT (atomically) instead of stdout\n"
 "      --info            print the models' sizes and exit\n"
@@ -70,6 +72,7 @@ int main(int argc, char **argv)
 		{ "bigram", required_argument, 0, 'G' },
 		{ "lm-weight", required_argument, 0, 'W' },
 		{ "penalty", required_argument, 0, 'P' },
+		{ "exact-contexts", no_argument, 0, 'E' },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, 'I' },
@@ -101,6 +104,7 @@ int main(int argc, char **argv)
 		case 'G': req.bigram = optarg; break;
 		case 'W': req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;
 		case 'P': req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
+		case 'E': req.free_opt.exact_contexts = true; break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

@@ -67,6 +67,7 @@ void free_options_default(struct free_options *opt)
 	opt->beam = FREE_DEFAULT_BEAM;
 	opt->lm_weight = FREE_DEFAULT_LM_WEIGHT;
 	opt->penalty = FREE_DEFAULT_PENALTY;
+	opt->exact_contexts = false;
 }
 
 void free_check_model(const struct hmm_set *set)
@@ -425,8 +426,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 	memset(out, 0, sizeof *out);
 	double beam = opt->beam > 0 ? opt->beam : FREE_DEFAULT_BEAM;
 	struct net net;
-	net_build(&net, set, g, !getenv("FREE_EXACT"));
-	if (getenv("FREE_DEBUG")) fprintf(stderr, "units %d nodes %d groups %d states %d\n", g->n, net.nnode, net.ngroup, net.S);
+	net_build(&net, set, g, !opt->exact_contexts);
 	const struct node *nodes = net.nodes;
 	const struct hmmloc *loc = net.loc;
 	int nn = net.nnode, S = net.S;
@@ -623,7 +623,6 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 				for (int s = 0; s < nq->nem; s++)
 					cur.score[nq->base + s] = -INFINITY;
 		}
-		if (getenv("FREE_DEBUG") && t % 20 == 0) fprintf(stderr, "t %zu active %d todo %d eps %d units %d\n", t, nactive, ntodo, nepl, nul);
 		struct token_set tmp = cur; cur = nxt; nxt = tmp;
 	}
 	/* the end: leave silE (else the best token of any unit) */

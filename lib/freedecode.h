@@ -1,16 +1,23 @@
 /* freedecode.h - phoneme recognition without a transcript (iface-align
  * --free, paper §6.1): a time-synchronous Viterbi search, by token passing,
- * over the acoustic model's context-free phone HMMs connected by the
- * syllable grammar of phonegrammar.h.
+ * over the acoustic model's phone HMMs (context-free, or triphones across
+ * morae) connected by the syllable grammar of phonegrammar.h.
  *
  * Network: one node per unit of the grammar (a mora: C_V, V, N, q, or
- * silB, silE, sp) whose HMMs the model has, the unit's phone HMMs chained
- * (exit of the first into the entry of the second) with their own
- * transitions.  Within a unit a context-dependent model takes the
- * biphones "C+V" and "C-V" when its logical list has them (the PTM
- * triphone model does), else the phones themselves; contexts across units
- * are not modelled.  A token that leaves unit p at frame t-1 enters unit q
- * at frame t with
+ * silB, silE, sp) and left context, the unit's phone HMMs chained (exit of
+ * the first into the entry of the second) with their own transitions.
+ * Each phone takes the model's HMM for its context, "l-p+r" when the
+ * logical list has it, else "l-p", "p+r", p (a monophone model: always p,
+ * so every unit has one node).  Contexts cross morae: l of a unit's first
+ * phone is the last phone of the unit before (none after silB and sp),
+ * which the node fixes; r of its last phone is the first phone of the unit
+ * after (none before sp and silE), which is not known while the unit is
+ * decoded: its states score the best of the HMMs of all the right contexts
+ * the unit's successors give (Julius' pseudo-phones of its first pass),
+ * or, with exact_contexts, the node is copied once per distinct HMM and a
+ * copy only leads to the units whose first phone is one of its contexts.
+ * Nodes that come out the same for several left contexts are shared.
+ * A token that leaves unit p at frame t-1 enters unit q at frame t with
  *     lm_weight * log P(q | p) + penalty
  * added to its score (penalty < 0 is the insertion penalty, per mora),
  * where P(q | p) is the grammar's (-INFINITY: no arc).  The path starts in
@@ -18,8 +25,9 @@
  * or a too-short input leaves no such path, the best token of any unit is
  * taken).  Pruning: every frame, states more than `beam` below the best are
  * dropped, and a unit's exit is only propagated when it is within the
- * beam; likelihoods are computed only for states that hold a token.
- * Back-pointers are unit-level records (unit, last frame, the first frame
+ * beam; only nodes holding tokens or entered are visited, and likelihoods
+ * are computed only for states that hold a token.
+ * Back-pointers are unit-level records (node, last frame, the first frame
  * of its second phone, acoustic scores, previous record), made only for
  * exits that won an entry: a few per frame.
  *
@@ -31,6 +39,7 @@
 #ifndef IFACE_FREEDECODE_H
 #define IFACE_FREEDECODE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "align.h"
@@ -46,6 +55,7 @@ struct free_options {
 	double beam;         /* natural log; 0: FREE_DEFAULT_BEAM */
 	double lm_weight;    /* scale of log P(q | p) */
 	double penalty;      /* natural log added at every phone entry */
+	bool exact_contexts; /* a node per right-context HMM instead of pseudo-phones */
 };
 
 void free_options_default(struct free_options *opt);
