@@ -6,9 +6,12 @@
 #   make characters    regenerate characters/woman and characters/man
 #   make install PREFIX=/usr/local
 #
-# Every lib/*.c (and lib/*.cpp, for C++-only libraries such as OpenImageIO)
-# goes into one static archive; programs link against it with --as-needed,
-# so each program pulls only the modules and shared libraries it uses.
+# Every lib/*.c (and lib/*.cpp, for C++-only libraries) goes into one static
+# archive; programs link against it with --as-needed, so each program pulls
+# only the modules and shared libraries it uses.  OpenImageIO (with ~270
+# shared libraries behind it) is a plugin instead, $(BUILD)/iface-imageio.so
+# from plugins/imageio-oiio.cpp, that lib/imageio.c dlopen()s when a run
+# first reads or writes an image; it installs into PREFIX/lib/iface.
 
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -31,7 +34,8 @@ endif
 PKGS_C   := sndfile soxr fftw3f cairo osmesa
 PKGS_CXX := OpenImageIO
 PKGCFLAGS := $(shell pkg-config --cflags $(PKGS_C) 2>/dev/null)
-PKGLIBS   := $(shell pkg-config --libs $(PKGS_C) $(PKGS_CXX) 2>/dev/null)
+PKGLIBS   := $(shell pkg-config --libs $(PKGS_C) 2>/dev/null)
+PLUGINLIBS := $(shell pkg-config --libs $(PKGS_CXX) 2>/dev/null)
 MECABCFLAGS := $(shell mecab-config --cflags 2>/dev/null)
 MECABLIBS   := $(shell mecab-config --libs 2>/dev/null)
 
@@ -41,7 +45,7 @@ CXXFLAGS ?= $(OPT)
 ALL_CFLAGS   := -std=c11 -D_GNU_SOURCE $(WARN) $(CFLAGS) $(SANFLAGS) -Ilib $(PKGCFLAGS) $(MECABCFLAGS) -MMD -MP
 ALL_CXXFLAGS := -std=c++17 -Wall -Wextra $(CXXFLAGS) $(SANFLAGS) -Ilib $(shell pkg-config --cflags OpenImageIO 2>/dev/null) -MMD -MP
 LDFLAGS_ALL  := $(SANFLAGS) -Wl,--as-needed $(LDFLAGS)
-LDLIBS_ALL   := $(BUILD)/libiface.a $(PKGLIBS) $(MECABLIBS) -lstdc++ -lm $(LDLIBS)
+LDLIBS_ALL   := $(BUILD)/libiface.a $(PKGLIBS) $(MECABLIBS) -lstdc++ -lm -ldl $(LDLIBS)
 
 LIB_C    := $(wildcard lib/*.c)
 LIB_CXX  := $(wildcard lib/*.cpp)
@@ -59,16 +63,21 @@ CHARACTERS := woman man
 # shell programs of scripts/ that install as commands beside the C programs
 SCRIPT_NAMES := iface iface-booth
 SCRIPT_PROGS := $(SCRIPT_NAMES:%=$(BIN)/%)
+IMAGEIO_PLUGIN := $(BUILD)/iface-imageio.so
 
 .PHONY: all check bench install models characters contact-sheets clean gmm bigram
 # keep the programs' object files: make would delete them as intermediates,
 # and every build would then recompile cmd/*.c
 .SECONDARY:
-all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR)
+all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR) $(IMAGEIO_PLUGIN)
 
 $(SCRIPT_PROGS): $(BIN)/%: scripts/%
 	@mkdir -p $(@D)
 	install -m 755 $< $@
+
+# A source that moved away (lib/imageio.cpp is now plugins/imageio-oiio.cpp)
+# must not stop a build whose old dependency files still name it.
+lib/%.cpp: ;
 
 $(BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
@@ -77,6 +86,13 @@ $(BUILD)/lib/%.o: lib/%.c
 $(BUILD)/lib/%.o: lib/%.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(ALL_CXXFLAGS) -c -o $@ $<
+
+$(BUILD)/plugins/%.o: plugins/%.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(ALL_CXXFLAGS) -fPIC -c -o $@ $<
+
+$(IMAGEIO_PLUGIN): $(BUILD)/plugins/imageio-oiio.o
+	$(CXX) -shared $(SANFLAGS) -Wl,--as-needed $(LDFLAGS) -o $@ $< $(PLUGINLIBS)
 
 $(BUILD)/cmd/%.o: cmd/%.c
 	@mkdir -p $(@D)
@@ -136,7 +152,9 @@ bigram: $(BIN)/iface-train-bigram
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/iface
+	install -d $(DESTDIR)$(PREFIX)/lib/iface
 	install -m 755 $(PROGS) $(SCRIPT_PROGS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 $(IMAGEIO_PLUGIN) $(DESTDIR)$(PREFIX)/lib/iface/
 	install -m 644 scripts/booth-lines.ja.txt $(DESTDIR)$(PREFIX)/share/iface/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
@@ -156,4 +174,4 @@ models:
 clean:
 	rm -rf build bin
 
--include $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d) $(GEN_OBJ:.o=.d)
+-include $(BUILD)/plugins/imageio-oiio.d $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d) $(GEN_OBJ:.o=.d)

@@ -13,13 +13,15 @@
 #include "model.h"
 #include "progress.h"
 #include "render.h"
+#include "renderjob.h"
 #include "timeline.h"
 #include "video.h"
 
 static const char usage[] =
 "usage: iface-render -c CHARACTER [-o OUT] [--fps N] [--size WxH] [--audio AUDIO]\n"
 "                    [--start S] [--end S] [--expression NAME[:W]]... [--no-blink]\n"
-"                    [--transparent] [--samples N] [-q] [-v] [KEYS|-]\n"
+"                    [--transparent] [--samples N] [--threads N] [-q] [-v]\n"
+"                    [KEYS|-]\n"
 "\n"
 "Render a key stream (iface-keys 1) with a character: frame n shows time\n"
 "n/fps, weights interpolated linearly between keys; the blendshapes are\n"
@@ -45,10 +47,33 @@ static const char usage[] =
 "      --transparent    transparent background (PNG, TIFF, EXR alpha)\n"
 "      --samples N      multisampling: 1 (off, twice as fast: previews), 2 or 4\n"
 "                       (default 4)\n"
+"      --threads N      renderers drawing frames at once, each an OpenGL\n"
+"                       context in a thread (default 2)\n"
 "  -q, --quiet          no progress line\n"
 "  -v, --verbose        print the CPU time per frame and the frame rate at the end\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
+
+/* What the renderers' threads share: the frames' weights and where the
+ * pictures go. */
+struct run {
+	const struct timeline *tl;
+	struct video *video;
+	struct progress progress;
+};
+
+static void frame_weights(void *ctx, long n, float *w)
+{
+	const struct run *run = ctx;
+	timeline_weights(run->tl, n, w);
+}
+
+static void frame_out(void *ctx, long n, const unsigned char *rgba)
+{
+	struct run *run = ctx;
+	video_frame(run->video, n, rgba);
+	progress_step(&run->progress);
+}
 
 static void parse_size(const char *arg, int *w, int *h)
 {
@@ -60,7 +85,7 @@ static void parse_size(const char *arg, int *w, int *h)
 int main(int argc, char **argv)
 {
 	enum { OPT_FPS = 256, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
-	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_VERSION };
+	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_THREADS, OPT_VERSION };
 	static const struct option options[] = {
 		{ "character", required_argument, 0, 'c' },
 		{ "output", required_argument, 0, 'o' },
@@ -73,6 +98,7 @@ int main(int argc, char **argv)
 		{ "no-blink", no_argument, 0, OPT_NOBLINK },
 		{ "transparent", no_argument, 0, OPT_TRANSPARENT },
 		{ "samples", required_argument, 0, OPT_SAMPLES },
+		{ "threads", required_argument, 0, OPT_THREADS },
 		{ "quiet", no_argument, 0, 'q' },
 		{ "verbose", no_argument, 0, 'v' },
 		{ "help", no_argument, 0, 'h' },
@@ -81,7 +107,7 @@ int main(int argc, char **argv)
 	};
 	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL;
 	const char *expressions[MAX_SHAPES];
-	int nexpr = 0, fps = 30;
+	int nexpr = 0, fps = 30, threads = 2;
 	double start = 0, end = -1;
 	bool blink = true, quiet = false, verbose = false;
 	struct render_options ro = { 1280, 720, 4, false };
@@ -103,6 +129,7 @@ int main(int argc, char **argv)
 		case OPT_NOBLINK: blink = false; break;
 		case OPT_TRANSPARENT: ro.transparent = true; break;
 		case OPT_SAMPLES: ro.samples = (int)cli_number("--samples", optarg, 1, 4); break;
+		case OPT_THREADS: threads = (int)cli_number("--threads", optarg, 1, 8); break;
 		case 'q': quiet = true; break;
 		case 'v': verbose = true; break;
 		case 'h': cli_help(usage);
@@ -114,10 +141,15 @@ int main(int argc, char **argv)
 	if (!char_dir)
 		die_usage("no character: use -c characters/NAME (see --help)");
 
-	struct key_seq keys;
-	keys_read(&keys, in_path);
+	/* the character and the first renderer (its shaders compiled) before
+	 * the key stream: in a pipeline this overlaps the stages before us */
 	struct character ch;
 	character_load(&ch, char_dir);
+	struct model m;
+	model_build(&m, &ch);
+	struct render_job *job = render_job_open(&ch, &m, &ro);
+	struct key_seq keys;
+	keys_read(&keys, in_path);
 	double duration = 0;
 	if (audio_path) {
 		struct audio a;
@@ -130,28 +162,20 @@ int main(int argc, char **argv)
 	for (int i = 0; i < nexpr; i++)
 		timeline_expression(&tl, &ch, expressions[i]);
 
-	struct model m;
-	model_build(&m, &ch);
-	struct renderer *r = render_open(&ch, &m, &ro);
 	long frames = tl.last - tl.first + 1;
 	double length = (end >= 0 ? end : duration > 0 ? duration : (tl.last + 1) / (double)fps) - start;
 	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start };
-	struct video *v = video_open(out_path, &vo);
-	struct progress p;
-	progress_start(&p, frames, !quiet);
-	float w[MAX_SHAPES];
-	for (long n = tl.first; n <= tl.last; n++) {
-		timeline_weights(&tl, n, w);
-		video_frame(v, n, render_frame(r, w));
-		progress_step(&p);
-	}
-	video_close(v);
-	double seconds = progress_end(&p);
+	struct run run = { &tl, video_open(out_path, &vo), { 0 } };
+	progress_start(&run.progress, frames, !quiet);
+	render_job_run(job, threads, tl.first, tl.last, frame_weights, frame_out, &run);
+	video_close(run.video);
+	double seconds = progress_end(&run.progress);
 	if (verbose)
-		fprintf(stderr, "%s: %ld frames of %dx%d, %zu triangles, in %.2f s, %.1f ms of CPU per frame: %.1f fps\n",
-		        progname(), frames, ro.width, ro.height, m.nindices / 3, seconds,
-		        1e3 * progress_cpu_seconds(&p) / frames, frames / seconds);
-	render_close(r);
+		fprintf(stderr, "%s: %ld frames of %dx%d, %zu triangles, %.0f%% of the pixels redrawn, in %.2f s, "
+		        "%.1f ms of CPU per frame: %.1f fps\n",
+		        progname(), frames, ro.width, ro.height, m.nindices / 3, 100 * render_job_redrawn(job), seconds,
+		        1e3 * progress_cpu_seconds(&run.progress) / frames, frames / seconds);
+	render_job_close(job);
 	model_free(&m);
 	character_free(&ch);
 	keys_free(&keys);

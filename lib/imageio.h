@@ -2,7 +2,9 @@
  * frames out (PNG, TIFF, JPEG 8-bit; OpenEXR half float), textures in
  * (anything OpenImageIO reads, from a file or from memory).
  * Pixels are 8-bit RGBA, rows from the top.  Errors come back as a message
- * in err (never an exit), so that the caller words them.
+ * in err (never an exit), so that the caller words them.  OpenImageIO
+ * lives in a plugin loaded by the first read or write (imageio_plugin.h);
+ * imageio_can_write does not load it.
  */
 #ifndef IFACE_IMAGEIO_H
 #define IFACE_IMAGEIO_H

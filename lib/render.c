@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "damage.h"
 #include "datadir.h"
 #include "die.h"
 #include "imageio.h"
@@ -30,6 +31,13 @@ struct renderer {
 	float *last_w;
 	bool have_blend;
 	bool transparent;
+	struct damage *damage;           /* what a change of weights redraws */
+	float *frame_w;                  /* the weights of the picture in the buffers */
+	bool have_frame;
+	bool full_redraw;                /* $IFACE_RENDER_FULL: redraw everything */
+	double margin;                   /* pixels around moved triangles: outline + rounding */
+	long frames;                     /* render_frame calls */
+	double redrawn;                  /* pixels drawn again, summed over them */
 };
 
 static char *read_text(const char *path)
@@ -358,6 +366,11 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	glBindTexture(GL_TEXTURE_BUFFER, r->delta_tex);
 	glActiveTexture(GL_TEXTURE0);
 	r->last_w = xcalloc((size_t)m->nshapes + 1, sizeof(float));
+	r->frame_w = xcalloc((size_t)m->nshapes + 1, sizeof(float));
+	r->damage = damage_new(m);
+	const char *full = getenv("IFACE_RENDER_FULL");
+	r->full_redraw = full && *full && strcmp(full, "0");
+	r->margin = fmax(0, ch->look.outline_width * r->h / 720.0) + 2;
 	if (glGetError() != GL_NO_ERROR)
 		die("OpenGL failed while setting up the renderer");
 	return r;
@@ -426,10 +439,26 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 {
 	const struct model *m = r->m;
 	const struct character_look *look = &r->ch->look;
+	/* only what the changed weights move is drawn again, inside a scissor
+	 * rectangle; the rest of the buffers keeps the last picture */
+	int rect[4] = { 0, 0, r->w, r->h };
+	enum damage_kind kind = DAMAGE_ALL;
+	if (r->have_frame && !r->full_redraw)
+		kind = damage_rect(r->damage, r->view_projection, r->w, r->h, r->margin, r->frame_w, w, rect);
+	r->frames++;
+	if (kind == DAMAGE_NONE)
+		return r->pixels;
+	if (kind == DAMAGE_ALL)
+		rect[0] = rect[1] = 0, rect[2] = r->w, rect[3] = r->h;
+	memcpy(r->frame_w, w, sizeof(float) * m->nshapes);
+	r->have_frame = true;
+	r->redrawn += (double)(rect[2] - rect[0]) * (rect[3] - rect[1]);
 	blend(r, w);
 
 	glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
 	glViewport(0, 0, r->w, r->h);
+	glEnable(GL_SCISSOR_TEST);
+	glScissor(rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
 	if (r->transparent)
 		glClearColor(0, 0, 0, 0);
 	else
@@ -467,10 +496,18 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 
 	glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo);
 	glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-	glBlitFramebuffer(0, 0, r->w, r->h, 0, 0, r->w, r->h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+	glBlitFramebuffer(rect[0], rect[1], rect[2], rect[3], rect[0], rect[1], rect[2], rect[3], GL_COLOR_BUFFER_BIT,
+	                  GL_NEAREST);
+	glDisable(GL_SCISSOR_TEST);
 	glBindFramebuffer(GL_FRAMEBUFFER, 0);
 	glFinish();
 	return r->pixels;
+}
+
+double render_redrawn(const struct renderer *r, long *calls)
+{
+	*calls = r->frames;
+	return r->redrawn / ((double)r->w * r->h);
 }
 
 void render_blend_readback(struct renderer *r, const float *w, float *position, float *normal)
@@ -493,6 +530,8 @@ void render_close(struct renderer *r)
 	if (!r)
 		return;
 	OSMesaDestroyContext(r->ctx);
+	damage_free(r->damage);
+	free(r->frame_w);
 	free(r->textures);
 	free(r->last_w);
 	free(r->pixels);

@@ -30,6 +30,9 @@ struct renderer *render_open(const struct character *ch, const struct model *m,
  * width x height premultiplied RGBA, rows from the top, valid until the
  * next call. */
 const unsigned char *render_frame(struct renderer *r, const float *w);
+/* How much render_frame drew again, in whole pictures summed over its
+ * calls so far (equal to *calls when every frame was drawn whole). */
+double render_redrawn(const struct renderer *r, long *calls);
 /* Only the blend pass: the vertex shader's blended positions and normals
  * (3 floats per vertex each), read back from the GPU (for tests). */
 void render_blend_readback(struct renderer *r, const float *w, float *position, float *normal);

@@ -1,5 +1,8 @@
-// imageio.cpp - OpenImageIO behind a C interface (see imageio.h).
-#include "imageio.h"
+// imageio-oiio.cpp - the image plugin: OpenImageIO behind the C interface
+// of imageio.h, built as a shared object of its own (iface-imageio.so) that
+// lib/imageio.c loads only when a run reads or writes an image (see
+// imageio_plugin.h).
+#include "imageio_plugin.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -33,13 +36,7 @@ static void set_err(char *err, size_t len, const std::string &msg)
 	}
 }
 
-bool imageio_can_write(const char *path)
-{
-	std::string e = extension(path);
-	return e == "png" || e == "exr" || e == "tif" || e == "tiff" || e == "jpg" || e == "jpeg";
-}
-
-bool imageio_write(const char *path, const char *format_name, int w, int h,
+static bool write_image(const char *path, const char *format_name, int w, int h,
                    const unsigned char *rgba, bool alpha, char *err, size_t errlen)
 {
 	std::string e = extension(format_name);
@@ -142,7 +139,7 @@ static unsigned char *read_from(std::unique_ptr<ImageInput> in, int *w, int *h, 
 	return out;
 }
 
-unsigned char *imageio_read(const char *path, int *w, int *h, char *err, size_t errlen)
+static unsigned char *read_file(const char *path, int *w, int *h, char *err, size_t errlen)
 {
 	auto in = ImageInput::open(path);
 	if (!in) {
@@ -152,7 +149,7 @@ unsigned char *imageio_read(const char *path, int *w, int *h, char *err, size_t 
 	return read_from(std::move(in), w, h, err, errlen);
 }
 
-unsigned char *imageio_read_memory(const void *data, size_t size, const char *name_hint,
+static unsigned char *read_memory(const void *data, size_t size, const char *name_hint,
                                    int *w, int *h, char *err, size_t errlen)
 {
 	Filesystem::IOMemReader proxy(data, size);
@@ -162,4 +159,11 @@ unsigned char *imageio_read_memory(const void *data, size_t size, const char *na
 		return nullptr;
 	}
 	return read_from(std::move(in), w, h, err, errlen);
+}
+
+extern "C" {
+extern const struct imageio_plugin iface_imageio_plugin;
+const struct imageio_plugin iface_imageio_plugin = {
+	IMAGEIO_PLUGIN_VERSION, write_image, read_file, read_memory,
+};
 }

@@ -1,0 +1,124 @@
+/* renderjob.c - frames from several renderers in threads, in order (see renderjob.h). */
+#include "renderjob.h"
+
+#include <pthread.h>
+#include <stdlib.h>
+
+#include "die.h"
+
+#define MAX_RENDERERS 8
+
+struct render_job {
+	const struct character *ch;
+	const struct model *m;
+	struct render_options opt;
+	struct renderer *r[MAX_RENDERERS];
+	int nr;
+	/* the run in progress */
+	pthread_mutex_t lock;
+	pthread_cond_t turn;
+	long next, delivered, last;
+	render_weights_fn *weights;
+	render_deliver_fn *deliver;
+	void *ctx;
+};
+
+struct render_job *render_job_open(const struct character *ch, const struct model *m,
+                                   const struct render_options *opt)
+{
+	struct render_job *j = xcalloc(1, sizeof *j);
+	j->ch = ch;
+	j->m = m;
+	j->opt = *opt;
+	j->r[j->nr++] = render_open(ch, m, opt);
+	pthread_mutex_init(&j->lock, NULL);
+	pthread_cond_init(&j->turn, NULL);
+	return j;
+}
+
+/* Take frames until none is left; hand each over when its turn comes. */
+static void work(struct render_job *j, struct renderer *r)
+{
+	float w[MAX_SHAPES];
+	for (;;) {
+		pthread_mutex_lock(&j->lock);
+		long n = j->next++;
+		pthread_mutex_unlock(&j->lock);
+		if (n > j->last)
+			return;
+		j->weights(j->ctx, n, w);
+		const unsigned char *px = render_frame(r, w);
+		pthread_mutex_lock(&j->lock);
+		while (j->delivered != n)
+			pthread_cond_wait(&j->turn, &j->lock);
+		pthread_mutex_unlock(&j->lock);
+		j->deliver(j->ctx, n, px);
+		pthread_mutex_lock(&j->lock);
+		j->delivered = n + 1;
+		pthread_cond_broadcast(&j->turn);
+		pthread_mutex_unlock(&j->lock);
+	}
+}
+
+struct worker { struct render_job *j; int slot; };
+
+static void *worker_main(void *arg)
+{
+	struct worker *wk = arg;
+	struct render_job *j = wk->j;
+	struct renderer *r = render_open(j->ch, j->m, &j->opt);
+	j->r[wk->slot] = r;
+	work(j, r);
+	return NULL;
+}
+
+void render_job_run(struct render_job *j, int nthreads, long first, long last, render_weights_fn *weights,
+                    render_deliver_fn *deliver, void *ctx)
+{
+	j->next = j->delivered = first;
+	j->last = last;
+	j->weights = weights;
+	j->deliver = deliver;
+	j->ctx = ctx;
+	if (nthreads > MAX_RENDERERS)
+		nthreads = MAX_RENDERERS;
+	/* more renderers than frames would only compile shaders */
+	if (nthreads > last - first + 1)
+		nthreads = (int)(last - first + 1);
+	pthread_t tid[MAX_RENDERERS];
+	struct worker wk[MAX_RENDERERS];
+	int started = 0;
+	for (int k = j->nr; k < nthreads; k++) {
+		wk[started] = (struct worker){ j, k };
+		if (pthread_create(&tid[started], NULL, worker_main, &wk[started]) != 0)
+			break;   /* fewer threads, same pictures */
+		started++;
+	}
+	work(j, j->r[0]);
+	for (int k = 0; k < started; k++)
+		pthread_join(tid[k], NULL);
+	j->nr += started;
+}
+
+double render_job_redrawn(const struct render_job *j)
+{
+	double sum = 0;
+	long calls = 0;
+	for (int k = 0; k < j->nr; k++) {
+		long c;
+		sum += render_redrawn(j->r[k], &c);
+		calls += c;
+	}
+	return calls ? sum / calls : 0;
+}
+
+void render_job_close(struct render_job *j)
+{
+	if (!j)
+		return;
+	for (int k = 0; k < j->nr; k++)
+		render_close(j->r[k]);
+	pthread_mutex_destroy(&j->lock);
+	pthread_cond_destroy(&j->turn);
+	free(j);
+}
