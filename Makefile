@@ -76,8 +76,9 @@ $(SCRIPT_PROGS): $(BIN)/%: scripts/%
 	install -m 755 $< $@
 
 # A source that moved away (lib/imageio.cpp is now plugins/imageio-oiio.cpp)
-# must not stop a build whose old dependency files still name it.
-lib/%.cpp: ;
+# must not stop a build whose old dependency files still name it (only this
+# name: a pattern would let make build every missing .d from a .cpp).
+lib/imageio.cpp: ;
 
 $(BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
