@@ -435,6 +435,9 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 				die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
 				          duration, ((double)(need - 1) * base.shift + base.window) / base.rate);
 		}
+		/* all warps of the model in one pass (one spectrum per frame) */
+		struct mfcc_features *feat = xcalloc((size_t)req->nwarps, sizeof *feat);
+		mfcc_compute_warps(&base, req->warps, req->nwarps, samples, audio.count, feat);
 		for (int w = 0; w < req->nwarps; w++, k++) {
 			struct job *j = &jobs[k];
 			j->set = &req->models[m];
@@ -442,7 +445,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			j->warp = req->warps[w];
 			j->cfg = base;
 			j->cfg.warp = req->warps[w];
-			mfcc_compute(&j->cfg, samples, audio.count, &j->feat);
+			j->feat = feat[w];
 			j->phones = (const char *const *)mp[m].phones;
 			j->nphones = mp[m].n;
 			j->energy = energy;
@@ -452,6 +455,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			if (req->beam > 0)
 				j->free_opt.beam = req->beam;
 		}
+		free(feat);
 	}
 	double t_feat = now();
 	pthread_t *th = xcalloc(njobs, sizeof *th);

@@ -85,6 +85,13 @@ void melbank_init_warped(struct melbank *mb, int nfft, int rate, int nchan, doub
 		mb->lowt[k] = (float)((cf[lc + 1] - m) / (cf[lc + 1] - lo_c));
 	}
 	free(cf);
+	/* lochan never decreases over the used bins */
+	mb->edge = xmalloc(sizeof(int) * (size_t)(nchan + 2));
+	for (int c = 0, k = klo; c <= nchan + 1; c++) {
+		while (k <= khi && mb->lochan[k] < c)
+			k++;
+		mb->edge[c] = k;
+	}
 }
 
 void melbank_free(struct melbank *mb)
@@ -92,23 +99,24 @@ void melbank_free(struct melbank *mb)
 	free(mb->lochan);
 	free(mb->lowt);
 	free(mb->centre_hz);
+	free(mb->edge);
 	memset(mb, 0, sizeof *mb);
 }
 
 void melbank_apply(const struct melbank *mb, const float *spectrum, double *out)
 {
-	/* accumulate into channels 1..nchan (HTK numbering), out[] is 0-based */
-	for (int c = 0; c < mb->nchan; c++)
-		out[c] = 0;
-	for (int k = mb->klo; k <= mb->khi; k++) {
-		int lc = mb->lochan[k];
-		if (lc < 0)
-			continue;
-		double e = spectrum[k], lo = mb->lowt[k] * e;
-		if (lc > 0)
-			out[lc - 1] += lo;
-		if (lc < mb->nchan)
-			out[lc] += e - lo;
+	/* channel by channel, each summed over its bins in bin order (the
+	 * order HTK's bin-by-bin loop adds them in, so the same doubles):
+	 * rising edge (1 - lowt) e, then falling edge lowt e */
+	for (int c = 0; c < mb->nchan; c++) {
+		double sum = 0;
+		for (int k = mb->edge[c]; k < mb->edge[c + 1]; k++) {
+			double e = spectrum[k];
+			sum += e - mb->lowt[k] * e;
+		}
+		for (int k = mb->edge[c + 1]; k < mb->edge[c + 2]; k++)
+			sum += mb->lowt[k] * (double)spectrum[k];
+		out[c] = sum;
 	}
 }
 

@@ -15,6 +15,10 @@ struct melbank {
 	int *lochan;     /* per bin: the channel below it (0..nchan), -1 unused; 0 = none below */
 	float *lowt;     /* per bin: its weight toward lochan (1 - weight goes above) */
 	double *centre_hz;  /* per channel 1..nchan (index 0 unused) */
+	/* per 0-based channel c: its rising bins (lochan == c) are
+	 * [edge[c], edge[c+1]), its falling ones (lochan == c+1)
+	 * [edge[c+1], edge[c+2]); nchan + 2 entries */
+	int *edge;
 };
 
 /* lo_hz < 0: no low cut-off (HTK: from bin 1); hi_hz <= 0: up to rate/2. */

@@ -115,105 +115,116 @@ void mfcc_frame_energy(const struct mfcc_config *cfg, const float *samples, size
 		out[t] = (float)log_energy(samples + t * (size_t)cfg->shift, cfg->window);
 }
 
-/* Regression deltas of columns [src, src+len) into [dst, dst+len). */
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+__attribute__((target("avx2")))
+static int magnitudes_avx(const fftwf_complex *spec, int nbins, float *mag)
+{
+	int k = 0;
+	for (; k + 4 <= nbins; k += 4) {
+		__m256 ri = _mm256_loadu_ps(&spec[k][0]);                  /* r0 i0 r1 i1 | r2 i2 r3 i3 */
+		__m256d lo = _mm256_cvtps_pd(_mm256_castps256_ps128(ri)); /* r0 i0 r1 i1 */
+		__m256d hi = _mm256_cvtps_pd(_mm256_extractf128_ps(ri, 1));
+		__m256d sqlo = _mm256_mul_pd(lo, lo), sqhi = _mm256_mul_pd(hi, hi);
+		/* r*r + i*i per bin: hadd gives (lo0+lo1, hi0+hi1, lo2+lo3, hi2+hi3) */
+		__m256d p = _mm256_hadd_pd(sqlo, sqhi);
+		p = _mm256_permute4x64_pd(p, 0xd8);   /* bins 0 2 1 3 -> 0 1 2 3 */
+		_mm_storeu_ps(mag + k, _mm256_cvtpd_ps(_mm256_sqrt_pd(p)));
+	}
+	return k;
+}
+#endif
+
+typedef float v4f __attribute__((vector_size(16)));
+typedef double v2d __attribute__((vector_size(16)));
+
+/* y[i] = (x[i] - k x[i-1]) w[i], y[0] = k0 x[0] w[0]: pre-emphasis and
+ * window in one pass, four samples at a time (SSE; per sample the same
+ * float operations as the scalar loops). */
+static void preemph_window(const float *restrict x, float *restrict y, int N, float k, float k0, const float *restrict w)
+{
+	int i = 1;
+	for (; i + 4 <= N; i += 4) {
+		v4f a, b, c;
+		memcpy(&a, x + i, sizeof a);
+		memcpy(&b, x + i - 1, sizeof b);
+		memcpy(&c, w + i, sizeof c);
+		a = (a - b * k) * c;
+		memcpy(y + i, &a, sizeof a);
+	}
+	for (; i < N; i++)
+		y[i] = (x[i] - x[i - 1] * k) * w[i];
+	y[0] = x[0] * k0 * w[0];
+}
+
+/* c[i] = sum_j fb[j] dct[j*nceps + i], each sum in j order (two ceps
+ * side by side). */
+static void cepstra(const double *fb, int nchan, const double *dct, int nceps, double *c)
+{
+	int i = 0;
+	for (; i + 2 <= nceps; i += 2) {
+		v2d acc = { 0, 0 };
+		for (int j = 0; j < nchan; j++) {
+			v2d d;
+			memcpy(&d, dct + j * nceps + i, sizeof d);
+			acc += fb[j] * d;
+		}
+		memcpy(c + i, &acc, sizeof acc);
+	}
+	for (; i < nceps; i++) {
+		double acc = 0;
+		for (int j = 0; j < nchan; j++)
+			acc += fb[j] * dct[j * nceps + i];
+		c[i] = acc;
+	}
+}
+
+/* Regression deltas of columns [src, src+len) into [dst, dst+len): each
+ * value summed over th = 1..win in that order (the columns side by side,
+ * which vectorises; the sums are the same doubles). */
 static void deltas(float *v, size_t T, int stride, int src, int dst, int len, int win)
 {
 	double B = 0;
 	for (int th = 1; th <= win; th++)
 		B += th * th;
-	for (size_t t = 0; t < T; t++)
-		for (int n = 0; n < len; n++) {
-			double sum = 0;
-			for (int th = 1; th <= win; th++) {
-				size_t a = t >= (size_t)th ? t - (size_t)th : 0;
-				size_t b = t + (size_t)th < T ? t + (size_t)th : T - 1;
-				sum += th * ((double)v[b * stride + src + n] - v[a * stride + src + n]);
-			}
-			v[t * stride + dst + n] = (float)(sum / (2.0 * B));
+	double *sum = xmalloc(sizeof(double) * (size_t)len);
+	for (size_t t = 0; t < T; t++) {
+		for (int n = 0; n < len; n++)
+			sum[n] = 0;
+		for (int th = 1; th <= win; th++) {
+			size_t a = t >= (size_t)th ? t - (size_t)th : 0;
+			size_t b = t + (size_t)th < T ? t + (size_t)th : T - 1;
+			const float *vb = v + b * stride + src, *va = v + a * stride + src;
+			for (int n = 0; n < len; n++)
+				sum[n] += th * ((double)vb[n] - va[n]);
 		}
+		for (int n = 0; n < len; n++)
+			v[t * stride + dst + n] = (float)(sum[n] / (2.0 * B));
+	}
+	free(sum);
 }
 
-void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n, struct mfcc_features *out)
+/* mag[k] = |X_k| (or |X_k|^2 with use_power) of nbins complex values,
+ * the square in double as before, four at a time where AVX2 is there
+ * (vsqrtpd rounds like sqrtsd, and r*r + i*i is i*i + r*r). */
+static void magnitudes(const fftwf_complex *spec, int nbins, bool power, float *mag)
 {
-	memset(out, 0, sizeof *out);
-	out->dim = mfcc_dim(cfg);
-	if (cfg->own) {
-		out->data = cfg->own->hooks->features(cfg->own, samples, n, cfg->warp, &out->nframes);
-		return;
+	int k = 0;
+#if defined(__x86_64__) && defined(__GNUC__)
+	if (!power && __builtin_cpu_supports("avx2"))
+		k = magnitudes_avx(spec, nbins, mag);
+#endif
+	for (; k < nbins; k++) {
+		double p = (double)spec[k][0] * spec[k][0] + (double)spec[k][1] * spec[k][1];
+		mag[k] = (float)(power ? p : sqrt(p));
 	}
-	size_t T = frame_count(cfg, n);
-	out->nframes = T;
-	if (T == 0)
-		return;
-	int N = cfg->window, nfft = 2;
-	while (nfft < N)
-		nfft *= 2;
-	int B = base_len(cfg), full = B * (1 + !!(cfg->kind & HMM_QUAL_D) + !!(cfg->kind & HMM_QUAL_A));
-	float *work = xmalloc(sizeof(float) * T * (size_t)full);
-	float *frame = fftwf_malloc(sizeof(float) * (size_t)nfft);
-	fftwf_complex *spec = fftwf_malloc(sizeof(fftwf_complex) * (size_t)(nfft / 2 + 1));
-	fftwf_plan plan = fftwf_plan_dft_r2c_1d(nfft, frame, spec, FFTW_ESTIMATE);
-	float *mag = xmalloc(sizeof(float) * (size_t)(nfft / 2 + 1));
-	double *fb = xmalloc(sizeof(double) * (size_t)cfg->nchan);
-	double *ham = xmalloc(sizeof(double) * (size_t)N);
-	for (int i = 0; i < N; i++)
-		ham[i] = 0.54 - 0.46 * cos(2 * M_PI * i / (N - 1));
-	double *dct = xmalloc(sizeof(double) * (size_t)cfg->nceps * (size_t)cfg->nchan);
-	for (int i = 1; i <= cfg->nceps; i++)
-		for (int j = 1; j <= cfg->nchan; j++)
-			dct[(i - 1) * cfg->nchan + j - 1] = cos(M_PI * i / cfg->nchan * (j - 0.5));
-	double sqrt2var = sqrt(2.0 / cfg->nchan);
-	double *lift = xmalloc(sizeof(double) * (size_t)cfg->nceps);
-	for (int i = 0; i < cfg->nceps; i++)
-		lift[i] = sqrt2var * (cfg->lifter > 0 ? 1.0 + cfg->lifter / 2.0 * sin((i + 1) * M_PI / cfg->lifter) : 1.0);
-	struct melbank mb;
-	melbank_init_warped(&mb, nfft, cfg->rate, cfg->nchan, cfg->lo_hz, cfg->hi_hz,
-	                    cfg->warp, cfg->warp_lower, cfg->warp_upper);
+}
 
-	for (size_t t = 0; t < T; t++) {
-		const float *x = samples + t * (size_t)cfg->shift;
-		for (int i = 0; i < N; i++)
-			frame[i] = x[i];
-		if (cfg->zero_mean) {
-			double m = 0;
-			for (int i = 0; i < N; i++) m += frame[i];
-			m /= N;
-			for (int i = 0; i < N; i++) frame[i] -= (float)m;
-		}
-		double energy = cfg->raw_energy ? log_energy(frame, N) : 0;
-		for (int i = N - 1; i >= 1; i--)
-			frame[i] -= frame[i - 1] * (float)cfg->preemph;
-		frame[0] *= (float)(1.0 - cfg->preemph);
-		for (int i = 0; i < N; i++)
-			frame[i] *= (float)ham[i];
-		if (!cfg->raw_energy)
-			energy = log_energy(frame, N);
-		for (int i = N; i < nfft; i++)
-			frame[i] = 0;
-		fftwf_execute(plan);
-		for (int k = 0; k <= nfft / 2; k++) {
-			double p = (double)spec[k][0] * spec[k][0] + (double)spec[k][1] * spec[k][1];
-			mag[k] = (float)(cfg->use_power ? p : sqrt(p));
-		}
-		melbank_apply(&mb, mag, fb);
-		for (int j = 0; j < cfg->nchan; j++)
-			fb[j] = log(fb[j] < 1.0 ? 1.0 : fb[j]);
-		float *v = work + t * (size_t)full;
-		for (int i = 0; i < cfg->nceps; i++) {
-			double c = 0;
-			for (int j = 0; j < cfg->nchan; j++)
-				c += fb[j] * dct[i * cfg->nchan + j];
-			v[i] = (float)(c * lift[i]);
-		}
-		int p = cfg->nceps;
-		if (cfg->kind & HMM_QUAL_0) {
-			double s = 0;
-			for (int j = 0; j < cfg->nchan; j++) s += fb[j];
-			v[p++] = (float)(s * sqrt2var);
-		}
-		if (cfg->kind & HMM_QUAL_E)
-			v[p++] = (float)energy;
-	}
+/* Enormal, deltas, CMN and the assembly of one warp's static features
+ * work (T frames of full values) into out. */
+static void finish_features(const struct mfcc_config *cfg, float *work, size_t T, int full, struct mfcc_features *out)
+{
+	int B = base_len(cfg);
 	if ((cfg->kind & HMM_QUAL_E) && cfg->enormal) {
 		int e = B - 1;
 		float mx = work[e];
@@ -251,14 +262,156 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
 			o[k++] = v[i];
 		}
 	}
-	melbank_free(&mb);
+}
+
+void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n, struct mfcc_features *out)
+{
+	mfcc_compute_warps(cfg, &cfg->warp, 1, samples, n, out);
+}
+
+void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int nw, const float *samples, size_t n,
+                        struct mfcc_features *out)
+{
+	for (int w = 0; w < nw; w++) {
+		memset(&out[w], 0, sizeof out[w]);
+		out[w].dim = mfcc_dim(cfg);
+	}
+	if (cfg->own) {
+		for (int w = 0; w < nw; w++)
+			out[w].data = cfg->own->hooks->features(cfg->own, samples, n, warps[w], &out[w].nframes);
+		return;
+	}
+	size_t T = frame_count(cfg, n);
+	for (int w = 0; w < nw; w++)
+		out[w].nframes = T;
+	if (T == 0)
+		return;
+	int N = cfg->window, nfft = 2;
+	while (nfft < N)
+		nfft *= 2;
+	int nbins = nfft / 2 + 1, nchan = cfg->nchan, nceps = cfg->nceps;
+	int B = base_len(cfg), full = B * (1 + !!(cfg->kind & HMM_QUAL_D) + !!(cfg->kind & HMM_QUAL_A));
+	float **work = xmalloc(sizeof(float *) * (size_t)nw);
+	struct melbank *mb = xmalloc(sizeof *mb * (size_t)nw);
+	for (int w = 0; w < nw; w++) {
+		work[w] = xmalloc(sizeof(float) * T * (size_t)full);
+		melbank_init_warped(&mb[w], nfft, cfg->rate, nchan, cfg->lo_hz, cfg->hi_hz,
+		                    warps[w], cfg->warp_lower, cfg->warp_upper);
+	}
+	float *frame = fftwf_malloc(sizeof(float) * (size_t)nfft);
+	fftwf_complex *spec = fftwf_malloc(sizeof(fftwf_complex) * (size_t)nbins);
+	fftwf_plan plan = fftwf_plan_dft_r2c_1d(nfft, frame, spec, FFTW_ESTIMATE);
+	float *mag = xmalloc(sizeof(float) * (size_t)nbins);
+	double *fb = xmalloc(sizeof(double) * (size_t)nchan), *c = xmalloc(sizeof(double) * (size_t)nceps);
+	float *ham = xmalloc(sizeof(float) * (size_t)N), *zm = xmalloc(sizeof(float) * (size_t)N);
+	for (int i = 0; i < N; i++)
+		ham[i] = (float)(0.54 - 0.46 * cos(2 * M_PI * i / (N - 1)));
+	/* transposed: dct[j*nceps + i] = cos(pi (i+1) / nchan (j + 0.5)) */
+	double *dct = xmalloc(sizeof(double) * (size_t)nceps * (size_t)nchan);
+	for (int i = 1; i <= nceps; i++)
+		for (int j = 1; j <= nchan; j++)
+			dct[(j - 1) * nceps + i - 1] = cos(M_PI * i / nchan * (j - 0.5));
+	double sqrt2var = sqrt(2.0 / nchan);
+	double *lift = xmalloc(sizeof(double) * (size_t)nceps);
+	for (int i = 0; i < nceps; i++)
+		lift[i] = sqrt2var * (cfg->lifter > 0 ? 1.0 + cfg->lifter / 2.0 * sin((i + 1) * M_PI / cfg->lifter) : 1.0);
+	float k = (float)cfg->preemph, k0 = (float)(1.0 - cfg->preemph);
+
+	for (size_t t = 0; t < T; t++) {
+		const float *x = samples + t * (size_t)cfg->shift;
+		double energy = 0;
+		if (cfg->zero_mean) {
+			double m = 0;
+			for (int i = 0; i < N; i++) m += x[i];
+			m /= N;
+			for (int i = 0; i < N; i++) zm[i] = x[i] - (float)m;
+			x = zm;
+		}
+		if (cfg->raw_energy)
+			energy = log_energy(x, N);
+		preemph_window(x, frame, N, k, k0, ham);
+		if (!cfg->raw_energy)
+			energy = log_energy(frame, N);
+		for (int i = N; i < nfft; i++)
+			frame[i] = 0;
+		fftwf_execute(plan);
+		magnitudes(spec, nbins, cfg->use_power, mag);
+		/* every warp from the same spectrum */
+		for (int w = 0; w < nw; w++) {
+			melbank_apply(&mb[w], mag, fb);
+			for (int j = 0; j < nchan; j++)
+				fb[j] = log(fb[j] < 1.0 ? 1.0 : fb[j]);
+			cepstra(fb, nchan, dct, nceps, c);
+			float *v = work[w] + t * (size_t)full;
+			for (int i = 0; i < nceps; i++)
+				v[i] = (float)(c[i] * lift[i]);
+			int p = nceps;
+			if (cfg->kind & HMM_QUAL_0) {
+				double s0 = 0;
+				for (int j = 0; j < nchan; j++) s0 += fb[j];
+				v[p++] = (float)(s0 * sqrt2var);
+			}
+			if (cfg->kind & HMM_QUAL_E)
+				v[p++] = (float)energy;
+		}
+	}
+	for (int w = 0; w < nw; w++) {
+		finish_features(cfg, work[w], T, full, &out[w]);
+		melbank_free(&mb[w]);
+		free(work[w]);
+	}
 	fftwf_destroy_plan(plan);
 	fftwf_free(frame);
 	fftwf_free(spec);
+	free(work);
+	free(mb);
 	free(mag);
 	free(fb);
+	free(c);
 	free(ham);
+	free(zm);
 	free(dct);
 	free(lift);
-	free(work);
+}
+
+double mfcc_log_volume(const struct mfcc_features *f)
+{
+	size_t T = f->nframes, d = (size_t)f->dim;
+	if (T <= d || d == 0)
+		return NAN;
+	double *mean = xcalloc(d, sizeof(double)), *cov = xcalloc(d * d, sizeof(double));
+	for (size_t t = 0; t < T; t++)
+		for (size_t i = 0; i < d; i++)
+			mean[i] += f->data[t * d + i];
+	for (size_t i = 0; i < d; i++)
+		mean[i] /= (double)T;
+	for (size_t t = 0; t < T; t++) {
+		const float *x = f->data + t * d;
+		for (size_t i = 0; i < d; i++)
+			for (size_t j = 0; j <= i; j++)
+				cov[i * d + j] += (x[i] - mean[i]) * (x[j] - mean[j]);
+	}
+	/* Cholesky of the lower triangle: log det = 2 sum log L_ii */
+	double logdet = 0;
+	for (size_t j = 0; j < d && !isnan(logdet); j++) {
+		double s = cov[j * d + j] / (double)T;
+		for (size_t k = 0; k < j; k++)
+			s -= cov[j * d + k] * cov[j * d + k];
+		if (!(s > 0)) {
+			logdet = NAN;
+			break;
+		}
+		double l = sqrt(s);
+		cov[j * d + j] = l;
+		logdet += 2 * log(l);
+		for (size_t i = j + 1; i < d; i++) {
+			double v = cov[i * d + j] / (double)T;
+			for (size_t k = 0; k < j; k++)
+				v -= cov[i * d + k] * cov[j * d + k];
+			cov[i * d + j] = v / l;
+		}
+	}
+	free(mean);
+	free(cov);
+	return 0.5 * logdet;
 }

@@ -54,6 +54,18 @@ struct mfcc_features {
 /* Features of n samples (at cfg->rate, on the 16-bit scale).  Fewer
  * samples than one window give no frames. */
 void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n, struct mfcc_features *out);
+/* The same for nw warp factors at once (cfg->warp ignored): out[w] gets
+ * warps[w]'s features.  The spectrum of each frame is computed once and
+ * only the filterbank differs, so four warps cost little more than one. */
+void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int nw, const float *samples, size_t n,
+                        struct mfcc_features *out);
+/* Half the log-determinant of the features' covariance over their frames:
+ * the log of the volume they spread over.  For features y = A x of the
+ * same signal under two front ends that differ by a linear map A (VTLN
+ * warps, to first order), the difference of two such volumes is
+ * log |det A|, the log-Jacobian that makes their likelihoods comparable.
+ * NAN with fewer frames than dimensions or a singular covariance. */
+double mfcc_log_volume(const struct mfcc_features *f);
 /* Vector size cfg produces. */
 int mfcc_dim(const struct mfcc_config *cfg);
 /* Log energy of every frame (raw frame, before pre-emphasis), for
