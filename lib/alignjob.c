@@ -367,6 +367,39 @@ static void report_bad(const struct align_result *r, const struct mfcc_config *c
 	}
 }
 
+/* Log-likelihoods of one model under different VTLN warps are densities
+ * of different features of the same audio: comparable only with the
+ * log-Jacobian of the feature transform, T log |det A|, added (without it
+ * a warp that squeezes the features together scores higher for that
+ * alone, which made adult voices choose 0.94).  The warps differ, to first
+ * order, by a linear map A of the cepstra, so that the features'
+ * covariances are A S Aᵀ and S: log |det A| is the difference of their log
+ * volumes (mfcc_log_volume), measured on this utterance against the
+ * model's warp nearest 1.  (The analytic A of the warped filterbank,
+ * Pitz & Ney's, was tried too: it penalised every warp, children's as
+ * well, and lost accuracy at 0 dB.)  jac[k] = 0 for the reference warp,
+ * for a model decoded with one warp, and where a volume cannot be
+ * measured. */
+static void vtln_jacobians(const struct job *jobs, size_t njobs, double *jac)
+{
+	for (size_t k = 0; k < njobs; k++) {
+		size_t ref = k;
+		int same = 0;
+		for (size_t i = 0; i < njobs; i++)
+			if (jobs[i].model_index == jobs[k].model_index) {
+				same++;
+				if (fabs(jobs[i].warp - 1) < fabs(jobs[ref].warp - 1))
+					ref = i;
+			}
+		jac[k] = 0;
+		if (same < 2 || ref == k || jobs[k].res.fallback)
+			continue;
+		double v = mfcc_log_volume(&jobs[k].feat), v0 = mfcc_log_volume(&jobs[ref].feat);
+		if (isfinite(v) && isfinite(v0))
+			jac[k] = (double)jobs[k].feat.nframes * (v - v0);
+	}
+}
+
 void align_request_run(struct align_request *req, struct phone_seq *seq)
 {
 	double t0 = now();
@@ -471,9 +504,12 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	free(th);
 
 	double t_search = now();
+	double *jac = xcalloc(njobs, sizeof *jac);
+	if (!silent)
+		vtln_jacobians(jobs, njobs, jac);
 	size_t best = 0;
 	for (size_t k = 1; k < njobs && !silent; k++)
-		if (jobs[k].res.total > jobs[best].res.total)
+		if (jobs[k].res.total + jac[k] > jobs[best].res.total + jac[best])
 			best = k;
 	if (mp[jobs[best].model_index].origin)
 		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
@@ -500,8 +536,8 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
 	if (njobs > 1 && !silent) {
 		for (size_t k = 0; k < njobs; k++)
-			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[jobs[k].model_index]),
-			                  jobs[k].warp, jobs[k].res.total);
+			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f", base_name(req->model_paths[jobs[k].model_index]),
+			                  jobs[k].warp, jobs[k].res.total, jac[k]);
 	}
 
 	if (req->timing)
@@ -511,6 +547,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		        1e3 * t_audio, 1e3 * (t_feat - t_text - req->load_seconds - t_audio), 1e3 * (t_search - t_feat), njobs,
 		        1e3 * (t_search - t_text - req->load_seconds - t_audio) / (duration > 0 ? duration : 1) / (double)njobs,
 		        r->peak_bytes / 1e6);
+	free(jac);
 	for (size_t k = 0; k < njobs; k++) {
 		mfcc_features_free(&jobs[k].feat);
 		align_result_free(&jobs[k].res);
