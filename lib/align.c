@@ -163,14 +163,20 @@ static void graph_build(struct graph *g, const struct hmm_set *set, const char *
 	g->reach = xmalloc(sizeof(int) * (size_t)total);
 	g->pred_start = xmalloc(sizeof(int) * (size_t)(total + 1));
 	size_t pcap = 0, np = 0;
+	/* a slot can start the utterance when only optional ones precede it,
+	 * end it when only optional ones follow */
+	size_t first_phone = g->nslots, last_phone = 0;
+	for (size_t k = 0; k < g->nslots; k++)
+		if (!optional(&g->slots[k])) {
+			if (first_phone == g->nslots) first_phone = k;
+			last_phone = k;
+		}
 	for (size_t j = 0; j < g->nslots; j++) {
 		const struct slot *sj = &g->slots[j];
 		const struct hmm_model *mj = &set->models[sj->model];
 		const float *aj = set->trans[mj->trans].logp;
 		int nj = mj->n;
-		bool start_ok = true, final_ok = true;
-		for (size_t k = 0; k < j; k++) start_ok &= optional(&g->slots[k]);
-		for (size_t k = j + 1; k < g->nslots; k++) final_ok &= optional(&g->slots[k]);
+		bool start_ok = j <= first_phone, final_ok = j >= last_phone;
 		for (int s = 1; s <= sj->nem; s++) {
 			int v = sj->base + s - 1;
 			g->state_slot[v] = (int)j;
@@ -427,11 +433,21 @@ void align_run(const struct hmm_set *set, const float *frames, size_t nframes,
 		even_split(&g, nframes, energy, path);
 		out->fallback = true;
 	}
-	/* segments and scores along the path */
+	/* segments and scores along the path (the scorer's numbers are
+	 * hmm_state_loglik's, vectorised) */
 	double acoustic = 0, total = 0;
+	struct hmm_scorer sc;
+	hmm_scorer_init(&sc, set);
 	for (size_t t = 0; t < nframes; t++) {
 		int v = path[t], slot = g.state_slot[v];
-		double b = hmm_state_loglik(set, g.state_hmm[v], frames + t * (size_t)set->dim);
+		const float *x = frames + t * (size_t)set->dim;
+		double b;
+		if (set->hooks) {
+			b = hmm_state_loglik(set, g.state_hmm[v], x);
+		} else {
+			hmm_scorer_frame(&sc, (long)t, x);
+			b = hmm_scorer_state(&sc, g.state_hmm[v]);
+		}
 		acoustic += b;
 		struct align_seg *last = out->count ? &out->segs[out->count - 1] : NULL;
 		if (!last || strcmp(last->name, g.slots[slot].name) != 0 || t == 0
@@ -460,6 +476,7 @@ void align_run(const struct hmm_set *set, const float *frames, size_t nframes,
 		total += g.final[path[nframes - 1]];
 	for (size_t i = 0; i < out->count; i++)
 		out->segs[i].score /= (double)out->segs[i].frames;
+	hmm_scorer_free(&sc);
 	out->acoustic = acoustic;
 	out->total = total + acoustic;
 	free(path);

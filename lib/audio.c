@@ -104,6 +104,11 @@ void audio_read(struct audio *a, const char *path, int rate)
 
 	size_t frames = 0, cap = 0;
 	float *mono = NULL;
+	/* the whole length at once when the file says it: growing a large
+	 * buffer by doubling moves it, and on some machines every page moved
+	 * costs a fault again at its next touch (61 ms for 10 minutes) */
+	if (info.frames > 0 && info.frames < ((sf_count_t)1 << 30))
+		GROW(mono, cap, (size_t)info.frames + 1);
 	float *block = xmalloc(sizeof(float) * 4096 * (size_t)info.channels);
 	for (;;) {
 		sf_count_t got = sf_readf_float(sf, block, 4096);
