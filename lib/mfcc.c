@@ -1,13 +1,13 @@
-/* mfcc.c - HTK/Julius-compatible MFCC front end (see mfcc.h).  FFTW's
- * planner is not thread-safe: compute features in one thread. */
+/* mfcc.c - HTK/Julius-compatible MFCC front end (see mfcc.h); its FFT is
+ * fft.h's, planned per call in microseconds (safe in any thread). */
 #include "mfcc.h"
 
-#include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "die.h"
+#include "fft.h"
 #include "melbank.h"
 
 void mfcc_config_for_model(struct mfcc_config *cfg, const struct hmm_set *set)
@@ -118,7 +118,7 @@ void mfcc_frame_energy(const struct mfcc_config *cfg, const float *samples, size
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 __attribute__((target("avx2")))
-static int magnitudes_avx(const fftwf_complex *spec, int nbins, float *mag)
+static int magnitudes_avx(const float (*spec)[2], int nbins, float *mag)
 {
 	int k = 0;
 	for (; k + 4 <= nbins; k += 4) {
@@ -207,7 +207,7 @@ static void deltas(float *v, size_t T, int stride, int src, int dst, int len, in
 /* mag[k] = |X_k| (or |X_k|^2 with use_power) of nbins complex values,
  * the square in double as before, four at a time where AVX2 is there
  * (vsqrtpd rounds like sqrtsd, and r*r + i*i is i*i + r*r). */
-static void magnitudes(const fftwf_complex *spec, int nbins, bool power, float *mag)
+static void magnitudes(const float (*spec)[2], int nbins, bool power, float *mag)
 {
 	int k = 0;
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -298,9 +298,10 @@ void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int 
 		melbank_init_warped(&mb[w], nfft, cfg->rate, nchan, cfg->lo_hz, cfg->hi_hz,
 		                    warps[w], cfg->warp_lower, cfg->warp_upper);
 	}
-	float *frame = fftwf_malloc(sizeof(float) * (size_t)nfft);
-	fftwf_complex *spec = fftwf_malloc(sizeof(fftwf_complex) * (size_t)nbins);
-	fftwf_plan plan = fftwf_plan_dft_r2c_1d(nfft, frame, spec, FFTW_ESTIMATE);
+	float *frame = xmalloc(sizeof(float) * (size_t)nfft);
+	float (*spec)[2] = xmalloc(sizeof *spec * (size_t)nbins);
+	struct rfft fft;
+	rfft_init(&fft, nfft);
 	float *mag = xmalloc(sizeof(float) * (size_t)nbins);
 	double *fb = xmalloc(sizeof(double) * (size_t)nchan), *c = xmalloc(sizeof(double) * (size_t)nceps);
 	float *ham = xmalloc(sizeof(float) * (size_t)N), *zm = xmalloc(sizeof(float) * (size_t)N);
@@ -334,7 +335,7 @@ void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int 
 			energy = log_energy(frame, N);
 		for (int i = N; i < nfft; i++)
 			frame[i] = 0;
-		fftwf_execute(plan);
+		rfft_forward(&fft, frame, spec);
 		magnitudes(spec, nbins, cfg->use_power, mag);
 		/* every warp from the same spectrum */
 		for (int w = 0; w < nw; w++) {
@@ -360,9 +361,9 @@ void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int 
 		melbank_free(&mb[w]);
 		free(work[w]);
 	}
-	fftwf_destroy_plan(plan);
-	fftwf_free(frame);
-	fftwf_free(spec);
+	rfft_free(&fft);
+	free(frame);
+	free(spec);
 	free(work);
 	free(mb);
 	free(mag);
