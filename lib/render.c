@@ -32,10 +32,13 @@ struct renderer {
 	bool have_blend;
 	bool transparent;
 	struct damage *damage;           /* what a change of weights redraws */
+	GLuint cull_ibo;                 /* the triangles that reach into the redrawn rectangle */
+	unsigned *cull;
+	size_t *group_first, *group_count, ncull_outlined;
+	size_t *full_first, *full_count; /* the model's groups */
 	float *frame_w;                  /* the weights of the picture in the buffers */
 	bool have_frame;
 	bool full_redraw;                /* $IFACE_RENDER_FULL: redraw everything */
-	double margin;                   /* pixels around moved triangles: outline + rounding */
 	long frames;                     /* render_frame calls */
 	double redrawn;                  /* pixels drawn again, summed over them */
 };
@@ -367,10 +370,20 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	glActiveTexture(GL_TEXTURE0);
 	r->last_w = xcalloc((size_t)m->nshapes + 1, sizeof(float));
 	r->frame_w = xcalloc((size_t)m->nshapes + 1, sizeof(float));
-	r->damage = damage_new(m);
 	const char *full = getenv("IFACE_RENDER_FULL");
 	r->full_redraw = full && *full && strcmp(full, "0");
-	r->margin = fmax(0, ch->look.outline_width * r->h / 720.0) + 2;
+	double margin = fmax(0, ch->look.outline_width * r->h / 720.0) + 2;
+	r->damage = damage_new(m, r->view_projection, r->w, r->h, margin);
+	glGenBuffers(1, &r->cull_ibo);
+	r->cull = xmalloc((m->nindices + 1) * sizeof *r->cull);
+	r->group_first = xcalloc(m->ngroups + 1, sizeof(size_t));
+	r->group_count = xcalloc(m->ngroups + 1, sizeof(size_t));
+	r->full_first = xcalloc(m->ngroups + 1, sizeof(size_t));
+	r->full_count = xcalloc(m->ngroups + 1, sizeof(size_t));
+	for (size_t g = 0; g < m->ngroups; g++) {
+		r->full_first[g] = m->groups[g].first;
+		r->full_count[g] = m->groups[g].count;
+	}
 	if (glGetError() != GL_NO_ERROR)
 		die("OpenGL failed while setting up the renderer");
 	return r;
@@ -413,13 +426,14 @@ static void draw_range(size_t first, size_t count)
 		glDrawElements(GL_TRIANGLES, (GLsizei)count, GL_UNSIGNED_INT, (void *)(first * sizeof(unsigned)));
 }
 
-/* The material groups whose indices lie in [from, to). */
-static void draw_groups(struct renderer *r, size_t from, size_t to)
+/* The material groups whose indices lie in [from, to) of the model, each
+ * drawn from first[g], count[g] of the bound index buffer. */
+static void draw_groups(struct renderer *r, size_t from, size_t to, const size_t *first, const size_t *count)
 {
 	const struct model *m = r->m;
 	for (size_t g = 0; g < m->ngroups; g++) {
 		const struct model_group *gr = &m->groups[g];
-		if (gr->first < from || gr->first >= to)
+		if (gr->first < from || gr->first >= to || !count[g])
 			continue;
 		const struct material *mt = gr->material >= 0 ? &r->ch->materials.items[gr->material] : NULL;
 		GLuint tex = mt ? r->textures[gr->material] : 0;
@@ -431,7 +445,7 @@ static void draw_groups(struct renderer *r, size_t from, size_t to)
 		else
 			glUniform4f(colour, 0.8f, 0.8f, 0.8f, 1);
 		glBindTexture(GL_TEXTURE_2D, tex);
-		draw_range(gr->first, gr->count);
+		draw_range(first[g], count[g]);
 	}
 }
 
@@ -444,7 +458,7 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 	int rect[4] = { 0, 0, r->w, r->h };
 	enum damage_kind kind = DAMAGE_ALL;
 	if (r->have_frame && !r->full_redraw)
-		kind = damage_rect(r->damage, r->view_projection, r->w, r->h, r->margin, r->frame_w, w, rect);
+		kind = damage_rect(r->damage, r->frame_w, w, rect);
 	r->frames++;
 	if (kind == DAMAGE_NONE)
 		return r->pixels;
@@ -468,6 +482,17 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 	glDepthFunc(GL_LEQUAL);
 	glEnable(GL_MULTISAMPLE);
 	glBindVertexArray(r->vao_draw);
+	/* a part: only the triangles that reach into it */
+	const size_t *first = r->full_first, *count = r->full_count;
+	size_t outlined = m->outlined;
+	if (kind == DAMAGE_RECT) {
+		size_t n = damage_cull(r->damage, w, rect, r->cull, r->group_first, r->group_count, &outlined);
+		glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->cull_ibo);
+		glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(n * sizeof *r->cull), r->cull, GL_STREAM_DRAW);
+		first = r->group_first;
+		count = r->group_count;
+	} else
+		glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->ibo);
 	if (look->cull) {
 		glEnable(GL_CULL_FACE);
 		glCullFace(GL_BACK);
@@ -476,12 +501,12 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 
 	/* the opaque surface, then the outlines (the hull's back faces, behind
 	 * that surface), then what is see-through */
-	draw_groups(r, 0, m->opaque);
-	if (look->outline_width > 0 && m->outlined) {
+	draw_groups(r, 0, m->opaque, first, count);
+	if (look->outline_width > 0 && outlined) {
 		glUseProgram(r->outline);
 		glEnable(GL_CULL_FACE);
 		glCullFace(GL_FRONT);
-		draw_range(0, m->outlined);
+		draw_range(0, outlined);
 		if (look->cull)
 			glCullFace(GL_BACK);
 		else
@@ -490,7 +515,7 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 	glEnable(GL_BLEND);
 	glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 	glDepthMask(GL_FALSE);
-	draw_groups(r, m->opaque, m->nindices);
+	draw_groups(r, m->opaque, m->nindices, first, count);
 	glDisable(GL_BLEND);
 	glDepthMask(GL_TRUE);
 
@@ -531,6 +556,11 @@ void render_close(struct renderer *r)
 		return;
 	OSMesaDestroyContext(r->ctx);
 	damage_free(r->damage);
+	free(r->cull);
+	free(r->group_first);
+	free(r->group_count);
+	free(r->full_first);
+	free(r->full_count);
 	free(r->frame_w);
 	free(r->textures);
 	free(r->last_w);
