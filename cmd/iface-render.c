@@ -143,11 +143,15 @@ int main(int argc, char **argv)
 
 	/* the character and the first renderer (its shaders compiled) before
 	 * the key stream: in a pipeline this overlaps the stages before us */
+	double t0 = now_seconds();
 	struct character ch;
 	character_load(&ch, char_dir);
+	double t_char = now_seconds();
 	struct model m;
 	model_build(&m, &ch);
+	double t_model = now_seconds();
 	struct render_job *job = render_job_open(&ch, &m, &ro);
+	double t_renderer = now_seconds();
 	struct key_seq keys;
 	keys_read(&keys, in_path);
 	double duration = 0;
@@ -166,6 +170,10 @@ int main(int argc, char **argv)
 	double length = (end >= 0 ? end : duration > 0 ? duration : (tl.last + 1) / (double)fps) - start;
 	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start };
 	struct run run = { &tl, video_open(out_path, &vo), { 0 } };
+	if (verbose)
+		fprintf(stderr, "%s: start-up: character %.0f ms, model %.0f ms, renderer %.0f ms, keys and output %.0f ms\n",
+		        progname(), 1e3 * (t_char - t0), 1e3 * (t_model - t_char), 1e3 * (t_renderer - t_model),
+		        1e3 * (now_seconds() - t_renderer));
 	progress_start(&run.progress, frames, !quiet);
 	render_job_run(job, threads, tl.first, tl.last, frame_weights, frame_out, &run);
 	video_close(run.video);

@@ -25,9 +25,12 @@ char *path_join(const char *dir, const char *file)
 	return p;
 }
 
-static void load_mesh(struct obj_mesh *m, const char *path)
+static void load_mesh(struct obj_mesh *m, const char *path, bool faces)
 {
-	obj_read(m, path);
+	if (faces)
+		obj_read(m, path);
+	else
+		obj_read_vertices(m, path);
 	if (!m->npositions || !m->ntriangles)
 		die_input(path, 0, "empty mesh: %zu vertices, %zu faces", m->npositions, m->ntriangles);
 }
@@ -140,7 +143,9 @@ static void add_shape(struct character *ch, const char *name, const char *file)
 {
 	char *path = path_join(ch->dir, file);
 	struct obj_mesh target;
-	load_mesh(&target, path);
+	/* a target's faces matter only for its own normals (the neutral has
+	 * "vn"); else its normals come from the neutral's faces */
+	load_mesh(&target, path, ch->neutral.nnormals > 0);
 	float *cn = NULL;
 	if (target.ntriangles == ch->neutral.ntriangles && ch->neutral.nnormals)
 		cn = obj_corner_normals(&target);
@@ -259,7 +264,7 @@ static void read_look(struct character *ch)
 
 static void load_obj_character(struct character *ch, const char *neutral_path, bool with_expressions)
 {
-	load_mesh(&ch->neutral, neutral_path);
+	load_mesh(&ch->neutral, neutral_path, true);
 	check_manifold(&ch->neutral);
 	ch->corner_normals = obj_corner_normals(&ch->neutral);
 	if (!ch->corner_normals)

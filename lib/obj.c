@@ -1,6 +1,7 @@
 /* obj.c - Wavefront OBJ reader (see obj.h). */
 #include "obj.h"
 
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -63,7 +64,7 @@ static int material_index(struct obj_mesh *m, const char *name)
 	return (int)m->nmaterials++;
 }
 
-void obj_read(struct obj_mesh *m, const char *path)
+static void read_obj(struct obj_mesh *m, const char *path, bool faces)
 {
 	memset(m, 0, sizeof *m);
 	m->path = xstrdup(path);
@@ -97,6 +98,10 @@ void obj_read(struct obj_mesh *m, const char *path)
 			GROW(m->normals, m->cap_n, 3 * (m->nnormals + 1));
 			read_floats(&in, f, n, 3, 0, m->normals + 3 * m->nnormals, "vn");
 			m->nnormals++;
+		} else if (!strcmp(f[0], "f") && !faces) {
+			if (n < 4)
+				die_input(in.name, in.line, "a face needs at least 3 corners, got %d", n - 1);
+			m->ntriangles += (size_t)n - 3;
 		} else if (!strcmp(f[0], "f")) {
 			if (n < 4)
 				die_input(in.name, in.line, "a face needs at least 3 corners, got %d", n - 1);
@@ -125,6 +130,16 @@ void obj_read(struct obj_mesh *m, const char *path)
 		/* o, g, s, l, p and the rest do not change the geometry we use */
 	}
 	textin_close(&in);
+}
+
+void obj_read(struct obj_mesh *m, const char *path)
+{
+	read_obj(m, path, true);
+}
+
+void obj_read_vertices(struct obj_mesh *m, const char *path)
+{
+	read_obj(m, path, false);
 }
 
 void obj_free(struct obj_mesh *m)

@@ -27,6 +27,10 @@ struct obj_mesh {
 
 /* Read an OBJ file; dies with file:line on malformed lines or indices. */
 void obj_read(struct obj_mesh *m, const char *path);
+/* The same without the faces: "f" lines are only counted (ntriangles is
+ * the number of triangles they make; corners and tri_material stay NULL).
+ * For blendshape targets, whose faces are the neutral's. */
+void obj_read_vertices(struct obj_mesh *m, const char *path);
 void obj_free(struct obj_mesh *m);
 
 #endif

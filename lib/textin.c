@@ -101,8 +101,45 @@ int split_fields(char *line, char **fields, int max)
 	}
 }
 
+/* Plain decimals ("-0.0812", "3", ".5") of at most 15 digits, the numbers
+ * of nearly every OBJ file: the digits make an exact integer below 2^53 and
+ * the divisor an exact power of ten, so one division rounds correctly and
+ * the result is strtod's, bit for bit, at a fraction of its cost.  Anything
+ * else returns false and goes to strtod. */
+static bool parse_plain_decimal(const char *p, double *out)
+{
+	static const double pow10[16] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
+	                                  1e10, 1e11, 1e12, 1e13, 1e14, 1e15 };
+	bool negative = *p == '-';
+	if (*p == '-' || *p == '+')
+		p++;
+	unsigned long long mantissa = 0;
+	int digits = 0, fraction = -1;
+	for (;; p++) {
+		if (*p >= '0' && *p <= '9') {
+			if (++digits > 15)
+				return false;
+			mantissa = mantissa * 10 + (unsigned)(*p - '0');
+			if (fraction >= 0)
+				fraction++;
+		} else if (*p == '.' && fraction < 0)
+			fraction = 0;
+		else
+			break;
+	}
+	if (*p || !digits)
+		return false;
+	double v = (double)mantissa;
+	if (fraction > 0)
+		v /= pow10[fraction];
+	*out = negative ? -v : v;
+	return true;
+}
+
 bool parse_double(const char *token, double *out)
 {
+	if (parse_plain_decimal(token, out))
+		return true;
 	char *end;
 	if (!*token || isspace((unsigned char)*token))
 		return false;
@@ -116,6 +153,16 @@ bool parse_double(const char *token, double *out)
 
 bool parse_long(const char *token, long *out)
 {
+	/* the common case, up to 18 digits (no overflow), without strtol */
+	const char *p = token + (*token == '-');
+	long fast = 0;
+	int digits = 0;
+	while (*p >= '0' && *p <= '9' && digits < 18)
+		fast = fast * 10 + (*p++ - '0'), digits++;
+	if (!*p && digits) {
+		*out = *token == '-' ? -fast : fast;
+		return true;
+	}
 	char *end;
 	if (!*token || isspace((unsigned char)*token))
 		return false;
