@@ -532,7 +532,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	}
 	if (req->free_mode)
 		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f%s", grammar.source,
-		                  req->free_opt.lm_weight, req->free_opt.penalty, silent ? " silent=yes" : "");
+		                  free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty, silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
 	if (njobs > 1 && !silent) {
 		for (size_t k = 0; k < njobs; k++)

@@ -65,9 +65,19 @@ struct net {
 void free_options_default(struct free_options *opt)
 {
 	opt->beam = FREE_DEFAULT_BEAM;
-	opt->lm_weight = FREE_DEFAULT_LM_WEIGHT;
+	opt->lm_weight = -1;
 	opt->penalty = FREE_DEFAULT_PENALTY;
 	opt->exact_contexts = false;
+}
+
+double free_lm_weight(const struct free_options *opt, const struct hmm_set *set)
+{
+	if (opt->lm_weight >= 0)
+		return opt->lm_weight;
+	for (size_t i = 0; i < set->nlogical; i++)
+		if (strchr(set->logical[i].name, '+') || strchr(set->logical[i].name, '-'))
+			return FREE_DEFAULT_LM_WEIGHT_CD;
+	return FREE_DEFAULT_LM_WEIGHT;
 }
 
 void free_check_model(const struct hmm_set *set)
@@ -424,7 +434,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
                  const struct free_options *opt, struct align_result *out)
 {
 	memset(out, 0, sizeof *out);
-	double beam = opt->beam > 0 ? opt->beam : FREE_DEFAULT_BEAM;
+	double beam = opt->beam > 0 ? opt->beam : FREE_DEFAULT_BEAM, lmw = free_lm_weight(opt, set);
 	struct net net;
 	net_build(&net, set, g, !opt->exact_contexts);
 	const struct node *nodes = net.nodes;
@@ -532,7 +542,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 				int ep = net.ep_group[lbase + (size_t)v];
 				if (ub[r] == -INFINITY || ep < 0)
 					continue;
-				double x = ub[r] + opt->lm_weight * net.succ_lp[s] + opt->penalty;
+				double x = ub[r] + lmw * net.succ_lp[s] + opt->penalty;
 				if (ep_score[ep] == -INFINITY)
 					ep_list[nepl++] = ep;
 				if (x > ep_score[ep]) { ep_score[ep] = x; ep_from[ep] = un[r]; }

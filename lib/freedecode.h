@@ -48,17 +48,21 @@
 
 /* Defaults chosen on espeak-ng speech (scripts/bench-free --tune, man/iface-align.1). */
 #define FREE_DEFAULT_BEAM 150.0
-#define FREE_DEFAULT_LM_WEIGHT 4.0
+#define FREE_DEFAULT_LM_WEIGHT 4.0        /* context-free (monophone) models */
+#define FREE_DEFAULT_LM_WEIGHT_CD 6.0     /* models with triphones or biphones */
 #define FREE_DEFAULT_PENALTY 0.0
 
 struct free_options {
 	double beam;         /* natural log; 0: FREE_DEFAULT_BEAM */
-	double lm_weight;    /* scale of log P(q | p) */
+	double lm_weight;    /* scale of log P(q | p); < 0: the model's default */
 	double penalty;      /* natural log added at every phone entry */
 	bool exact_contexts; /* a node per right-context HMM instead of pseudo-phones */
 };
 
 void free_options_default(struct free_options *opt);
+/* The language-model weight opt gives for the model: its own, or the
+ * default for a context-free or a context-dependent model. */
+double free_lm_weight(const struct free_options *opt, const struct hmm_set *set);
 
 /* Dies (exit 2, naming the model) when the model lacks silB, silE or a vowel. */
 void free_check_model(const struct hmm_set *set);
