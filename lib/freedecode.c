@@ -502,7 +502,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 		hmm_scorer_frame(&sc, (long)t, frames + t * (size_t)set->dim);
 		double best_prev = best;
 		/* exits at frame t-1 within the beam, into the entry points of their successors */
-		int ntodo = 0, nepl = 0, nul = 0;
+		int ntodo = 0, nepl = 0, nul = 0, nold = nactive;   /* todo[0..nold-1]: nodes holding tokens */
 		for (int a = 0; a < nactive; a++) {
 			int p = active[a];
 			const struct node *np = &nodes[p];
@@ -543,6 +543,8 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 				if (ub[r] == -INFINITY || ep < 0)
 					continue;
 				double x = ub[r] + lmw * net.succ_lp[s] + opt->penalty;
+				if (x < best_prev - beam)
+					continue;
 				if (ep_score[ep] == -INFINITY)
 					ep_list[nepl++] = ep;
 				if (x > ep_score[ep]) { ep_score[ep] = x; ep_from[ep] = un[r]; }
@@ -573,6 +575,25 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 				if (exmade[from] < 0)
 					exmade[from] = add_record(&recs, &nrec, &rcap, exr[from]);
 				erec = exmade[from];
+			}
+			if (k >= nold) {
+				/* a node just entered: only its entry states */
+				for (int j = 0; j < nq->nem; j++) {
+					int v = nq->base + j;
+					double sb = j < split ? entry + h0->entry[j] : -INFINITY;
+					if (sb == -INFINITY || sb < best_prev - beam) {
+						nxt.score[v] = -INFINITY;
+						continue;
+					}
+					double l = STATE_LOGLIK(v, t);
+					nxt.score[v] = sb + l;
+					nxt.ac[v] = exr[from].acoustic + l;
+					nxt.rec[v] = erec;
+					nxt.mid[v] = -1;
+					nxt.acmid[v] = 0;
+					if (nxt.score[v] > best) best = nxt.score[v];
+				}
+				continue;
 			}
 			for (int j = 0; j < nq->nem; j++) {
 				int v = nq->base + j;
