@@ -38,10 +38,10 @@ struct record {
 	double acoustic, acmid;  /* acoustic score up to its end; before its second phone */
 };
 
-struct token_set {
-	double *score, *ac, *acmid;
-	int *rec;
-	long *mid;
+struct token {
+	double score, ac, acmid; /* path score, its acoustic part, that before the unit's second phone */
+	long mid;                /* first frame of the unit's second phone */
+	int rec;                 /* record of the unit before */
 };
 
 /* The search network. */
@@ -375,24 +375,12 @@ static void net_free(struct net *n)
 	free(n->succ_lp);
 }
 
-static void tokens_alloc(struct token_set *t, int S)
+static struct token *tokens_alloc(int S)
 {
-	t->score = xmalloc(sizeof(double) * (size_t)S);
-	t->ac = xmalloc(sizeof(double) * (size_t)S);
-	t->acmid = xmalloc(sizeof(double) * (size_t)S);
-	t->rec = xmalloc(sizeof(int) * (size_t)S);
-	t->mid = xmalloc(sizeof(long) * (size_t)S);
+	struct token *t = xmalloc(sizeof *t * (size_t)(S > 0 ? S : 1));
 	for (int v = 0; v < S; v++)
-		t->score[v] = -INFINITY;
-}
-
-static void tokens_free(struct token_set *t)
-{
-	free(t->score);
-	free(t->ac);
-	free(t->acmid);
-	free(t->rec);
-	free(t->mid);
+		t[v].score = -INFINITY;
+	return t;
 }
 
 static int add_record(struct record **recs, size_t *n, size_t *cap, struct record r)
@@ -471,9 +459,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 	for (size_t k = 0; k < (size_t)g->n * PH_MAX; k++)
 		ubest[k] = -INFINITY;
 
-	struct token_set cur, nxt;
-	tokens_alloc(&cur, S);
-	tokens_alloc(&nxt, S);
+	struct token *cur = tokens_alloc(S), *nxt = tokens_alloc(S);
 	struct record *recs = NULL;
 	size_t nrec = 0, rcap = 0;
 	struct hmm_scorer sc;
@@ -489,12 +475,12 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			if (h0->entry[s] > -INFINITY) {
 				int v = nodes[k].base + s;
 				double l = STATE_LOGLIK(v, 0);
-				cur.score[v] = h0->entry[s] + l;
-				cur.ac[v] = l;
-				cur.acmid[v] = 0;
-				cur.mid[v] = -1;
-				cur.rec[v] = -1;
-				if (cur.score[v] > best) best = cur.score[v];
+				cur[v].score = h0->entry[s] + l;
+				cur[v].ac = l;
+				cur[v].acmid = 0;
+				cur[v].mid = -1;
+				cur[v].rec = -1;
+				if (cur[v].score > best) best = cur[v].score;
 			}
 		active[nactive++] = k;
 	}
@@ -514,12 +500,12 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			double e = -INFINITY;
 			int bs = -1;
 			for (int s = 0; s < hl->n; s++) {
-				double x = cur.score[np->base + off + s] + hl->exit[s];
+				double x = cur[np->base + off + s].score + hl->exit[s];
 				if (x > e) { e = x; bs = np->base + off + s; }
 			}
 			if (bs < 0 || e < best_prev - beam)
 				continue;
-			exr[p] = (struct record){ p, cur.rec[bs], (long)t - 1, cur.mid[bs], cur.ac[bs], cur.acmid[bs] };
+			exr[p] = (struct record){ p, cur[bs].rec, (long)t - 1, cur[bs].mid, cur[bs].ac, cur[bs].acmid };
 			/* the unit's best exit for each right context */
 			double *ub = ubest + (size_t)np->unit * PH_MAX;
 			int *un = unode + (size_t)np->unit * PH_MAX;
@@ -567,7 +553,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			const struct node *nq = &nodes[q];
 			const struct hmmloc *h0 = &loc[nq->hmm[0]], *h1 = nq->nph == 2 ? &loc[nq->hmm[1]] : h0;
 			int split = nq->split;
-			const double *cs = cur.score + nq->base;
+			const struct token *cs = cur + nq->base;
 			double entry = ep_score[nq->group];
 			int from = entry > -INFINITY ? ep_from[nq->group] : -1;
 			int erec = -1;
@@ -582,16 +568,16 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 					int v = nq->base + j;
 					double sb = j < split ? entry + h0->entry[j] : -INFINITY;
 					if (sb == -INFINITY || sb < best_prev - beam) {
-						nxt.score[v] = -INFINITY;
+						nxt[v].score = -INFINITY;
 						continue;
 					}
 					double l = STATE_LOGLIK(v, t);
-					nxt.score[v] = sb + l;
-					nxt.ac[v] = exr[from].acoustic + l;
-					nxt.rec[v] = erec;
-					nxt.mid[v] = -1;
-					nxt.acmid[v] = 0;
-					if (nxt.score[v] > best) best = nxt.score[v];
+					nxt[v].score = sb + l;
+					nxt[v].ac = exr[from].acoustic + l;
+					nxt[v].rec = erec;
+					nxt[v].mid = -1;
+					nxt[v].acmid = 0;
+					if (nxt[v].score > best) best = nxt[v].score;
 				}
 				continue;
 			}
@@ -604,32 +590,32 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 				bool cross = false;
 				if (j < split) {
 					for (int i = 0; i < split; i++)
-						if (cs[i] + h0->trans[i][j] > sb) { sb = cs[i] + h0->trans[i][j]; bi = i; }
+						if (cs[i].score + h0->trans[i][j] > sb) { sb = cs[i].score + h0->trans[i][j]; bi = i; }
 				} else {
 					int jj = j - split;
 					for (int i = 0; i < split; i++)
-						if (cs[i] + h0->exit[i] + h1->entry[jj] > sb) { sb = cs[i] + h0->exit[i] + h1->entry[jj]; bi = i; cross = true; }
+						if (cs[i].score + h0->exit[i] + h1->entry[jj] > sb) { sb = cs[i].score + h0->exit[i] + h1->entry[jj]; bi = i; cross = true; }
 					for (int i = split; i < nq->nem; i++)
-						if (cs[i] + h1->trans[i - split][jj] > sb) { sb = cs[i] + h1->trans[i - split][jj]; bi = i; cross = false; }
+						if (cs[i].score + h1->trans[i - split][jj] > sb) { sb = cs[i].score + h1->trans[i - split][jj]; bi = i; cross = false; }
 				}
 				if (bi >= 0) {
 					int u = nq->base + bi;
-					acb = cur.ac[u];
-					rb = cur.rec[u];
-					if (cross) { mb = (long)t; amb = cur.ac[u]; }
-					else { mb = cur.mid[u]; amb = cur.acmid[u]; }
+					acb = cur[u].ac;
+					rb = cur[u].rec;
+					if (cross) { mb = (long)t; amb = cur[u].ac; }
+					else { mb = cur[u].mid; amb = cur[u].acmid; }
 				}
 				if (sb == -INFINITY || sb < best_prev - beam) {
-					nxt.score[v] = -INFINITY;
+					nxt[v].score = -INFINITY;
 					continue;
 				}
 				double l = STATE_LOGLIK(v, t);
-				nxt.score[v] = sb + l;
-				nxt.ac[v] = acb + l;
-				nxt.rec[v] = rb;
-				nxt.mid[v] = mb;
-				nxt.acmid[v] = amb;
-				if (nxt.score[v] > best) best = nxt.score[v];
+				nxt[v].score = sb + l;
+				nxt[v].ac = acb + l;
+				nxt[v].rec = rb;
+				nxt[v].mid = mb;
+				nxt[v].acmid = amb;
+				if (nxt[v].score > best) best = nxt[v].score;
 			}
 		}
 		for (int k = 0; k < nepl; k++)
@@ -643,8 +629,8 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			bool alive = false;
 			for (int s = 0; s < nq->nem; s++) {
 				int v = nq->base + s;
-				if (nxt.score[v] < best - beam)
-					nxt.score[v] = -INFINITY;
+				if (nxt[v].score < best - beam)
+					nxt[v].score = -INFINITY;
 				else
 					alive = true;
 			}
@@ -652,9 +638,9 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 				active[nactive++] = q;
 			else
 				for (int s = 0; s < nq->nem; s++)
-					cur.score[nq->base + s] = -INFINITY;
+					cur[nq->base + s].score = -INFINITY;
 		}
-		struct token_set tmp = cur; cur = nxt; nxt = tmp;
+		struct token *tmp = cur; cur = nxt; nxt = tmp;
 	}
 	/* the end: leave silE (else the best token of any unit) */
 	int bestnode = -1, bs = -1;
@@ -668,7 +654,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			int off = np->nph == 2 ? np->split : 0;
 			for (int s = 0; s < np->nem; s++) {
 				int v = np->base + s;
-				double e = cur.score[v] + (pass == 0 ? (s >= off ? hl->exit[s - off] : -INFINITY) : 0);
+				double e = cur[v].score + (pass == 0 ? (s >= off ? hl->exit[s - off] : -INFINITY) : 0);
 				if (e > fin) { fin = e; bs = v; bestnode = p; }
 			}
 		}
@@ -676,9 +662,9 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 	out->beam_used = beam;
 	out->fallback = bestnode < 0 || nodes[bestnode].unit != g->sile;
 	if (bestnode >= 0) {
-		out->acoustic = cur.ac[bs];
+		out->acoustic = cur[bs].ac;
 		int last = add_record(&recs, &nrec, &rcap,
-		                      (struct record){ bestnode, cur.rec[bs], (long)T - 1, cur.mid[bs], cur.ac[bs], cur.acmid[bs] });
+		                      (struct record){ bestnode, cur[bs].rec, (long)T - 1, cur[bs].mid, cur[bs].ac, cur[bs].acmid });
 		/* reverse the chain, then write the phones in time order */
 		int n = 0;
 		for (int r = last; r >= 0; r = recs[r].prev) n++;
@@ -721,7 +707,7 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 	free(ulist);
 	free(utouched);
 	net_free(&net);
-	tokens_free(&cur);
-	tokens_free(&nxt);
+	free(cur);
+	free(nxt);
 	hmm_scorer_free(&sc);
 }
