@@ -61,14 +61,17 @@ int main(int argc, char **argv)
 	const char *in_path = cli_one_input(argc, argv);
 	bool power_given = !isnan(power);
 
+	/* the character first: started before its input exists (iface run starts
+	 * every stage at once), the load is over when the keys arrive */
+	struct character ch;
+	if (char_dir)
+		character_load_mouth(&ch, char_dir);
 	struct key_seq keys;
 	keys_read(&keys, in_path);
 
 	struct stylize_params p = { .nvertices = 1 };
-	struct character ch;
 	double gram[MAX_SHAPES * MAX_SHAPES];
 	if (char_dir) {
-		character_load_mouth(&ch, char_dir);
 		character_gram(&ch, &keys, gram);
 		p.gram = gram;
 		p.nvertices = (double)ch.neutral.npositions;

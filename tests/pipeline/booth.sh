@@ -1,7 +1,8 @@
-# The booth in a real terminal (tmux): pick line 3, record it from --input,
-# the video is made and the player is started on it (ffprobe as the player:
-# it must read the file), retry makes a second take, q quits.  Needs
-# ../shared and tmux.
+# The booth in a real terminal (tmux): pick line 3, record it from --input;
+# the video plays while it is rendered (the player reads the stream: ffprobe
+# as the player, counting its packets), take-1.mp4 is written, play again
+# starts the player on that file, retry makes a second take, q quits.
+# Needs ../shared and tmux.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 command -v tmux >/dev/null || { echo "needs tmux"; exit 77; }
 set -e
@@ -13,11 +14,11 @@ session=iface-booth-test-$$
 export TMUX_TMPDIR=$TMP
 tmux -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
 	"$BIN/iface-booth --lines lines.txt --input '$W/segkit-sample.wav' --out '$TMP/out' \
-	  --player 'ffprobe -v error -show_entries format=duration -of csv=p=0'; echo BOOTH-EXITED \$?; sleep 30"
+	  --player 'ffprobe -v error -count_packets -show_entries stream=codec_type,nb_read_packets -of csv=p=0'; echo BOOTH-EXITED \$?; sleep 30"
 trap 'tmux kill-session -t "$session" 2>/dev/null' EXIT
-screen() { tmux capture-pane -p -t "$session"; }
-wait_for() {  # text, seconds
-	for _ in $(seq 1 $(( $2 * 10 ))); do screen | grep -q -- "$1" && return 0; sleep 0.1; done
+screen() { tmux capture-pane -p -S -200 -t "$session"; }
+wait_for() {  # text, seconds[, how many times]
+	for _ in $(seq 1 $(( $2 * 10 ))); do [ "$(screen | grep -c -- "$1")" -ge "${3:-1}" ] && return 0; sleep 0.1; done
 	echo "timed out waiting for: $1"; screen; exit 1
 }
 wait_for '\[1-4\] pick a line' 20
@@ -28,15 +29,21 @@ wait_for "Line 3: $text" 10
 tmux send-keys -t "$session" r
 wait_for 'press any key to stop' 10
 tmux send-keys -t "$session" x
-wait_for "Playing $TMP/out/take-1.mp4" 300
-wait_for '^2\.[0-9]' 20                           # the player read the file: its duration
+wait_for "Playing $TMP/out/take-1.mp4" 30
+wait_for '^video,[1-9]' 300                      # the player read the stream
 wait_for '\[r\] retry' 10
 [ -s out/take-1.mp4 ]
+d=$(ffprobe -v error -show_entries format=duration -of csv=p=0 out/take-1.mp4)
+[[ $d == 2.* ]] || { echo "take-1.mp4 lasts '$d' s"; exit 1; }
+tmux send-keys -t "$session" p                   # play again: the file
+wait_for "Playing $TMP/out/take-1.mp4" 10 2
+wait_for '^video,[1-9]' 30 2
 tmux send-keys -t "$session" r
-wait_for 'press any key to stop' 10
+wait_for 'press any key to stop' 10 2
 tmux send-keys -t "$session" x
-wait_for "Playing $TMP/out/take-2.mp4" 300
-wait_for '\[r\] retry' 10
+wait_for "Playing $TMP/out/take-2.mp4" 30
+wait_for '^video,[1-9]' 300 3
+wait_for '\[r\] retry' 10 3
 tmux send-keys -t "$session" q
 wait_for 'BOOTH-EXITED 0' 10
 [ -s out/take-2.mp4 ]

@@ -6,7 +6,7 @@ set -e
 W=$SHARED/data/speech/ja
 "$BIN/iface" run "$W/segkit-sample.wav" -t "$W/segkit-sample.txt" -c "$TESTS/../characters/woman" \
 	-o "$TMP/line.mp4" --size 320x180 --fps 15 --keep "$TMP/keep" 2>"$TMP/err"
-grep -q 'align .* s, visemes .* s, stylize .* s, render .* s' "$TMP/err"
+grep -Eq 'denoise [0-9.]+ s \([0-9.]+ CPU\), align [0-9.]+ s .*, visemes .*, stylize .*, render .*, encode [0-9.]+ s' "$TMP/err"
 ffprobe -v error -show_entries stream=codec_type,duration -of csv=p=0 "$TMP/line.mp4" >"$TMP/streams"
 grep -q '^video,' "$TMP/streams"
 grep -q '^audio,' "$TMP/streams"
