@@ -6,8 +6,9 @@ cd "$TMP"
 # default, as a terminal's Ctrl-C finds it
 setsid env --default-signal=INT "$BIN/iface" run "$W/cv-38852485.wav" -t "$W/cv-38852485.txt" -o out.mp4 -q --size 640x360 &
 pid=$!
-# wait until the renderer runs, then interrupt the whole job
-for _ in $(seq 1 100); do pgrep -f "iface-render .*out.mp4" >/dev/null && break; sleep 0.1; done
+# wait until the encoder runs (writing out.mp4 under its temporary name),
+# then interrupt the whole job
+for _ in $(seq 1 600); do compgen -G 'out.mp4.tmp.*' >/dev/null && break; sleep 0.1; done
 sleep 0.5
 kill -INT -- -$pid
 wait $pid
