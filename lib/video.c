@@ -296,37 +296,60 @@ struct video *video_open(const char *path, const struct video_options *opt)
 	return v;
 }
 
-/* BT.601 limited range, chroma from 2x2 averages (centred, "420jpeg"). */
-static void rgba_to_yuv420(const unsigned char *rgba, int w, int h, unsigned char *out)
+/* BT.601 limited range, chroma from 2x2 averages (centred, "420jpeg").
+ * Whole 2x2 blocks take the fast branch-free loop; a last odd column or
+ * row averages the pixels it has. */
+static unsigned char chroma_u(int r, int g, int b)
+{
+	return (unsigned char)(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
+}
+
+static unsigned char chroma_v(int r, int g, int b)
+{
+	return (unsigned char)(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+}
+
+/* -O3 for this function only, so that GCC vectorises it: 4.3% of
+ * iface-render's CPU time at -O2, 1.5% so (1280x720, the woman) */
+__attribute__((optimize("O3"))) static void rgba_to_yuv420(const unsigned char *rgba, int w, int h, unsigned char *out)
 {
 	int cw = (w + 1) / 2, ch = (h + 1) / 2;
 	unsigned char *Y = out, *U = out + (size_t)w * h, *V = U + (size_t)cw * ch;
-	for (int y = 0; y < h; y++) {
-		const unsigned char *p = rgba + (size_t)y * w * 4;
-		unsigned char *q = Y + (size_t)y * w;
-		for (int x = 0; x < w; x++, p += 4)
-			q[x] = (unsigned char)(((66 * p[0] + 129 * p[1] + 25 * p[2] + 128) >> 8) + 16);
+	for (size_t i = 0, n = (size_t)w * h; i < n; i++) {
+		const unsigned char *p = rgba + 4 * i;
+		Y[i] = (unsigned char)(((66 * p[0] + 129 * p[1] + 25 * p[2] + 128) >> 8) + 16);
 	}
-	for (int y = 0; y < ch; y++)
-		for (int x = 0; x < cw; x++) {
-			int r = 0, g = 0, b = 0, n = 0;
-			for (int dy = 0; dy < 2; dy++)
-				for (int dx = 0; dx < 2; dx++) {
-					int yy = 2 * y + dy, xx = 2 * x + dx;
-					if (yy >= h || xx >= w)
-						continue;
-					const unsigned char *p = rgba + ((size_t)yy * w + xx) * 4;
-					r += p[0];
-					g += p[1];
-					b += p[2];
-					n++;
-				}
-			r = (r + n / 2) / n;
-			g = (g + n / 2) / n;
-			b = (b + n / 2) / n;
-			U[(size_t)y * cw + x] = (unsigned char)(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
-			V[(size_t)y * cw + x] = (unsigned char)(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+	for (int y = 0; y < ch; y++) {
+		const unsigned char *p0 = rgba + (size_t)(2 * y) * w * 4;
+		const unsigned char *p1 = 2 * y + 1 < h ? p0 + (size_t)w * 4 : p0;
+		unsigned char *u = U + (size_t)y * cw, *v = V + (size_t)y * cw;
+		int rows = 2 * y + 1 < h ? 2 : 1;
+		if (rows == 2)
+			for (int x = 0; x < w / 2; x++) {
+				const unsigned char *a = p0 + 8 * x, *b = p1 + 8 * x;
+				int r = (a[0] + a[4] + b[0] + b[4] + 2) >> 2;
+				int g = (a[1] + a[5] + b[1] + b[5] + 2) >> 2;
+				int bl = (a[2] + a[6] + b[2] + b[6] + 2) >> 2;
+				u[x] = chroma_u(r, g, bl);
+				v[x] = chroma_v(r, g, bl);
+			}
+		else
+			for (int x = 0; x < w / 2; x++) {
+				const unsigned char *a = p0 + 8 * x;
+				int r = (a[0] + a[4] + 1) >> 1, g = (a[1] + a[5] + 1) >> 1, bl = (a[2] + a[6] + 1) >> 1;
+				u[x] = chroma_u(r, g, bl);
+				v[x] = chroma_v(r, g, bl);
+			}
+		if (w & 1) {
+			const unsigned char *a = p0 + 4 * (w - 1), *b = p1 + 4 * (w - 1);
+			int n = rows;
+			int r = (a[0] + (rows == 2 ? b[0] : 0) + n / 2) / n;
+			int g = (a[1] + (rows == 2 ? b[1] : 0) + n / 2) / n;
+			int bl = (a[2] + (rows == 2 ? b[2] : 0) + n / 2) / n;
+			u[cw - 1] = chroma_u(r, g, bl);
+			v[cw - 1] = chroma_v(r, g, bl);
 		}
+	}
 }
 
 static void write_image(struct video *v, long n, const unsigned char *rgba)
