@@ -293,6 +293,8 @@ static void upload(struct renderer *r)
 	}
 }
 
+static void draw(struct renderer *r, const float *w, const int *rect, enum damage_kind kind);
+
 struct renderer *render_open(const struct character *ch, const struct model *m, const struct render_options *opt)
 {
 	struct renderer *r = xcalloc(1, sizeof *r);
@@ -384,6 +386,11 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 		r->full_first[g] = m->groups[g].first;
 		r->full_count[g] = m->groups[g].count;
 	}
+	/* llvmpipe compiles the code for each drawing state at its first draw:
+	 * draw everything once into one pixel, so that this happens here (before
+	 * the caller reads its input) and not in the first frame */
+	static const int pixel[4] = { 0, 0, 1, 1 };
+	draw(r, r->frame_w, pixel, DAMAGE_ALL);
 	if (glGetError() != GL_NO_ERROR)
 		die("OpenGL failed while setting up the renderer");
 	return r;
@@ -449,24 +456,12 @@ static void draw_groups(struct renderer *r, size_t from, size_t to, const size_t
 	}
 }
 
-const unsigned char *render_frame(struct renderer *r, const float *w)
+/* Draw with weights w inside rect (x0, y0, x1, y1); kind DAMAGE_RECT
+ * sends only the triangles that reach into it. */
+static void draw(struct renderer *r, const float *w, const int *rect, enum damage_kind kind)
 {
 	const struct model *m = r->m;
 	const struct character_look *look = &r->ch->look;
-	/* only what the changed weights move is drawn again, inside a scissor
-	 * rectangle; the rest of the buffers keeps the last picture */
-	int rect[4] = { 0, 0, r->w, r->h };
-	enum damage_kind kind = DAMAGE_ALL;
-	if (r->have_frame && !r->full_redraw)
-		kind = damage_rect(r->damage, r->frame_w, w, rect);
-	r->frames++;
-	if (kind == DAMAGE_NONE)
-		return r->pixels;
-	if (kind == DAMAGE_ALL)
-		rect[0] = rect[1] = 0, rect[2] = r->w, rect[3] = r->h;
-	memcpy(r->frame_w, w, sizeof(float) * m->nshapes);
-	r->have_frame = true;
-	r->redrawn += (double)(rect[2] - rect[0]) * (rect[3] - rect[1]);
 	blend(r, w);
 
 	glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
@@ -526,6 +521,25 @@ const unsigned char *render_frame(struct renderer *r, const float *w)
 	glDisable(GL_SCISSOR_TEST);
 	glBindFramebuffer(GL_FRAMEBUFFER, 0);
 	glFinish();
+}
+
+const unsigned char *render_frame(struct renderer *r, const float *w)
+{
+	/* only what the changed weights move is drawn again, inside a scissor
+	 * rectangle; the rest of the buffers keeps the last picture */
+	int rect[4] = { 0, 0, r->w, r->h };
+	enum damage_kind kind = DAMAGE_ALL;
+	if (r->have_frame && !r->full_redraw)
+		kind = damage_rect(r->damage, r->frame_w, w, rect);
+	r->frames++;
+	if (kind == DAMAGE_NONE)
+		return r->pixels;
+	if (kind == DAMAGE_ALL)
+		rect[0] = rect[1] = 0, rect[2] = r->w, rect[3] = r->h;
+	memcpy(r->frame_w, w, sizeof(float) * r->m->nshapes);
+	r->have_frame = true;
+	r->redrawn += (double)(rect[2] - rect[0]) * (rect[3] - rect[1]);
+	draw(r, w, rect, kind);
 	return r->pixels;
 }
 
