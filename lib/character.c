@@ -2,6 +2,7 @@
 #include "character.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -139,36 +140,75 @@ void character_add_shape(struct character *ch, const char *name, const char *sou
 	free(own);
 }
 
-static void add_shape(struct character *ch, const char *name, const char *file)
+/* A blendshape target to load: NAME=FILE of character.conf. */
+struct shape_file {
+	char *name, *path;
+	struct obj_mesh mesh;
+};
+
+struct shape_loads {
+	struct shape_file *files;
+	int n, next;
+	bool faces;
+	pthread_mutex_t lock;
+};
+
+/* Parse target files until none is left (several threads at once). */
+static void *parse_targets(void *arg)
 {
-	char *path = path_join(ch->dir, file);
-	struct obj_mesh target;
-	/* a target's faces matter only for its own normals (the neutral has
-	 * "vn"); else its normals come from the neutral's faces */
-	load_mesh(&target, path, ch->neutral.nnormals > 0);
-	float *cn = NULL;
-	if (target.ntriangles == ch->neutral.ntriangles && ch->neutral.nnormals)
-		cn = obj_corner_normals(&target);
-	character_add_shape(ch, name, path, target.positions, target.npositions, cn);
-	free(cn);
-	obj_free(&target);
-	free(path);
+	struct shape_loads *j = arg;
+	for (;;) {
+		pthread_mutex_lock(&j->lock);
+		int i = j->next++;
+		pthread_mutex_unlock(&j->lock);
+		if (i >= j->n)
+			return NULL;
+		load_mesh(&j->files[i].mesh, j->files[i].path, j->faces);
+	}
 }
 
-/* "NAME=FILE NAME=FILE ..." */
-static void add_shape_list(struct character *ch, const char *key, const char *value)
+/* Parse the targets in two threads (the OBJ text is most of a character's
+ * load time), then add them in the order of character.conf. */
+static void add_shapes(struct character *ch, struct shape_file *files, int n)
+{
+	/* a target's faces matter only for its own normals (the neutral has
+	 * "vn"); else its normals come from the neutral's faces */
+	struct shape_loads j = { files, n, 0, ch->neutral.nnormals > 0, PTHREAD_MUTEX_INITIALIZER };
+	pthread_t helper;
+	bool helped = n > 1 && pthread_create(&helper, NULL, parse_targets, &j) == 0;
+	parse_targets(&j);
+	if (helped)
+		pthread_join(helper, NULL);
+	for (int i = 0; i < n; i++) {
+		struct obj_mesh *target = &files[i].mesh;
+		float *cn = NULL;
+		if (target->ntriangles == ch->neutral.ntriangles && ch->neutral.nnormals)
+			cn = obj_corner_normals(target);
+		character_add_shape(ch, files[i].name, files[i].path, target->positions, target->npositions, cn);
+		free(cn);
+		obj_free(target);
+		free(files[i].name);
+		free(files[i].path);
+	}
+}
+
+/* "NAME=FILE NAME=FILE ...": append to files[*n] (room for MAX_SHAPES). */
+static void add_shape_list(struct character *ch, const char *key, const char *value, struct shape_file *files,
+                           int *nfiles)
 {
 	char *list = xstrdup(value);
 	char *f[MAX_SHAPES + 2];
 	int n = split_fields(list, f, MAX_SHAPES + 1);
-	if (n > MAX_SHAPES)
+	if (n > MAX_SHAPES || *nfiles + n > MAX_SHAPES)
 		die_input(ch->conf.path, 0, "more than %d shapes", MAX_SHAPES);
 	for (int i = 0; i < n; i++) {
 		char *eq = strchr(f[i], '=');
 		if (!eq || eq == f[i] || !eq[1])
 			die_input(ch->conf.path, 0, "%s: '%s' is not NAME=FILE", key, f[i]);
 		*eq = '\0';
-		add_shape(ch, f[i], eq + 1);
+		struct shape_file *sf = &files[(*nfiles)++];
+		sf->name = xstrdup(f[i]);
+		sf->path = path_join(ch->dir, eq + 1);
 	}
 	free(list);
 }
@@ -271,11 +311,15 @@ static void load_obj_character(struct character *ch, const char *neutral_path, b
 		ch->corner_normals = mesh_smooth_corner_normals(&ch->neutral, ch->neutral.positions);
 	load_materials(ch);
 	const char *shapes = conf_get(&ch->conf, "shapes");
-	add_shape_list(ch, "shapes", shapes ? shapes : "A=a.obj I=i.obj U=u.obj E=e.obj O=o.obj");
-	ch->nmouth = ch->nshapes;
+	struct shape_file files[MAX_SHAPES];
+	int n = 0;
+	add_shape_list(ch, "shapes", shapes ? shapes : "A=a.obj I=i.obj U=u.obj E=e.obj O=o.obj", files, &n);
+	int nmouth = n;
 	const char *expressions = with_expressions ? conf_get(&ch->conf, "expressions") : NULL;
 	if (expressions)
-		add_shape_list(ch, "expressions", expressions);
+		add_shape_list(ch, "expressions", expressions, files, &n);
+	add_shapes(ch, files, n);
+	ch->nmouth = nmouth;
 }
 
 /* A bare name that is not a folder here ("woman") names an installed
