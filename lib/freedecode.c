@@ -12,6 +12,7 @@
 #define HMM_MAX 8            /* emitting states of one HMM */
 #define PH_MAX 64            /* distinct phones of the units, and the silence context */
 #define PSET_HASH 65536      /* slots of the pseudo-state table (a power of two) */
+#define PSEUDO_BEST 3        /* a pseudo-state scores the mean of its best 3 states */
 
 /* One HMM's emitting states: entry, exit and transition log probabilities. */
 struct hmmloc {
@@ -403,17 +404,31 @@ static void add_seg(struct align_result *out, size_t *cap, const char *name, con
 	sg->score = ac / (double)(sg->frames > 0 ? sg->frames : 1);
 }
 
-/* A pseudo-state's log-likelihood: the best of its states', once a frame. */
+/* A pseudo-state's log-likelihood, once a frame: the mean of the best
+ * PSEUDO_BEST of its states' (Julius' "-iwcd1 best N"). */
 static float pseudo_loglik(struct hmm_scorer *sc, const struct net *n, int p, long t, long *stamp, float *cache)
 {
 	if (stamp[p] != t) {
-		float best = -INFINITY;
+		float top[PSEUDO_BEST];   /* descending */
+		int k = 0;
 		for (int i = n->pset_start[p]; i < n->pset_start[p + 1]; i++) {
 			float l = hmm_scorer_state(sc, n->pset_mem[i]);
-			if (l > best) best = l;
+			int j;
+			if (k < PSEUDO_BEST)
+				j = k++;
+			else if (l > top[PSEUDO_BEST - 1])
+				j = PSEUDO_BEST - 1;
+			else
+				continue;
+			for (; j > 0 && l > top[j - 1]; j--)
+				top[j] = top[j - 1];
+			top[j] = l;
 		}
+		float sum = 0;
+		for (int j = 0; j < k; j++)
+			sum += top[j];
 		stamp[p] = t;
-		cache[p] = best;
+		cache[p] = sum / (float)k;
 	}
 	return cache[p];
 }

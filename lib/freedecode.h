@@ -12,8 +12,9 @@
  * phone is the last phone of the unit before (none after silB and sp),
  * which the node fixes; r of its last phone is the first phone of the unit
  * after (none before sp and silE), which is not known while the unit is
- * decoded: its states score the best of the HMMs of all the right contexts
- * the unit's successors give (Julius' pseudo-phones of its first pass),
+ * decoded: each of its states scores the mean of the best 3 of the states
+ * of the HMMs of all the right contexts the unit's successors give (Julius'
+ * pseudo-phones of its first pass, "-iwcd1 best 3"),
  * or, with exact_contexts, the node is copied once per distinct HMM and a
  * copy only leads to the units whose first phone is one of its contexts.
  * Nodes that come out the same for several left contexts are shared.
