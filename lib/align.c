@@ -273,9 +273,12 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 	for (int v = 0; v < S; v++)
 		cur[v] = nxt[v] = -INFINITY;
 	int *band_lo = xmalloc(sizeof(int) * T), *band_n = xmalloc(sizeof(int) * T);
-	size_t *band_off = xmalloc(sizeof(size_t) * T);
-	size_t pool_cap = 1 << 16, pool_n = 0;
-	uint8_t *pool = xmalloc(pool_cap);
+	/* back-pointers in chunks that never move (growing one buffer by
+	 * doubling copied it, and each moved page faulted again) */
+	uint8_t **band = xmalloc(sizeof(uint8_t *) * T);
+	uint8_t **chunk = NULL;
+	size_t nchunk = 0, chunk_cap = 0, chunk_left = 0, pool_bytes = 0;
+	uint8_t *chunk_at = NULL;
 	struct hmm_scorer sc;
 	hmm_scorer_init(&sc, set);
 
@@ -291,21 +294,25 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 		}
 	band_lo[0] = 0;
 	band_n[0] = 0;
-	band_off[0] = 0;
+	band[0] = NULL;
 	bool ok = hi >= 0;
 	for (size_t t = 1; t < T && ok; t++) {
 		hmm_scorer_frame(&sc, (long)t, frames + t * (size_t)dim);
 		int nlo = lo, nhi = g->reach[hi];
 		int width = nhi - nlo + 1;
-		if (pool_n + (size_t)width > pool_cap) {
-			while (pool_n + (size_t)width > pool_cap) pool_cap *= 2;
-			pool = xrealloc(pool, pool_cap);
+		if ((size_t)width > chunk_left) {
+			size_t size = (size_t)width > ((size_t)1 << 20) ? (size_t)width : (size_t)1 << 20;
+			GROW(chunk, chunk_cap, nchunk + 1);
+			chunk[nchunk++] = chunk_at = xmalloc(size);
+			chunk_left = size;
+			pool_bytes += size;
 		}
-		uint8_t *bp = pool + pool_n;
+		uint8_t *bp = chunk_at;
+		chunk_at += width;
+		chunk_left -= (size_t)width;
+		band[t] = bp;
 		band_lo[t] = nlo;
 		band_n[t] = width;
-		band_off[t] = pool_n;
-		pool_n += (size_t)width;
 		double fbest = -INFINITY;
 		for (int v = nlo; v <= nhi; v++) {
 			double b = -INFINITY;
@@ -359,18 +366,20 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 		for (size_t t = T; t-- > 0;) {
 			path[t] = u;
 			if (t == 0) break;
-			int k = pool[band_off[t] + (size_t)(u - band_lo[t])];
+			int k = band[t][u - band_lo[t]];
 			u = g->pred[g->pred_start[u] + k].u;
 		}
 	}
-	*peak = pool_cap + sizeof(double) * 2 * (size_t)S + (sizeof(int) * 2 + sizeof(size_t)) * T;
+	*peak = pool_bytes + sizeof(double) * 2 * (size_t)S + (sizeof(int) * 2 + sizeof(uint8_t *)) * T;
 	hmm_scorer_free(&sc);
 	free(cur);
 	free(nxt);
 	free(band_lo);
 	free(band_n);
-	free(band_off);
-	free(pool);
+	for (size_t i = 0; i < nchunk; i++)
+		free(chunk[i]);
+	free(chunk);
+	free(band);
 	return ok;
 }
 

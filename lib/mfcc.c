@@ -110,9 +110,21 @@ static double log_energy(const float *x, int n)
 
 void mfcc_frame_energy(const struct mfcc_config *cfg, const float *samples, size_t n, float *out)
 {
+	/* not a feature: the sum may run in four lanes (its last bits move) */
 	size_t T = frame_count(cfg, n);
-	for (size_t t = 0; t < T; t++)
-		out[t] = (float)log_energy(samples + t * (size_t)cfg->shift, cfg->window);
+	int N = cfg->window;
+	for (size_t t = 0; t < T; t++) {
+		const float *x = samples + t * (size_t)cfg->shift;
+		double e[4] = { 0, 0, 0, 0 };
+		int i = 0;
+		for (; i + 4 <= N; i += 4)
+			for (int l = 0; l < 4; l++)
+				e[l] += (double)x[i + l] * x[i + l];
+		for (; i < N; i++)
+			e[0] += (double)x[i] * x[i];
+		double sum = (e[0] + e[1]) + (e[2] + e[3]);
+		out[t] = (float)log(sum > 1.0 ? sum : 1.0);
+	}
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
