@@ -2,6 +2,7 @@
 #include "fft.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -58,6 +59,53 @@ void rfft_free(struct rfft *f)
 	memset(f, 0, sizeof *f);
 }
 
+#if defined(__x86_64__) && defined(__GNUC__)
+typedef float v8f __attribute__((vector_size(32)));
+/* The stages of half-size 8 and up, eight butterflies at a time (the
+ * same arithmetic as the 4-wide loop); returns the next half-size.  The
+ * stage of half-size 4 stays 4-wide. */
+__attribute__((target("avx")))
+static int stages_avx(const struct rfft *f, float *re, float *im)
+{
+	int m = f->m, h = 4;
+	for (int g = 0; g < m && h < m; g += 2 * h) {
+		v4f ar, ai, br, bi, wr, wi;
+		memcpy(&ar, re + g, sizeof ar);
+		memcpy(&ai, im + g, sizeof ai);
+		memcpy(&br, re + g + h, sizeof br);
+		memcpy(&bi, im + g + h, sizeof bi);
+		memcpy(&wr, f->twr + h, sizeof wr);
+		memcpy(&wi, f->twi + h, sizeof wi);
+		v4f tr = br * wr - bi * wi, ti = br * wi + bi * wr;
+		v4f s0 = ar + tr, s1 = ai + ti, d0 = ar - tr, d1 = ai - ti;
+		memcpy(re + g, &s0, sizeof s0);
+		memcpy(im + g, &s1, sizeof s1);
+		memcpy(re + g + h, &d0, sizeof d0);
+		memcpy(im + g + h, &d1, sizeof d1);
+	}
+	for (h = 8; h < m; h *= 2)
+		for (int g = 0; g < m; g += 2 * h)
+			for (int j = 0; j < h; j += 8) {
+				v8f ar, ai, br, bi, wr, wi;
+				memcpy(&ar, re + g + j, sizeof ar);
+				memcpy(&ai, im + g + j, sizeof ai);
+				memcpy(&br, re + g + h + j, sizeof br);
+				memcpy(&bi, im + g + h + j, sizeof bi);
+				memcpy(&wr, f->twr + h + j, sizeof wr);
+				memcpy(&wi, f->twi + h + j, sizeof wi);
+				v8f tr = br * wr - bi * wi, ti = br * wi + bi * wr;
+				v8f s0 = ar + tr, s1 = ai + ti, d0 = ar - tr, d1 = ai - ti;
+				memcpy(re + g + j, &s0, sizeof s0);
+				memcpy(im + g + j, &s1, sizeof s1);
+				memcpy(re + g + h + j, &d0, sizeof d0);
+				memcpy(im + g + h + j, &d1, sizeof d1);
+			}
+	return h;
+}
+static bool have_avx;
+__attribute__((constructor)) static void fft_cpu_init(void) { have_avx = __builtin_cpu_supports("avx"); }
+#endif
+
 void rfft_forward(const struct rfft *f, const float *x, float (*out)[2])
 {
 	int m = f->m;
@@ -84,7 +132,12 @@ void rfft_forward(const struct rfft *f, const float *x, float (*out)[2])
 		re[0] = ar + re[1]; im[0] = ai + im[1];
 		re[1] = ar - re[1]; im[1] = ai - im[1];
 	}
-	for (int h = 4; h < m; h *= 2)
+	int h = 4;
+#if defined(__x86_64__) && defined(__GNUC__)
+	if (have_avx)
+		h = stages_avx(f, re, im);
+#endif
+	for (; h < m; h *= 2)
 		for (int g = 0; g < m; g += 2 * h)
 			for (int j = 0; j < h; j += 4) {
 				v4f ar, ai, br, bi, wr, wi;
@@ -102,14 +155,37 @@ void rfft_forward(const struct rfft *f, const float *x, float (*out)[2])
 				memcpy(im + g + h + j, &d1, sizeof d1);
 			}
 	/* X[k] = E[k] + exp(-2 pi i k/n) O[k], with E = (Z[k] + conj Z[m-k]) / 2
-	 * and O = (Z[k] - conj Z[m-k]) / 2i */
-	for (int k = 0; k <= m; k++) {
-		int a = k % m, b = (m - k) % m;
-		float zr = re[a], zi = im[a], cr = re[b], ci = -im[b];
+	 * and O = (Z[k] - conj Z[m-k]) / 2i; Z[m] = Z[0] */
+	out[0][0] = re[0] + im[0];
+	out[0][1] = 0;
+	out[m][0] = re[0] - im[0];
+	out[m][1] = 0;
+	int k = 1;
+	for (; k + 4 <= m; k += 4) {
+		/* Z[m-k-3 .. m-k] reversed, lane l = Z[m-k-l] */
+		v4f zr, zi, cr, ci, pr, pim;
+		memcpy(&zr, re + k, sizeof zr);
+		memcpy(&zi, im + k, sizeof zi);
+		memcpy(&cr, re + m - k - 3, sizeof cr);
+		memcpy(&ci, im + m - k - 3, sizeof ci);
+		const __attribute__((vector_size(16))) int rev4 = { 3, 2, 1, 0 };
+		cr = __builtin_shuffle(cr, rev4);
+		ci = -__builtin_shuffle(ci, rev4);
+		memcpy(&pr, f->pr + k, sizeof pr);
+		memcpy(&pim, f->pi + k, sizeof pim);
+		v4f er = 0.5f * (zr + cr), ei = 0.5f * (zi + ci);
+		v4f or_ = 0.5f * (zi - ci), oi = -0.5f * (zr - cr);
+		v4f xr = er + pr * or_ - pim * oi, xi = ei + pr * oi + pim * or_;
+		for (int l = 0; l < 4; l++) {
+			out[k + l][0] = xr[l];
+			out[k + l][1] = xi[l];
+		}
+	}
+	for (; k < m; k++) {
+		float zr = re[k], zi = im[k], cr = re[m - k], ci = -im[m - k];
 		float er = 0.5f * (zr + cr), ei = 0.5f * (zi + ci);
-		float dr = 0.5f * (zr - cr), di = 0.5f * (zi - ci);
-		/* O = d / i = (di, -dr) */
-		float or_ = di, oi = -dr;
+		/* O = (d / i) = (di, -dr), d = (Z - conj Z') / 2 */
+		float or_ = 0.5f * (zi - ci), oi = -0.5f * (zr - cr);
 		out[k][0] = er + f->pr[k] * or_ - f->pi[k] * oi;
 		out[k][1] = ei + f->pr[k] * oi + f->pi[k] * or_;
 	}
