@@ -317,11 +317,9 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 		for (int v = nlo; v <= nhi; v++) {
 			double b = -INFINITY;
 			int arg = 0;
+			/* cur is -inf outside [lo, hi]: no range test needed */
 			for (int p = g->pred_start[v], k = 0; p < g->pred_start[v + 1]; p++, k++) {
-				int u = g->pred[p].u;
-				if (u < lo || u > hi)
-					continue;
-				double s = cur[u] + g->pred[p].lp;
+				double s = cur[g->pred[p].u] + g->pred[p].lp;
 				if (s > b) { b = s; arg = k; }
 			}
 			bp[v - nlo] = (uint8_t)arg;
