@@ -48,7 +48,7 @@ static const char usage[] =
 "      --samples N      multisampling: 1 (off, twice as fast: previews), 2 or 4\n"
 "                       (default 4)\n"
 "      --threads N      renderers drawing frames at once, each an OpenGL\n"
-"                       context in a thread (default 2)\n"
+"                       context in a thread (default 2; one per 48 frames)\n"
 "  -q, --quiet          no progress line\n"
 "  -v, --verbose        print the CPU time per frame and the frame rate at the end\n"
 "  -h, --help           show this help\n"

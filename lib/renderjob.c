@@ -82,9 +82,12 @@ void render_job_run(struct render_job *j, int nthreads, long first, long last, r
 	j->ctx = ctx;
 	if (nthreads > MAX_RENDERERS)
 		nthreads = MAX_RENDERERS;
-	/* more renderers than frames would only compile shaders */
-	if (nthreads > last - first + 1)
-		nthreads = (int)(last - first + 1);
+	/* a renderer more costs its start-up (~0.3 s of CPU for the woman, some
+	 * 6 frames' worth) while the others already draw: worth it only for a
+	 * run of some length */
+	long per_renderer = 48;
+	if (nthreads > 1 + (last - first + 1) / per_renderer)
+		nthreads = (int)(1 + (last - first + 1) / per_renderer);
 	pthread_t tid[MAX_RENDERERS];
 	struct worker wk[MAX_RENDERERS];
 	int started = 0;

@@ -26,7 +26,8 @@ typedef void render_deliver_fn(void *ctx, long n, const unsigned char *rgba);
 struct render_job *render_job_open(const struct character *ch, const struct model *m,
                                    const struct render_options *opt);
 /* Render frames first..last with up to nthreads renderers (the calling
- * thread's and nthreads - 1 more, made in their threads). */
+ * thread's and nthreads - 1 more, made in their threads; one more per 48
+ * frames at most, as a renderer's start-up costs some 6 frames). */
 void render_job_run(struct render_job *j, int nthreads, long first, long last, render_weights_fn *weights,
                     render_deliver_fn *deliver, void *ctx);
 /* render_redrawn over all the job's renderers. */

@@ -18,8 +18,8 @@ same() {  # name, render options...
 	done
 }
 # 1.5 to 2.3 s: the mouth moves (keys at 1 and 2 s), a blink (1.8 s), then
-# nothing changes
-same woman -c "$TESTS/../characters/woman" --size 320x180 --start 1.5 --end 2.3
-same woman-1x -c "$TESTS/../characters/woman" --size 320x180 --start 1.7 --end 2.1 --samples 1 --transparent
+# nothing changes; at least 48 frames, so that 2 threads use 2 renderers
+same woman -c "$TESTS/../characters/woman" --size 320x180 --start 1.5 --end 2.3 --fps 60
+same woman-1x -c "$TESTS/../characters/woman" --size 320x180 --start 1.7 --end 2.1 --fps 120 --samples 1 --transparent
 same face -c "$TESTS/fixtures/face" --size 160x120 --start 0.5 --end 2.3 --expression joy:0.5
 exit $status
