@@ -34,7 +34,7 @@ struct renderer {
 	struct damage *damage;           /* what a change of weights redraws */
 	GLuint cull_ibo;                 /* the triangles that reach into the redrawn rectangle */
 	unsigned *cull;
-	size_t *group_first, *group_count, ncull_outlined;
+	size_t *group_first, *group_count;
 	size_t *full_first, *full_count; /* the model's groups */
 	float *frame_w;                  /* the weights of the picture in the buffers */
 	bool have_frame;

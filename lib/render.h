@@ -4,6 +4,10 @@
  * (toon.vert/toon.frag), inverted-hull outlines (outline.vert/.frag),
  * multisampling, back-face culling, an optional transparent background.
  * Shaders are read at run time through data_path("shaders/...").
+ * A frame redraws only the rectangle that the changed weights can alter,
+ * with only the triangles that reach into it (damage.h), and keeps the
+ * rest of the last picture: the same pixels as a whole redraw.  One
+ * renderer is one OSMesa context, used by one thread at a time.
  */
 #ifndef IFACE_RENDER_H
 #define IFACE_RENDER_H
