@@ -31,7 +31,7 @@ OPT     := -O2 -g
 endif
 
 # Debian packages that provide these: see scripts/setup.
-PKGS_C   := sndfile soxr fftw3f cairo osmesa
+PKGS_C   := sndfile soxr fftw3f kissfft-float cairo osmesa
 PKGS_CXX := OpenImageIO
 PKGCFLAGS := $(shell pkg-config --cflags $(PKGS_C) 2>/dev/null)
 PKGLIBS   := $(shell pkg-config --libs $(PKGS_C) 2>/dev/null)

@@ -1,5 +1,5 @@
 /* mfcc.c - HTK/Julius-compatible MFCC front end (see mfcc.h); its FFT is
- * fft.h's, planned per call in microseconds (safe in any thread). */
+ * fft.h's (KissFFT), planned per call in microseconds (safe in any thread). */
 #include "mfcc.h"
 
 #include <math.h>
