@@ -30,7 +30,7 @@ enum { PF_RATE = 16000, PF_FRAME = 480, PF_HOP = 160, PF_NFFT = 512, PF_BANDS = 
 
 struct pf_options {
 	int particles;        /* default 32 */
-	double walk_sd;       /* random-walk standard deviation per band (nat), 0.3 */
+	double walk_sd;       /* random-walk standard deviation per band (nat), 0.5 */
 	double polyak;        /* Polyak averaging rate beta in (0,1], 0.3 */
 	double anchor;        /* pull rho toward the minimum-statistics floor, 0.2 */
 	double floor_db;      /* lowest gain (dB) in stretches of noise only, -25 */
