@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "audio.h"
 #include "character.h"
@@ -48,7 +49,8 @@ static const char usage[] =
 "      --samples N      multisampling: 1 (off, twice as fast: previews), 2 or 4\n"
 "                       (default 4)\n"
 "      --threads N      renderers drawing frames at once, each an OpenGL\n"
-"                       context in a thread (default 1; one per 48 frames)\n"
+"                       context in a thread (default 2 with 2 or more CPUs,\n"
+"                       else 1; one per 48 frames)\n"
 "  -q, --quiet          no progress line\n"
 "  -v, --verbose        print the CPU time per frame and the frame rate at the end\n"
 "  -h, --help           show this help\n"
@@ -107,7 +109,7 @@ int main(int argc, char **argv)
 	};
 	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL;
 	const char *expressions[MAX_SHAPES];
-	int nexpr = 0, fps = 30, threads = 1;
+	int nexpr = 0, fps = 30, threads = sysconf(_SC_NPROCESSORS_ONLN) >= 2 ? 2 : 1;
 	double start = 0, end = -1;
 	bool blink = true, quiet = false, verbose = false;
 	struct render_options ro = { 1280, 720, 4, false };
