@@ -153,6 +153,8 @@ int main(int argc, char **argv)
 	model_build(&m, &ch);
 	double t_model = now_seconds();
 	struct render_job *job = render_job_open(&ch, &m, &ro);
+	if (threads > 1 && cli_input_pending(in_path))
+		render_job_prestart(job, threads);   /* we would only be waiting */
 	double t_renderer = now_seconds();
 	struct key_seq keys;
 	keys_read(&keys, in_path);

@@ -1,6 +1,7 @@
 /* cli.c - shared command-line helpers (see cli.h). */
 #include "cli.h"
 
+#include <poll.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,4 +63,12 @@ const char *cli_one_input(int argc, char **argv)
 	if (optind < argc - 1)
 		die_usage("more than one input file ('%s' and '%s'; see --help)", argv[optind], argv[optind + 1]);
 	return optind < argc ? argv[optind] : "-";
+}
+
+bool cli_input_pending(const char *path)
+{
+	if (strcmp(path, "-") != 0)
+		return false;
+	struct pollfd p = { .fd = 0, .events = POLLIN };
+	return poll(&p, 1, 0) == 0;
 }

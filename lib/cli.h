@@ -5,6 +5,8 @@
 #ifndef IFACE_CLI_H
 #define IFACE_CLI_H
 
+#include <stdbool.h>
+
 #include <getopt.h>
 
 #define IFACE_VERSION "0.1.0"
@@ -24,5 +26,9 @@ double cli_percent(const char *option, const char *arg);
 /* The single optional input operand after the options ("-" when absent);
  * dies if there are more. */
 const char *cli_one_input(int argc, char **argv);
+/* True when the input is standard input and nothing can be read from it
+ * yet (the stage before us in a pipeline is still working): time a
+ * program may spend preparing instead of waiting. */
+bool cli_input_pending(const char *path);
 
 #endif

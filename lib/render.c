@@ -295,6 +295,13 @@ static void upload(struct renderer *r)
 
 static void draw(struct renderer *r, const float *w, const int *rect, enum damage_kind kind);
 
+void render_make_current(struct renderer *r)
+{
+	if (!OSMesaMakeCurrent(r->ctx, r->pixels, GL_UNSIGNED_BYTE, r->w, r->h))
+		die_usage("cannot make an OSMesa context of %dx%d current", r->w, r->h);
+	OSMesaPixelStore(OSMESA_Y_UP, 0);   /* rows from the top, as images want */
+}
+
 struct renderer *render_open(const struct character *ch, const struct model *m, const struct render_options *opt)
 {
 	struct renderer *r = xcalloc(1, sizeof *r);
@@ -312,9 +319,7 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	if (!r->ctx)
 		die_usage("cannot create an OpenGL 3.3 core context through OSMesa (is Mesa's llvmpipe installed?)");
 	r->pixels = xmalloc((size_t)r->w * r->h * 4);
-	if (!OSMesaMakeCurrent(r->ctx, r->pixels, GL_UNSIGNED_BYTE, r->w, r->h))
-		die_usage("cannot make an OSMesa context of %dx%d current", r->w, r->h);
-	OSMesaPixelStore(OSMESA_Y_UP, 0);   /* rows from the top, as images want */
+	render_make_current(r);
 
 	static const char *const feedback[] = { "blended_position", "blended_normal" };
 	r->blend = program("blend.vert", NULL, NULL, feedback, 2);

@@ -30,6 +30,9 @@ struct render_options {
  * Textures that cannot be read are a warning (the material colour is used). */
 struct renderer *render_open(const struct character *ch, const struct model *m,
                              const struct render_options *opt);
+/* Make r's context the calling thread's (render_open makes it current in
+ * the thread that opens it; a context is current in one thread at a time). */
+void render_make_current(struct renderer *r);
 /* Draw the model with weights w[0..m->nshapes) and return the picture:
  * width x height premultiplied RGBA, rows from the top, valid until the
  * next call. */

@@ -36,6 +36,17 @@ struct render_job *render_job_open(const struct character *ch, const struct mode
 	return j;
 }
 
+void render_job_prestart(struct render_job *j, int nthreads)
+{
+	if (nthreads > MAX_RENDERERS)
+		nthreads = MAX_RENDERERS;
+	while (j->nr < nthreads) {
+		j->r[j->nr] = render_open(j->ch, j->m, &j->opt);
+		j->nr++;
+	}
+	render_make_current(j->r[0]);
+}
+
 /* Take frames until none is left; hand each over when its turn comes. */
 static void work(struct render_job *j, struct renderer *r)
 {
@@ -66,8 +77,11 @@ static void *worker_main(void *arg)
 {
 	struct worker *wk = arg;
 	struct render_job *j = wk->j;
-	struct renderer *r = render_open(j->ch, j->m, &j->opt);
-	j->r[wk->slot] = r;
+	struct renderer *r = j->r[wk->slot];
+	if (r)
+		render_make_current(r);   /* opened by render_job_prestart */
+	else
+		r = j->r[wk->slot] = render_open(j->ch, j->m, &j->opt);
 	work(j, r);
 	return NULL;
 }
@@ -88,10 +102,12 @@ void render_job_run(struct render_job *j, int nthreads, long first, long last, r
 	long per_renderer = 48;
 	if (nthreads > 1 + (last - first + 1) / per_renderer)
 		nthreads = (int)(1 + (last - first + 1) / per_renderer);
+	if (nthreads < j->nr)
+		nthreads = j->nr;   /* the prestarted ones are paid for: use them */
 	pthread_t tid[MAX_RENDERERS];
 	struct worker wk[MAX_RENDERERS];
 	int started = 0;
-	for (int k = j->nr; k < nthreads; k++) {
+	for (int k = 1; k < nthreads; k++) {
 		wk[started] = (struct worker){ j, k };
 		if (pthread_create(&tid[started], NULL, worker_main, &wk[started]) != 0)
 			break;   /* fewer threads, same pictures */
@@ -100,7 +116,8 @@ void render_job_run(struct render_job *j, int nthreads, long first, long last, r
 	work(j, j->r[0]);
 	for (int k = 0; k < started; k++)
 		pthread_join(tid[k], NULL);
-	j->nr += started;
+	if (j->nr < 1 + started)
+		j->nr = 1 + started;
 }
 
 double render_job_redrawn(const struct render_job *j)

@@ -25,6 +25,11 @@ typedef void render_deliver_fn(void *ctx, long n, const unsigned char *rgba);
  * does), so that shaders are compiled before the caller reads its input. */
 struct render_job *render_job_open(const struct character *ch, const struct model *m,
                                    const struct render_options *opt);
+/* Open the renderers up to nthreads now, in the calling thread (each is
+ * handed to its own thread by render_job_run): for a caller that would
+ * otherwise wait for its input, so that their start-up is not paid after
+ * the input arrives.  They are used however short the run is. */
+void render_job_prestart(struct render_job *j, int nthreads);
 /* Render frames first..last with up to nthreads renderers (the calling
  * thread's and nthreads - 1 more, made in their threads; one more per 48
  * frames at most, as a renderer's start-up costs some 6 frames). */
