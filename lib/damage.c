@@ -16,6 +16,7 @@ struct damage {
 	unsigned **touched;     /* per shape: vertex indices */
 	size_t *ntouched;
 	unsigned *stamp;        /* per vertex: the call that last listed it */
+	unsigned *moved;        /* the vertices moved_vertices listed */
 	unsigned generation;
 	float *base_xy;         /* the neutral's vertices in window pixels (NAN: behind the eye) */
 	float *xy;              /* with the weights of the last damage_cull, where stamp says so */
@@ -57,6 +58,7 @@ struct damage *damage_new(const struct model *m, const float *vp, int width, int
 	d->touched = xcalloc((size_t)ns + 1, sizeof *d->touched);
 	d->ntouched = xcalloc((size_t)ns + 1, sizeof *d->ntouched);
 	d->stamp = xcalloc(nv + 1, sizeof *d->stamp);
+	d->moved = xmalloc((nv + 1) * sizeof *d->moved);
 	d->base_xy = xmalloc((2 * nv + 1) * sizeof(float));
 	d->xy = xmalloc((2 * nv + 1) * sizeof(float));
 	for (size_t v = 0; v < nv; v++) {
@@ -100,30 +102,42 @@ static void next_generation(struct damage *d)
 	}
 }
 
-enum damage_kind damage_rect(struct damage *d, const float *a, const float *b, int rect[4])
+/* The vertices of the shapes whose weight differs between a and b (b NULL:
+ * all zeros), each once, into d->moved; they are stamped with a new
+ * generation.  Returns their count. */
+static size_t moved_vertices(struct damage *d, const float *a, const float *b)
 {
 	const struct model *m = d->m;
 	next_generation(d);
-	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+	size_t n = 0;
 	for (int s = 0; s < m->nshapes; s++) {
-		if (a[s] == b[s])
+		if (a[s] == (b ? b[s] : 0))
 			continue;
 		for (size_t k = 0; k < d->ntouched[s]; k++) {
 			unsigned v = d->touched[s][k];
-			if (d->stamp[v] == d->generation)
-				continue;
-			d->stamp[v] = d->generation;
-			for (int side = 0; side < 2; side++) {
-				double x, y;
-				if (!window_position(d, side ? b : a, v, &x, &y))
-					return DAMAGE_ALL;
-				lo[0] = fmin(lo[0], x);
-				hi[0] = fmax(hi[0], x);
-				lo[1] = fmin(lo[1], y);
-				hi[1] = fmax(hi[1], y);
+			if (d->stamp[v] != d->generation) {
+				d->stamp[v] = d->generation;
+				d->moved[n++] = v;
 			}
 		}
 	}
+	return n;
+}
+
+enum damage_kind damage_rect(struct damage *d, const float *a, const float *b, int rect[4])
+{
+	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+	size_t n = moved_vertices(d, a, b);
+	for (size_t k = 0; k < n; k++)
+		for (int side = 0; side < 2; side++) {
+			double x, y;
+			if (!window_position(d, side ? b : a, d->moved[k], &x, &y))
+				return DAMAGE_ALL;
+			lo[0] = fmin(lo[0], x);
+			hi[0] = fmax(hi[0], x);
+			lo[1] = fmin(lo[1], y);
+			hi[1] = fmax(hi[1], y);
+		}
 	if (lo[0] > hi[0])
 		return DAMAGE_NONE;
 	double x0 = floor(lo[0] - d->margin), y0 = floor(lo[1] - d->margin);
@@ -140,20 +154,13 @@ size_t damage_cull(struct damage *d, const float *w, const int rect[4], unsigned
 {
 	const struct model *m = d->m;
 	/* where the vertices that the weights move are now */
-	next_generation(d);
-	for (int s = 0; s < m->nshapes; s++) {
-		if (w[s] == 0)
-			continue;
-		for (size_t k = 0; k < d->ntouched[s]; k++) {
-			unsigned v = d->touched[s][k];
-			if (d->stamp[v] == d->generation)
-				continue;
-			d->stamp[v] = d->generation;
-			double x, y;
-			bool ok = window_position(d, w, v, &x, &y);
-			d->xy[2 * v] = ok ? (float)x : NAN;
-			d->xy[2 * v + 1] = ok ? (float)y : NAN;
-		}
+	size_t nmoved = moved_vertices(d, w, NULL);
+	for (size_t k = 0; k < nmoved; k++) {
+		unsigned v = d->moved[k];
+		double x, y;
+		bool ok = window_position(d, w, v, &x, &y);
+		d->xy[2 * v] = ok ? (float)x : NAN;
+		d->xy[2 * v + 1] = ok ? (float)y : NAN;
 	}
 	/* a triangle can draw into rect when its box grown by the margin meets it */
 	float rx0 = (float)(rect[0] - d->margin - 1), ry0 = (float)(rect[1] - d->margin - 1);
@@ -198,6 +205,7 @@ void damage_free(struct damage *d)
 	for (int s = 0; s < d->m->nshapes; s++)
 		free(d->touched[s]);
 	free(d->touched);
+	free(d->moved);
 	free(d->ntouched);
 	free(d->stamp);
 	free(d->base_xy);

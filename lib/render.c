@@ -222,6 +222,17 @@ static GLuint load_texture(const struct material *mt)
 	return t;
 }
 
+/* Attributes 0 and 1 of the bound vertex array: position and normal,
+ * interleaved 6 floats per vertex in vbo. */
+static void bind_position_normal(GLuint vbo)
+{
+	glBindBuffer(GL_ARRAY_BUFFER, vbo);
+	glEnableVertexAttribArray(0);
+	glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, (void *)0);
+	glEnableVertexAttribArray(1);
+	glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, (void *)12);
+}
+
 static void upload(struct renderer *r)
 {
 	const struct model *m = r->m;
@@ -265,19 +276,11 @@ static void upload(struct renderer *r)
 	glGenBuffers(1, &r->ibo);
 	glGenVertexArrays(1, &r->vao_blend);
 	glBindVertexArray(r->vao_blend);
-	glBindBuffer(GL_ARRAY_BUFFER, r->base_vbo);
-	glEnableVertexAttribArray(0);
-	glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, (void *)0);
-	glEnableVertexAttribArray(1);
-	glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, (void *)12);
+	bind_position_normal(r->base_vbo);
 
 	glGenVertexArrays(1, &r->vao_draw);
 	glBindVertexArray(r->vao_draw);
-	glBindBuffer(GL_ARRAY_BUFFER, r->blended_vbo);
-	glEnableVertexAttribArray(0);
-	glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, (void *)0);
-	glEnableVertexAttribArray(1);
-	glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, (void *)12);
+	bind_position_normal(r->blended_vbo);
 	glBindBuffer(GL_ARRAY_BUFFER, r->uv_vbo);
 	glEnableVertexAttribArray(2);
 	glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 8, (void *)0);
