@@ -94,55 +94,167 @@ struct pf {
 	int P, K;
 	const struct gmm *g;
 	float *n, *nbar, *nnew, *xhat;   /* P x D */
-	double *logw;                    /* P */
+	float *nb2;                      /* P x D scratch of the resampling */
+	double *logw, *w;                /* P */
 	float *noise_var;                /* D: intrinsic frame-to-frame noise variance */
-	float *mu, *var, *logc;          /* GMM in float: K x D, K x D, K */
+	float *vn;                       /* D: walk_var + noise_var, the predicted noise variance */
+	float *mu, *var, *emu, *logc;    /* GMM in float: K x D means, variances, e^-mean; K */
 	double *ll;                      /* K */
 	float *innov, *xk;               /* K x D scratch */
 	struct rng rng;
 	double walk_var, beta, rho;
 };
 
+/* The inner loop runs on vectors of 8 bands (PF_BANDS = 3 x 8) through GCC's
+ * vector extensions: the same code compiles to SSE2 (pairs of 4-wide
+ * operations) and, where the CPU has it, to AVX2 (particle_step_avx2).
+ * Without FMA nothing is contracted, so both give the same bits.  exp and
+ * log are written out here (exp: reduction by ln 2 and a degree-7 Taylor
+ * polynomial; log: exponent and mantissa in [sqrt 1/2, sqrt 2), then
+ * 2 atanh((m - 1)/(m + 1)) to s^9), both within a few float ulps. */
+typedef float v8f __attribute__((vector_size(32)));
+typedef int v8i __attribute__((vector_size(32)));
+enum { PF_LANES = 8, PF_VECS = PF_BANDS / PF_LANES };
+_Static_assert(PF_BANDS % PF_LANES == 0, "the bands fill whole vectors");
+
+#define PF_INLINE static inline __attribute__((always_inline))
+/* these helpers are always inlined: the vector ABI they would have without
+ * AVX never applies */
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+PF_INLINE v8f v8_load(const float *p) { v8f v; memcpy(&v, p, sizeof v); return v; }
+PF_INLINE void v8_store(float *p, v8f v) { memcpy(p, &v, sizeof v); }
+PF_INLINE v8f v8_select(v8i mask, v8f a, v8f b) { return (v8f)(((v8i)a & mask) | ((v8i)b & ~mask)); }
+
+/* e^x for x in [-87, 88] (clamped there) */
+PF_INLINE v8f v8_exp(v8f x)
+{
+	const v8f lo = { -87, -87, -87, -87, -87, -87, -87, -87 };
+	const v8f hi = { 88, 88, 88, 88, 88, 88, 88, 88 };
+	x = v8_select(x < lo, lo, x);
+	x = v8_select(x > hi, hi, x);
+	/* k = round(x / ln 2): truncation of a positive number is floor */
+	v8i k = __builtin_convertvector(x * 1.44269504f + 128.5f, v8i) - 128;
+	v8f kf = __builtin_convertvector(k, v8f);
+	v8f r = x - kf * 0.693145752f - kf * 1.42860677e-6f;
+	v8f p = (v8f){ 0 } + 1.0f / 5040;
+	p = p * r + 1.0f / 720;
+	p = p * r + 1.0f / 120;
+	p = p * r + 1.0f / 24;
+	p = p * r + 1.0f / 6;
+	p = p * r + 0.5f;
+	p = p * r + 1.0f;
+	p = p * r + 1.0f;
+	return p * (v8f)((k + 127) << 23);
+}
+
+/* log x for positive normal x */
+PF_INLINE v8f v8_log(v8f x)
+{
+	v8i bits = (v8i)x;
+	v8i ex = ((bits >> 23) & 0xff) - 127;
+	v8f m = (v8f)((bits & 0x007fffff) | 0x3f800000);        /* [1, 2) */
+	v8i big = m > 1.41421356f;
+	m = v8_select(big, m * 0.5f, m);
+	ex -= big;                                               /* big is -1 where true */
+	v8f s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
+	v8f p = (v8f){ 0 } + 1.0f / 9;
+	p = p * s2 + 1.0f / 7;
+	p = p * s2 + 1.0f / 5;
+	p = p * s2 + 1.0f / 3;
+	p = p * s2 + 1.0f;
+	return __builtin_convertvector(ex, v8f) * 0.693147181f + 2.0f * s * p;
+}
+
+PF_INLINE float v8_sum(v8f v)
+{
+	return ((v[0] + v[4]) + (v[1] + v[5])) + ((v[2] + v[6]) + (v[3] + v[7]));
+}
+
 /* One particle against one frame: predicted noise np -> updated noise (out
- * nn), clean estimate (xo); returns log p(y | np). */
-static double particle_step(struct pf *f, const float *y, const float *np, float *nn, float *xo)
+ * nn), clean estimate (xo); returns log p(y | np).  Per component k and
+ * band: e = e^(n - mu) = e^n e^-mu (the vector-Taylor point x = mu), the
+ * linearisation y = mu + log(1 + e) + G (x - mu) + (1 - G)(n - n_p) with
+ * G = 1/(1 + e), its predicted variance, the residual, and the Kalman steps
+ * of the noise and of the clean speech. */
+PF_INLINE double particle_step_body(struct pf *f, const float *y, const float *np, float *nn, float *xo)
 {
 	const int D = PF_BANDS, K = f->K;
 	const float wv = (float)f->walk_var;
+	double *ll = f->ll;
+	v8f en[PF_VECS], yv[PF_VECS], vn[PF_VECS];
+	for (int j = 0; j < PF_VECS; j++) {
+		en[j] = v8_exp(v8_load(np + j * PF_LANES));
+		yv[j] = v8_load(y + j * PF_LANES);
+		vn[j] = v8_load(f->vn + j * PF_LANES);
+	}
+	double top = -INFINITY;
 	for (int k = 0; k < K; k++) {
-		const float *mu = f->mu + k * D, *vx = f->var + k * D;
-		float *inn = f->innov + k * D, *xk = f->xk + k * D;
-		float q = 0, ldet = 0;
-		for (int d = 0; d < D; d++) {
-			float e = expf(np[d] - mu[d]);          /* e^(n - x) at x = mu */
-			float G = 1.0f / (1.0f + e);            /* dy/dx; 1 - G = dy/dn */
-			float H = 1.0f - G;
-			float my = mu[d] + log1pf(e);           /* log(e^mu + e^n) */
-			float vn = wv + f->noise_var[d];
-			float vy = G * G * vx[d] + H * H * vn;
-			float r = y[d] - my;
-			q += r * r / vy;
-			ldet += logf(vy);
-			inn[d] = wv * H / vy * r;               /* Kalman step of the noise */
-			xk[d] = mu[d] + G * vx[d] / vy * r;     /* E[x | y, k] */
+		v8f q = { 0 }, det = { 1, 1, 1, 1, 1, 1, 1, 1 };
+		for (int j = 0; j < PF_VECS; j++) {
+			size_t o = (size_t)k * D + (size_t)j * PF_LANES;
+			v8f mu = v8_load(f->mu + o), vx = v8_load(f->var + o);
+			v8f u = 1.0f + en[j] * v8_load(f->emu + o);    /* 1 + e^(n - mu) */
+			v8f G = 1.0f / u, H = 1.0f - G;                /* dy/dx, dy/dn */
+			v8f my = mu + v8_log(u);                       /* log(e^mu + e^n) */
+			v8f vy = G * G * vx + H * H * vn[j];
+			v8f iv = 1.0f / vy, r = yv[j] - my;
+			q += r * r * iv;
+			det *= vy;
+			v8_store(f->innov + o, wv * H * iv * r);       /* Kalman step of the noise */
+			v8_store(f->xk + o, mu + G * vx * iv * r);     /* E[x | y, k] */
 		}
-		f->ll[k] = f->logc[k] - 0.5 * (double)(q + ldet);
+		ll[k] = f->logc[k] - 0.5 * ((double)v8_sum(q) + (double)v8_sum(v8_log(det)));
+		if (ll[k] > top)
+			top = ll[k];
 	}
-	double total = log_sum_exp(f->ll, K);
-	for (int d = 0; d < D; d++) {
-		nn[d] = np[d];
-		xo[d] = 0;
+	/* the posteriors of the components, one exp each */
+	double sum = 0;
+	for (int k = 0; k < K; k++)
+		sum += (ll[k] = exp(ll[k] - top));
+	v8f nv[PF_VECS], xv[PF_VECS];
+	for (int j = 0; j < PF_VECS; j++) {
+		nv[j] = v8_load(np + j * PF_LANES);
+		xv[j] = (v8f){ 0 };
 	}
 	for (int k = 0; k < K; k++) {
-		float gk = (float)exp(f->ll[k] - total);
+		float gk = (float)(ll[k] / sum);
 		if (gk < 1e-6f)
 			continue;
-		for (int d = 0; d < D; d++) {
-			nn[d] += gk * f->innov[k * D + d];
-			xo[d] += gk * f->xk[k * D + d];
+		for (int j = 0; j < PF_VECS; j++) {
+			size_t o = (size_t)k * D + (size_t)j * PF_LANES;
+			nv[j] += gk * v8_load(f->innov + o);
+			xv[j] += gk * v8_load(f->xk + o);
 		}
 	}
-	return total;
+	for (int j = 0; j < PF_VECS; j++) {
+		v8_store(nn + j * PF_LANES, nv[j]);
+		v8_store(xo + j * PF_LANES, xv[j]);
+	}
+	return top + log(sum);
+}
+
+static double particle_step_base(struct pf *f, const float *y, const float *np, float *nn, float *xo)
+{
+	return particle_step_body(f, y, np, nn, xo);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2")))
+static double particle_step_avx2(struct pf *f, const float *y, const float *np, float *nn, float *xo)
+{
+	return particle_step_body(f, y, np, nn, xo);
+}
+#endif
+
+static double (*particle_step)(struct pf *, const float *, const float *, float *, float *) = particle_step_base;
+
+__attribute__((constructor)) static void pf_cpu_init(void)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+	if (__builtin_cpu_supports("avx2"))
+		particle_step = particle_step_avx2;
+#endif
 }
 
 /* Systematic resampling: P equally spaced pointers into the cumulative
@@ -151,7 +263,7 @@ static void resample(struct pf *f, const double *w)
 {
 	const int P = f->P, D = PF_BANDS;
 	float *n2 = f->xhat;  /* scratch: xhat is recomputed every frame */
-	float *nb2 = xmalloc(sizeof(float) * (size_t)P * D);
+	float *nb2 = f->nb2;
 	double u = rng_uniform(&f->rng) / P, c = w[0];
 	int j = 0;
 	for (int i = 0; i < P; i++) {
@@ -163,7 +275,6 @@ static void resample(struct pf *f, const double *w)
 	}
 	memcpy(f->n, n2, sizeof(float) * (size_t)P * D);
 	memcpy(f->nbar, nb2, sizeof(float) * (size_t)P * D);
-	free(nb2);
 	for (int i = 0; i < P; i++)
 		f->logw[i] = 0;
 }
@@ -185,9 +296,13 @@ static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *
 	f->nbar = xmalloc(sizeof(float) * PD);
 	f->nnew = xmalloc(sizeof(float) * PD);
 	f->xhat = xmalloc(sizeof(float) * PD);
+	f->nb2 = xmalloc(sizeof(float) * PD);
 	f->logw = xcalloc((size_t)f->P, sizeof(double));
+	f->w = xmalloc(sizeof(double) * (size_t)f->P);
 	f->noise_var = xmalloc(sizeof(float) * D);
+	f->vn = xmalloc(sizeof(float) * D);
 	f->mu = xmalloc(sizeof(float) * KD);
+	f->emu = xmalloc(sizeof(float) * KD);
 	f->var = xmalloc(sizeof(float) * KD);
 	f->logc = xmalloc(sizeof(float) * (size_t)f->K);
 	f->ll = xmalloc(sizeof(double) * (size_t)f->K);
@@ -196,6 +311,7 @@ static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *
 	for (size_t i = 0; i < KD; i++) {
 		f->mu[i] = (float)g->mean[i];
 		f->var[i] = (float)g->var[i];
+		f->emu[i] = (float)exp(-g->mean[i]);
 	}
 	/* the likelihood's normaliser is formed per frame from vy; only the
 	 * mixture weight and the 2 pi factor stay constant */
@@ -220,8 +336,10 @@ static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *
 			m2[d] += pow(y[idx[i] * D + d] - mean[d], 2) / (double)use;
 	free(idx);
 	free(energy);
-	for (int d = 0; d < D; d++)
+	for (int d = 0; d < D; d++) {
 		f->noise_var[d] = (float)fmin(fmax(m2[d], 0.02), 1.0);
+		f->vn[d] = (float)f->walk_var + f->noise_var[d];
+	}
 	for (int i = 0; i < f->P; i++)
 		for (int d = 0; d < D; d++)
 			f->n[i * D + d] = f->nbar[i * D + d] = (float)(mean[d] + o->walk_sd * rng_normal(&f->rng));
@@ -229,8 +347,8 @@ static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *
 
 static void pf_free(struct pf *f)
 {
-	free(f->n); free(f->nbar); free(f->nnew); free(f->xhat); free(f->logw);
-	free(f->noise_var); free(f->mu); free(f->var); free(f->logc); free(f->ll);
+	free(f->n); free(f->nbar); free(f->nnew); free(f->xhat); free(f->nb2); free(f->logw); free(f->w);
+	free(f->noise_var); free(f->vn); free(f->mu); free(f->var); free(f->emu); free(f->logc); free(f->ll);
 	free(f->innov); free(f->xk);
 }
 
@@ -240,7 +358,7 @@ static void pf_frame(struct pf *f, const float *y, const double *anchor, double 
 {
 	const int P = f->P, D = PF_BANDS;
 	float np[PF_BANDS];
-	double *w = xmalloc(sizeof(double) * (size_t)P);
+	double *w = f->w;
 	for (int i = 0; i < P; i++) {
 		for (int d = 0; d < D; d++) {
 			float nb = f->nbar[i * D + d];
@@ -275,7 +393,6 @@ static void pf_frame(struct pf *f, const float *y, const double *anchor, double 
 	}
 	if (1.0 / sum2 < 0.5 * P)
 		resample(f, w);
-	free(w);
 }
 
 void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o)
