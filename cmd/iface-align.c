@@ -39,7 +39,8 @@ static const char usage[] =
 "                        compared with the warp's log-Jacobian added\n"
 "      --child           the same as --warp 1.0,0.94,0.88,0.82\n"
 "      --beam B          initial Viterbi beam, natural log (default 600;\n"
-"                        with --free: the pruning beam, default 150)\n"
+"                        with --free: the pruning beam, default 150, 80 with a\n"
+"                        triphone model and exact contexts)\n"
 "      --free            no transcript: phoneme recognition under a grammar of\n"
 "                        Japanese syllables weighted by a mora bigram\n"
 "      --bigram FILE     the mora bigram of --free (default: the installed\n"
@@ -47,8 +48,9 @@ static const char usage[] =
 "      --lm-weight W     scale of the bigram's log probabilities (default 4,\n"
 "                        6 with a triphone model)\n"
 "      --penalty P       log score added at each recognised mora (default 0)\n"
-"      --exact-contexts  with a triphone model, a copy of each mora per right\n"
-"                        context instead of pseudo-phones (slower)\n"
+"      --pseudo-contexts with a triphone model, score a mora's right context\n"
+"                        by pseudo-phones instead of a copy of the mora per\n"
+"                        context (--exact-contexts, the default)\n"
 "  -f, --format FMT      phonemes (default), lab, textgrid, json or htk\n"
 "  -o, --output OUT      write to OUT (atomically) instead of stdout\n"
 "      --info            print the models' sizes and exit\n"
@@ -75,6 +77,7 @@ int main(int argc, char **argv)
 		{ "lm-weight", required_argument, 0, 'W' },
 		{ "penalty", required_argument, 0, 'P' },
 		{ "exact-contexts", no_argument, 0, 'E' },
+		{ "pseudo-contexts", no_argument, 0, 'S' },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, 'I' },
@@ -106,7 +109,8 @@ int main(int argc, char **argv)
 		case 'G': req.bigram = optarg; break;
 		case 'W': req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;
 		case 'P': req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
-		case 'E': req.free_opt.exact_contexts = true; break;
+		case 'E': req.free_opt.pseudo_contexts = false; break;
+		case 'S': req.free_opt.pseudo_contexts = true; break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

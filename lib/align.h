@@ -43,6 +43,7 @@ struct align_result {
 	size_t count;
 	double total;        /* total path log-likelihood */
 	double acoustic;     /* acoustic part of total */
+	double lm;           /* free mode (freedecode.h): log P of the units entered, unweighted */
 	bool fallback;       /* energy-guided even split, not a Viterbi path */
 	double beam_used;
 	size_t peak_bytes;   /* back-pointer memory of the search */

@@ -507,9 +507,18 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	double *jac = xcalloc(njobs, sizeof *jac);
 	if (!silent)
 		vtln_jacobians(jobs, njobs, jac);
+	/* free mode: the models' own language-model weights may differ, so
+	 * they are compared at the largest of them */
+	double lmw = 0;
+	for (size_t k = 0; k < njobs && req->free_mode; k++)
+		if (free_lm_weight(&req->free_opt, jobs[k].set) > lmw)
+			lmw = free_lm_weight(&req->free_opt, jobs[k].set);
+	double *cmp = xcalloc(njobs, sizeof *cmp);
+	for (size_t k = 0; k < njobs; k++)
+		cmp[k] = (req->free_mode ? free_compare_score(&jobs[k].res, &req->free_opt, jobs[k].set, lmw) : jobs[k].res.total) + jac[k];
 	size_t best = 0;
 	for (size_t k = 1; k < njobs && !silent; k++)
-		if (jobs[k].res.total + jac[k] > jobs[best].res.total + jac[best])
+		if (cmp[k] > cmp[best])
 			best = k;
 	if (mp[jobs[best].model_index].origin)
 		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
@@ -531,13 +540,20 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		seq->phones[seq->count - 1].has_score = true;
 	}
 	if (req->free_mode)
-		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f%s", grammar.source,
-		                  free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty, silent ? " silent=yes" : "");
+		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f contexts=%s beam=%.0f%s",
+		                  grammar.source, free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty,
+		                  req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
+		                  silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
 	if (njobs > 1 && !silent) {
 		for (size_t k = 0; k < njobs; k++)
-			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f", base_name(req->model_paths[jobs[k].model_index]),
-			                  jobs[k].warp, jobs[k].res.total, jac[k]);
+			if (req->free_mode)
+				phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f compared=%.1f",
+				                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp, jobs[k].res.total, jac[k],
+				                  cmp[k] - jac[k]);
+			else
+				phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f",
+				                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp, jobs[k].res.total, jac[k]);
 	}
 
 	if (req->timing)
@@ -548,6 +564,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		        1e3 * (t_search - t_text - req->load_seconds - t_audio) / (duration > 0 ? duration : 1) / (double)njobs,
 		        r->peak_bytes / 1e6);
 	free(jac);
+	free(cmp);
 	for (size_t k = 0; k < njobs; k++) {
 		mfcc_features_free(&jobs[k].feat);
 		align_result_free(&jobs[k].res);

@@ -65,20 +65,38 @@ struct net {
 
 void free_options_default(struct free_options *opt)
 {
-	opt->beam = FREE_DEFAULT_BEAM;
+	opt->beam = 0;
 	opt->lm_weight = -1;
 	opt->penalty = FREE_DEFAULT_PENALTY;
-	opt->exact_contexts = false;
+	opt->pseudo_contexts = false;
+}
+
+static bool context_dependent(const struct hmm_set *set)
+{
+	for (size_t i = 0; i < set->nlogical; i++)
+		if (strchr(set->logical[i].name, '+') || strchr(set->logical[i].name, '-'))
+			return true;
+	return false;
 }
 
 double free_lm_weight(const struct free_options *opt, const struct hmm_set *set)
 {
 	if (opt->lm_weight >= 0)
 		return opt->lm_weight;
-	for (size_t i = 0; i < set->nlogical; i++)
-		if (strchr(set->logical[i].name, '+') || strchr(set->logical[i].name, '-'))
-			return FREE_DEFAULT_LM_WEIGHT_CD;
-	return FREE_DEFAULT_LM_WEIGHT;
+	return context_dependent(set) ? FREE_DEFAULT_LM_WEIGHT_CD : FREE_DEFAULT_LM_WEIGHT;
+}
+
+double free_beam(const struct free_options *opt, const struct hmm_set *set)
+{
+	if (opt->beam > 0)
+		return opt->beam;
+	return context_dependent(set) && !opt->pseudo_contexts ? FREE_DEFAULT_BEAM_EXACT : FREE_DEFAULT_BEAM;
+}
+
+double free_compare_score(const struct align_result *r, const struct free_options *opt, const struct hmm_set *set,
+                          double lmw)
+{
+	return r->total + (lmw - free_lm_weight(opt, set)) * r->lm;
 }
 
 void free_check_model(const struct hmm_set *set)
@@ -437,9 +455,9 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
                  const struct free_options *opt, struct align_result *out)
 {
 	memset(out, 0, sizeof *out);
-	double beam = opt->beam > 0 ? opt->beam : FREE_DEFAULT_BEAM, lmw = free_lm_weight(opt, set);
+	double beam = free_beam(opt, set), lmw = free_lm_weight(opt, set);
 	struct net net;
-	net_build(&net, set, g, !opt->exact_contexts);
+	net_build(&net, set, g, opt->pseudo_contexts);
 	const struct node *nodes = net.nodes;
 	const struct hmmloc *loc = net.loc;
 	int nn = net.nnode, S = net.S;
@@ -692,6 +710,9 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			const struct record *rc = &recs[seq[k]];
 			const struct node *nd = &nodes[rc->node];
 			const struct pg_unit *u = &g->units[nd->unit];
+			if (k > 0) {
+				out->lm += g->logp[(size_t)nodes[recs[seq[k - 1]].node].unit * (size_t)g->n + (size_t)nd->unit];
+			}
 			if (u->nph == 2 && rc->mid > first && rc->mid <= rc->last) {
 				add_seg(out, &cap, u->ph[0], nd->model[0], first, rc->mid - 1, rc->acmid - ac0);
 				add_seg(out, &cap, u->ph[1], nd->model[1], rc->mid, rc->last, rc->acoustic - rc->acmid);

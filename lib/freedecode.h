@@ -11,12 +11,15 @@
  * so every unit has one node).  Contexts cross morae: l of a unit's first
  * phone is the last phone of the unit before (none after silB and sp),
  * which the node fixes; r of its last phone is the first phone of the unit
- * after (none before sp and silE), which is not known while the unit is
- * decoded: each of its states scores the mean of the best 3 of the states
- * of the HMMs of all the right contexts the unit's successors give (Julius'
- * pseudo-phones of its first pass, "-iwcd1 best 3"),
- * or, with exact_contexts, the node is copied once per distinct HMM and a
- * copy only leads to the units whose first phone is one of its contexts.
+ * after (none before sp and silE), which the node fixes too: it is copied
+ * once per distinct HMM of its last phone, and a copy only leads to the
+ * units whose first phone is one of its contexts (exact contexts, the
+ * default).  With pseudo_contexts the node is made once and each of its
+ * last phone's states scores the mean of the best 3 of the states of the
+ * HMMs of all the right contexts the unit's successors give (Julius'
+ * pseudo-phones of its first pass, "-iwcd1 best 3"): fewer nodes, but the
+ * exact network under a narrower beam (FREE_DEFAULT_BEAM_EXACT) costs
+ * about the same and recognises more.
  * Nodes that come out the same for several left contexts are shared.
  * A token that leaves unit p at frame t-1 enters unit q at frame t with
  *     lm_weight * log P(q | p) + penalty
@@ -34,8 +37,9 @@
  *
  * The result is an align_result (align.h), so that iface-align writes it
  * as it writes a forced alignment: total = path score including the
- * language-model and penalty terms, acoustic = its acoustic part, each
- * phone's score = its mean acoustic log-likelihood per frame.
+ * language-model and penalty terms, acoustic = its acoustic part, lm =
+ * its sum of log P(q | p) (unweighted) over the units entered, each phone's
+ * score = its mean acoustic log-likelihood per frame.
  */
 #ifndef IFACE_FREEDECODE_H
 #define IFACE_FREEDECODE_H
@@ -47,23 +51,31 @@
 #include "hmm.h"
 #include "phonegrammar.h"
 
-/* Defaults chosen on espeak-ng speech (scripts/bench-free --tune, man/iface-align.1). */
-#define FREE_DEFAULT_BEAM 150.0
+/* Defaults chosen on the tuning set (scripts/bench-free --tune, man/iface-align.1). */
+#define FREE_DEFAULT_BEAM 150.0           /* context-free models, and pseudo_contexts */
+#define FREE_DEFAULT_BEAM_EXACT 80.0      /* models with triphones or biphones, exact contexts */
 #define FREE_DEFAULT_LM_WEIGHT 4.0        /* context-free (monophone) models */
 #define FREE_DEFAULT_LM_WEIGHT_CD 6.0     /* models with triphones or biphones */
 #define FREE_DEFAULT_PENALTY 0.0
 
 struct free_options {
-	double beam;         /* natural log; 0: FREE_DEFAULT_BEAM */
-	double lm_weight;    /* scale of log P(q | p); < 0: the model's default */
-	double penalty;      /* natural log added at every phone entry */
-	bool exact_contexts; /* a node per right-context HMM instead of pseudo-phones */
+	double beam;          /* natural log; <= 0: the model's default */
+	double lm_weight;     /* scale of log P(q | p); < 0: the model's default */
+	double penalty;       /* natural log added at every phone entry */
+	bool pseudo_contexts; /* pseudo-phones for the right context instead of a node per HMM */
 };
 
 void free_options_default(struct free_options *opt);
 /* The language-model weight opt gives for the model: its own, or the
  * default for a context-free or a context-dependent model. */
 double free_lm_weight(const struct free_options *opt, const struct hmm_set *set);
+/* The beam opt gives for the model: its own, or the default. */
+double free_beam(const struct free_options *opt, const struct hmm_set *set);
+/* The score that compares decodings of one input by several models, each
+ * with its own default weight: r's total (from a decoding of set with opt)
+ * as if its language-model log probability (r->lm) had weight lmw. */
+double free_compare_score(const struct align_result *r, const struct free_options *opt, const struct hmm_set *set,
+                          double lmw);
 
 /* Dies (exit 2, naming the model) when the model lacks silB, silE or a vowel. */
 void free_check_model(const struct hmm_set *set);

@@ -3,9 +3,10 @@
 # close to the transcript's "ky o: w a i i t e N k i d a".  Phone accuracy
 # (N - S - D - I)/N by minimum edit distance, with the monophone model
 # (measured 84.6%, 11 of 13: "ky o: w a r i t e N ch i d a"; asserted >= 75%)
-# and the triphone model, contexts across morae by pseudo-phones and exact
-# (both measured 92.3%: "ky o: w a i t e N k i d a", "ky o: w a r i t e N
-# k i d a"; asserted >= 84%).
+# and the triphone model, contexts across morae exact (the default) and by
+# pseudo-phones (both measured 92.3%: "ky o: w a r i t e N k i d a",
+# "ky o: w a i t e N k i d a"; asserted >= 84%).  Decoded with both models
+# at once, the triphone model wins, compared at its language-model weight.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 set -e
 ptm=$SHARED/acoustic-models/julius-segkit/hmmdefs_ptm_gid.binhmm
@@ -35,6 +36,10 @@ check() {  # min-accuracy expected-meta args...
 check 75 "lm_weight=4.00"
 grep -q '^# model=hmmdefs_monof_mix16_gid.binhmm warp=1.00 ' "$TMP/out"
 [ -f "$ptm" ] || exit 0
-check 84 "lm_weight=6.00" -m "$ptm"
+check 84 "lm_weight=6.00 penalty=0.00 contexts=exact beam=80" -m "$ptm"
 grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
-check 84 "lm_weight=6.00" -m "$ptm" --exact-contexts
+check 84 "contexts=pseudo beam=150" -m "$ptm" --pseudo-contexts
+mono=$SHARED/acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm
+check 84 "lm_weight=6.00" -m "$mono" -m "$ptm"
+grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
+grep -q '^# candidate=hmmdefs_monof_mix16_gid.binhmm .* compared=' "$TMP/out"
