@@ -144,12 +144,27 @@ gmm: $(BIN)/iface-train-gmm
 	$(BIN)/iface-train-gmm -o acoustic-models/denoise-gmm.txt \
 	  $(GMM_SPEECH)/librivox/*.wav $(GMM_SPEECH)/cards/*.wav
 
-# The mora bigram of iface-align --free, from the entries of Debian's
-# mecab-ipadic (EUC-JP CSV sources).  The result is committed.
+# The mora bigram and trigram of iface-align --free, from the entries of
+# Debian's mecab-ipadic (EUC-JP CSV sources) and the running Japanese text
+# of manpages-ja and debian-reference-ja (man/iface-train-bigram.1: the
+# sentences whose every word MeCab pronounces, through iface-g2p's kana
+# rules).  The result is committed.
 IPADIC_SRC := /usr/share/mecab/dic/ipadic
-bigram: $(BIN)/iface-train-bigram
+JA_TEXT_MAN := /usr/share/man/ja
+JA_TEXT_HTML := /usr/share/debian-reference
+# the text's sentences (split at 。．！？), every run of other characters
+# than kana, kanji and 、， made a pause 、, those with 6 Japanese letters
+JA_SENTENCES := perl -CSD -ne 's/^\s+|\s+$$//g; s/&[a-z]+;/ /g; for (split /[\x{3002}\x{FF0E}\x{FF01}\x{FF1F}!?]/) { \
+	s/[^\x{3040}-\x{30FF}\x{4E00}-\x{9FFF}\x{3005}\x{3001}\x{FF0C}]+/\x{3001}/g; s/^\x{3001}+|\x{3001}+$$//g; \
+	my $$n = () = /[\x{3040}-\x{30FF}\x{4E00}-\x{9FFF}\x{3005}]/g; print "$$_\n" if $$n >= 6 }'
+bigram: $(BIN)/iface-train-bigram $(BIN)/iface-g2p
+	{ for f in $(JA_TEXT_MAN)/man*/*.gz; do zcat "$$f" | grep -v '^\.\\"' | sed 's/^\.[A-Za-z]*//'; done; \
+	  sed 's/<[^>]*>//g' $(JA_TEXT_HTML)/*.ja.html; } | \
+	  $(JA_SENTENCES) | \
+	  mecab -F '%f[8]' -U '<UNK>' -E '\n' | grep -P '^[\x{30A0}-\x{30FF}、]+$$' >$(BUILD)/ja-text.kana
+	$(BIN)/iface-g2p $(BUILD)/ja-text.kana >$(BUILD)/ja-text.phones
 	cat $(IPADIC_SRC)/*.csv | iconv -f euc-jp -t utf-8 | \
-	  $(BIN)/iface-train-bigram -o acoustic-models/mora-bigram.txt
+	  $(BIN)/iface-train-bigram -p $(BUILD)/ja-text.phones -o acoustic-models/mora-bigram.txt
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 $(DESTDIR)$(PREFIX)/share/iface

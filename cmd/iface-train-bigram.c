@@ -1,6 +1,7 @@
-/* iface-train-bigram - estimate the mora bigram of iface-align --free
+/* iface-train-bigram - estimate the mora bigram and trigram of iface-align --free
  * (phonegrammar.h) from the entries of a MeCab IPADIC dictionary: each
- * entry's pronunciation through our kana rules, weighted by its word cost.
+ * entry's pronunciation through our kana rules, weighted by its word cost,
+ * and optionally running text (iface-g2p phone lines, -p).
  * See man/iface-train-bigram.1; `make bigram` runs it on Debian's
  * mecab-ipadic sources. */
 #include <math.h>
@@ -17,15 +18,22 @@
 #include "utf8.h"
 
 static const char usage[] =
-"usage: iface-train-bigram [-F FACTOR] [-o OUT] [CSV...]\n"
+"usage: iface-train-bigram [-F FACTOR] [-T W] [-p PHONES [-w W]] [-o OUT] [CSV...]\n"
 "\n"
 "Read MeCab IPADIC dictionary entries (UTF-8 CSV: surface, left id, right id,\n"
 "cost, six part-of-speech fields, base form, reading, pronunciation; default\n"
 "stdin), turn each pronunciation into Julius phones by iface-g2p's kana rules,\n"
 "weight the entry by exp(-cost / FACTOR) and write the weighted mora bigram\n"
-"counts of morae within words, with word starts and ends (iface-mora-bigram 1).\n"
+"and trigram counts of morae within words, with word starts and ends\n"
+"(iface-mora-bigram 1).\n"
 "\n"
 "  -F, --cost-factor F  scale of the word costs (default 2000)\n"
+"  -T, --min-trigram W  write the trigrams whose weight is W or more (default\n"
+"                       2; 'inf': none, a bigram alone)\n"
+"  -p, --phones FILE    also count running text: iface-g2p's phone lines,\n"
+"                       each stretch between pauses ('|') as one word\n"
+"  -w, --phones-weight W  the weight of each such stretch (default 1, the\n"
+"                       mean weight of a dictionary entry)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
@@ -58,21 +66,52 @@ static bool has_kanji(const char *s)
 	return false;
 }
 
+/* Count the stretches between pauses of the phone lines of path, each
+ * with weight w. */
+static void count_phones(struct phone_counts *pc, const char *path, double w, long *chunks, long *bad)
+{
+	struct textin in;
+	textin_open(&in, path);
+	char *line;
+	while ((line = textin_next(&in))) {
+		struct pron p = { 0 };
+		for (char *save = NULL, *t = strtok_r(line, " \t", &save);; t = strtok_r(NULL, " \t", &save)) {
+			if (!t || strcmp(t, "|") == 0) {
+				if (p.count > 0)
+					*(phone_counts_add(pc, &p, w) ? chunks : bad) += 1;
+				p.count = 0;
+				if (!t)
+					break;
+				continue;
+			}
+			pron_add(&p, t);
+		}
+		pron_free(&p);
+	}
+	textin_close(&in);
+}
+
 int main(int argc, char **argv)
 {
 	static const struct option options[] = {
 		{ "cost-factor", required_argument, 0, 'F' },
+		{ "min-trigram", required_argument, 0, 'T' },
+		{ "phones", required_argument, 0, 'p' },
+		{ "phones-weight", required_argument, 0, 'w' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, 'V' },
 		{ 0, 0, 0, 0 },
 	};
-	double factor = 2000;
-	const char *out_path = "-";
+	double factor = 2000, min_tri = 2, pweight = 1;
+	const char *out_path = "-", *phones = NULL;
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "F:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "F:T:p:w:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'F': factor = cli_number("--cost-factor", optarg, 1, 1e6); break;
+		case 'T': min_tri = strcmp(optarg, "inf") == 0 ? INFINITY : cli_number("--min-trigram", optarg, 0, 1e9); break;
+		case 'p': phones = optarg; break;
+		case 'w': pweight = cli_number("--phones-weight", optarg, 0, 1e6); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
@@ -116,18 +155,25 @@ int main(int argc, char **argv)
 	if (used == 0)
 		die_usage("no dictionary entry with a kana pronunciation was read");
 	/* scale so that the mean entry weighs 1 (the smoothing adds 0.5 a pair) */
-	double scale = (double)used / pc->words;
-	for (size_t i = 0; i < (size_t)(pc->n + 1) * (size_t)(pc->n + 1); i++)
-		pc->c[i] *= scale;
+	phone_counts_scale(pc, (double)used / pc->words);
+	long chunks = 0, bad = 0;
+	if (phones)
+		count_phones(pc, phones, pweight, &chunks, &bad);
 	char comment[512];
+	char ptext[256] = "", ttext[96] = "# no trigrams\n";
+	if (isfinite(min_tri))
+		snprintf(ttext, sizeof ttext, "# PREV2 PREV NEXT WEIGHT: trigrams of weight %g or more\n", min_tri);
+	if (phones)
+		snprintf(ptext, sizeof ptext, "# and %ld stretches between pauses of running text (%ld skipped), weight %g each\n",
+		         chunks, bad, pweight);
 	snprintf(comment, sizeof comment,
 	         "# weighted mora bigram counts from %ld IPADIC entries (%ld skipped: no kana pronunciation),\n"
-	         "# weight exp(-cost/%g), scaled to a mean of 1 per entry; made by iface-train-bigram (make bigram)\n"
-	         "# PREV NEXT WEIGHT: morae C_V, V, N, q; <w> = word start, </w> = word end\n",
-	         used, skipped, factor);
+	         "# weight exp(-cost/%g), scaled to a mean of 1 per entry; made by iface-train-bigram (make bigram)\n%s"
+	         "# PREV NEXT WEIGHT: morae C_V, V, N, q; <w> = word start, </w> = word end\n%s",
+	         used, skipped, factor, ptext, ttext);
 	struct output out;
 	output_open(&out, out_path);
-	phone_counts_write(pc, out.mem, comment);
+	phone_counts_write(pc, out.mem, comment, min_tri);
 	output_commit(&out);
 	phone_counts_free(pc);
 	free(pc);

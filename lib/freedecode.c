@@ -422,6 +422,38 @@ static void add_seg(struct align_result *out, size_t *cap, const char *name, con
 	sg->score = ac / (double)(sg->frames > 0 ? sg->frames : 1);
 }
 
+/* The rows log P(v | w u) of the language model used in one decoding,
+ * made when first needed. */
+struct lm_cache {
+	int *row;            /* w * n + u -> offset / n in mem, -1: not made */
+	float *mem;
+	size_t nrow, cap;
+};
+
+static void lm_cache_init(struct lm_cache *c, const struct phone_grammar *g)
+{
+	memset(c, 0, sizeof *c);
+	if (!g->trigram)
+		return;
+	c->row = xmalloc(sizeof(int) * (size_t)g->n * (size_t)g->n);
+	for (size_t k = 0; k < (size_t)g->n * (size_t)g->n; k++)
+		c->row[k] = -1;
+}
+
+/* log P(. | w u): the bigram's row of u without a trigram or w (< 0). */
+static const float *lm_row(struct lm_cache *c, const struct phone_grammar *g, int w, int u)
+{
+	if (!g->trigram || w < 0)
+		return g->logp + (size_t)u * (size_t)g->n;
+	int *r = &c->row[(size_t)w * (size_t)g->n + (size_t)u];
+	if (*r < 0) {
+		GROW(c->mem, c->cap, (c->nrow + 1) * (size_t)g->n);
+		phone_grammar_row(g, w, u, c->mem + c->nrow * (size_t)g->n);
+		*r = (int)c->nrow++;
+	}
+	return c->mem + (size_t)*r * (size_t)g->n;
+}
+
 /* A pseudo-state's log-likelihood, once a frame: the mean of the best
  * PSEUDO_BEST of its states' (Julius' "-iwcd1 best N"). */
 static float pseudo_loglik(struct hmm_scorer *sc, const struct net *n, int p, long t, long *stamp, float *cache)
@@ -492,6 +524,8 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 	for (size_t k = 0; k < (size_t)g->n * PH_MAX; k++)
 		ubest[k] = -INFINITY;
 
+	struct lm_cache lmc;
+	lm_cache_init(&lmc, g);
 	struct token *cur = tokens_alloc(S), *nxt = tokens_alloc(S);
 	struct record *recs = NULL;
 	size_t nrec = 0, rcap = 0;
@@ -539,6 +573,26 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			if (bs < 0 || e < best_prev - beam)
 				continue;
 			exr[p] = (struct record){ p, cur[bs].rec, (long)t - 1, cur[bs].mid, cur[bs].ac, cur[bs].acmid };
+			if (g->trigram) {
+				/* the language model depends on the unit before too: this
+				 * node's exit into each successor it leads to */
+				int u = np->unit, w = cur[bs].rec >= 0 ? nodes[recs[cur[bs].rec].node].unit : -1;
+				const float *lp = lm_row(&lmc, g, w, u);
+				size_t lbase = (size_t)net.last[u] * (size_t)g->n;
+				for (int s = net.succ_start[u]; s < net.succ_start[u + 1]; s++) {
+					int v = net.succ[s];
+					int ep = net.ep_group[lbase + (size_t)v];
+					if (!(np->rmask >> net.first[v] & 1) || ep < 0)
+						continue;
+					double x = e + lmw * lp[v] + opt->penalty;
+					if (x < best_prev - beam)
+						continue;
+					if (ep_score[ep] == -INFINITY)
+						ep_list[nepl++] = ep;
+					if (x > ep_score[ep]) { ep_score[ep] = x; ep_from[ep] = p; }
+				}
+				continue;
+			}
 			/* the unit's best exit for each right context */
 			double *ub = ubest + (size_t)np->unit * PH_MAX;
 			int *un = unode + (size_t)np->unit * PH_MAX;
@@ -711,7 +765,8 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 			const struct node *nd = &nodes[rc->node];
 			const struct pg_unit *u = &g->units[nd->unit];
 			if (k > 0) {
-				out->lm += g->logp[(size_t)nodes[recs[seq[k - 1]].node].unit * (size_t)g->n + (size_t)nd->unit];
+				int w = k > 1 ? nodes[recs[seq[k - 2]].node].unit : -1;
+				out->lm += lm_row(&lmc, g, w, nodes[recs[seq[k - 1]].node].unit)[nd->unit];
 			}
 			if (u->nph == 2 && rc->mid > first && rc->mid <= rc->last) {
 				add_seg(out, &cap, u->ph[0], nd->model[0], first, rc->mid - 1, rc->acmid - ac0);
@@ -738,6 +793,8 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 	free(stamp);
 	free(exmade);
 	free(exr);
+	free(lmc.row);
+	free(lmc.mem);
 	free(ubest);
 	free(unode);
 	free(ulist);

@@ -28,7 +28,8 @@
  *
  * The bigram file (text, "# iface-mora-bigram 1", then "PREV NEXT WEIGHT"
  * lines of units; PREV may be "<w>" = word start, NEXT "</w>" = word end)
- * holds weighted counts inside words.  Across words, P(next | prev) =
+ * holds weighted counts inside words; lines "A B C WEIGHT" (A may be <w>,
+ * C </w>) add trigram counts inside words (phone_grammar_row).  Across words, P(next | prev) =
  * P_in(next | prev) + P(</w> | prev) P(next | <w>); a pause or the end
  * silence after prev gets P(</w> | prev); after silB or sp the next unit
  * has P(next | <w>).  Counts are smoothed by adding 0.5 to every pair the
@@ -69,6 +70,11 @@ struct phone_counts {
 	struct pg_unit *units;
 	double *c;                   /* (n+1) x (n+1): row n = <w>, column n = </w> */
 	double words;                /* total weight of the words added */
+	/* trigram counts (a b c), a in 0..n (n = <w>), b in 0..n-1, c in 0..n
+	 * (n = </w>): a hash of key (a * (n+1) + b) * (n+1) + c + 1, 0 = empty */
+	unsigned *tkey;
+	double *tval;
+	size_t tn, tcap;
 };
 
 void phone_counts_init(struct phone_counts *pc);
@@ -77,10 +83,20 @@ void phone_counts_free(struct phone_counts *pc);
  * false when a phone is not in the set or the phones are not a sequence
  * of morae (nothing added then). */
 bool phone_counts_add(struct phone_counts *pc, const struct pron *word, double weight);
-/* Write the counts as a bigram file, with the comment lines given. */
-void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment);
+/* Multiply every count by f. */
+void phone_counts_scale(struct phone_counts *pc, double f);
+/* Write the counts as a bigram file, with the comment lines given, and
+ * the trigrams of weight min_tri or more (none: min_tri = INFINITY). */
+void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment, double min_tri);
 /* Read a bigram file; dies with file:line on a malformed one. */
 void phone_counts_read(struct phone_counts *pc, const char *path);
+
+/* The trigram of a pair of units (w u) that occurs inside words. */
+struct pg_pair {
+	float lambda;                /* weight of the trigram estimate (Witten-Bell) */
+	float end;                   /* its P(</w> | w u) */
+	int start, count;            /* its followers in tri_next / tri_p */
+};
 
 struct phone_grammar {
 	int n;                       /* units used */
@@ -89,12 +105,30 @@ struct phone_grammar {
 	int silb, sile, sp;          /* their indices */
 	bool bigram;                 /* weighted by a bigram file */
 	char source[64];             /* its base name, or "none" */
+	/* trigram (a file with trigram lines): P(v | w u) */
+	bool trigram;
+	int *pair;                   /* n x n: (w u) -> index in pairs, -1: none */
+	struct pg_pair *pairs;
+	int *tri_next;               /* followers v of the pairs */
+	float *tri_p;                /* their P_in(v | w u) */
+	float *start_p;              /* n: P(v | <w>) */
 };
 
 /* Build the grammar, weighted by counts (NULL: uniform over allowed arcs). */
 void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *counts, const char *source);
 void phone_grammar_free(struct phone_grammar *g);
 int phone_grammar_index(const struct phone_grammar *g, const char *unit_name);
+/* log P(v | w u) for every v into row (n values, -INFINITY: not allowed):
+ * the bigram's row of u when w < 0 or the pair has no trigram.  For a pair
+ * inside words,
+ *   P(v | w u) = lambda T(v) + (1 - lambda) P(v | u), renormalised over
+ *   the allowed v, T(v) = P_in(v | w u) + P_in(</w> | w u) P(v | <w>)
+ *   (a pause or silE: P_in(</w> | w u)),
+ * lambda = 0.3 c(w u) / (c(w u) + distinct followers) (Witten-Bell,
+ * capped at 0.3: the cap that gave the lowest perplexity on the tuning
+ * set's transcripts, 56.8 against 72.0 uncapped).  w = silB or sp reads
+ * as <w>. */
+void phone_grammar_row(const struct phone_grammar *g, int w, int u, float *row);
 /* True when unit b may follow unit a. */
 bool pg_unit_allowed(const struct pg_unit *a, const struct pg_unit *b);
 

@@ -1,7 +1,12 @@
 /* phonegrammar.c (unit) - the syllable grammar of iface-align --free is the
- * FSA its man page documents, and the bigram weights only arcs it allows. */
+ * FSA its man page documents, the bigram weights only arcs it allows, and
+ * the trigram's rows are distributions over those arcs that read back from
+ * the file they were written to. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "phonegrammar.h"
@@ -79,6 +84,63 @@ int main(void)
 	CHECK("bigram prefers seen pairs", g.logp[ka * g.n + N] > g.logp[ka * g.n + a] && g.logp[a * g.n + ka] > g.logp[a * g.n + a]
 	      && g.logp[g.silb * g.n + ka] > g.logp[g.silb * g.n + N]);
 	CHECK("bigram keeps the grammar", g.logp[N * g.n + N] == -INFINITY && g.logp[g.silb * g.n + N] == -INFINITY);
+
+	/* the trigram: after "a k_a" (only in a k a, which ends there) the word
+	 * end is likelier than after "<w> k_a" (k a N goes on to N) */
+	CHECK("trigrams", g.trigram && g.pair[a * g.n + ka] >= 0 && g.pair[g.silb * g.n + ka] >= 0 && g.pair[ka * g.n + a] < 0);
+	float *row = malloc(sizeof(float) * (size_t)g.n), *row2 = malloc(sizeof(float) * (size_t)g.n);
+	bool norm = true, same = true;
+	for (int w = -1; w < g.n; w++)
+		for (int u = 0; u < g.n; u++) {
+			phone_grammar_row(&g, w, u, row);
+			double sum = 0;
+			for (int v = 0; v < g.n; v++) {
+				same &= (row[v] == -INFINITY) == (g.logp[u * g.n + v] == -INFINITY);
+				if (row[v] > -INFINITY) sum += exp(row[v]);
+			}
+			if (u != g.sile) norm &= fabs(sum - 1) < 1e-4;
+		}
+	CHECK("trigram rows sum to one over the grammar's arcs", norm && same);
+	phone_grammar_row(&g, a, ka, row);
+	phone_grammar_row(&g, g.silb, ka, row2);
+	CHECK("trigram context", row[g.sile] > row2[g.sile] && row2[N] > row[N]);
+	phone_grammar_row(&g, -1, ka, row);
+	CHECK("no history: the bigram", memcmp(row, g.logp + ka * g.n, sizeof(float) * (size_t)g.n) == 0);
+	phone_grammar_row(&g, g.sp, ka, row);
+	CHECK("after a pause: as after silB", memcmp(row, row2, sizeof(float) * (size_t)g.n) == 0);
+
+	/* written and read back: the same grammar */
+	char path[] = "/tmp/iface-unit-bigram-XXXXXX";
+	int fd = mkstemp(path);
+	FILE *f = fdopen(fd, "w");
+	phone_counts_write(&pc, f, "# test\n", 0);
+	fclose(f);
+	struct phone_counts pc2;
+	phone_counts_read(&pc2, path);
+	struct phone_grammar g2;
+	phone_grammar_build(&g2, &pc2, "test");
+	bool eq = g2.n == g.n && g2.trigram;
+	for (int u = 0; u < g.n && eq; u++)
+		for (int w = -1; w < g.n && eq; w++) {
+			phone_grammar_row(&g, w, u, row);
+			phone_grammar_row(&g2, w, u, row2);
+			for (int v = 0; v < g.n; v++)
+				eq &= row[v] == row2[v] || fabs(row[v] - row2[v]) < 1e-4;
+		}
+	CHECK("trigram file round trip", eq);
+	phone_grammar_free(&g2);
+	phone_counts_free(&pc2);
+	f = fopen(path, "w");
+	phone_counts_write(&pc, f, "", INFINITY);
+	fclose(f);
+	phone_counts_read(&pc2, path);
+	phone_grammar_build(&g2, &pc2, "test");
+	CHECK("no trigram lines: a bigram", !g2.trigram && g2.n == g.n && memcmp(g2.logp, g.logp, sizeof(float) * (size_t)g.n * (size_t)g.n) == 0);
+	phone_grammar_free(&g2);
+	phone_counts_free(&pc2);
+	remove(path);
+	free(row);
+	free(row2);
 	phone_grammar_free(&g);
 	phone_counts_free(&pc);
 	pron_free(&w1); pron_free(&w2); pron_free(&bad); pron_free(&bad2);
