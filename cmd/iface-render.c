@@ -52,7 +52,8 @@ static const char usage[] =
 "                       context in a thread (default 2 with 2 or more CPUs,\n"
 "                       else 1; one per 48 frames)\n"
 "  -q, --quiet          no progress line\n"
-"  -v, --verbose        print the CPU time per frame and the frame rate at the end\n"
+"  -v, --verbose        print the start-up times, the CPU time per frame, the\n"
+"                       frame rate and the first frame's delay at the end\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
 
@@ -62,6 +63,7 @@ struct run {
 	const struct timeline *tl;
 	struct video *video;
 	struct progress progress;
+	double first_wall, first_cpu;   /* when the first picture was out, its CPU (-v) */
 };
 
 static void frame_weights(void *ctx, long n, float *w)
@@ -74,6 +76,10 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 {
 	struct run *run = ctx;
 	video_frame(run->video, n, rgba);
+	if (run->progress.done == 0) {
+		run->first_wall = now_seconds();
+		run->first_cpu = progress_cpu_seconds(&run->progress);
+	}
 	progress_step(&run->progress);
 }
 
@@ -153,11 +159,24 @@ int main(int argc, char **argv)
 	model_build(&m, &ch);
 	double t_model = now_seconds();
 	struct render_job *job = render_job_open(&ch, &m, &ro);
-	if (threads > 1 && cli_input_pending(in_path))
-		render_job_prestart(job, threads);   /* we would only be waiting */
+	if (cli_input_pending(in_path)) {
+		/* we would only be waiting: open the other renderers and draw the
+		 * character at rest (no key: the expressions and the first frame's
+		 * blink), so that the first frames redraw only the mouth */
+		struct key_seq none;
+		struct timeline rest;
+		float w[MAX_SHAPES];
+		keys_init(&none, 0, NULL);
+		timeline_init(&rest, &ch, &none, fps, start, end, 0, blink);
+		for (int i = 0; i < nexpr; i++)
+			timeline_expression(&rest, &ch, expressions[i]);
+		timeline_weights(&rest, rest.first, w);
+		render_job_prestart(job, threads, w);
+	}
 	double t_renderer = now_seconds();
 	struct key_seq keys;
 	keys_read(&keys, in_path);
+	double t_keys = now_seconds();
 	double duration = 0;
 	if (audio_path) {
 		struct audio a;
@@ -173,20 +192,21 @@ int main(int argc, char **argv)
 	long frames = tl.last - tl.first + 1;
 	double length = (end >= 0 ? end : duration > 0 ? duration : (tl.last + 1) / (double)fps) - start;
 	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start };
-	struct run run = { &tl, video_open(out_path, &vo), { 0 } };
+	struct run run = { &tl, video_open(out_path, &vo), { 0 }, 0, 0 };
 	if (verbose)
-		fprintf(stderr, "%s: start-up: character %.0f ms, model %.0f ms, renderer %.0f ms, keys and output %.0f ms\n",
+		fprintf(stderr, "%s: start-up: character %.0f ms, model %.0f ms, renderer %.0f ms, then the keys %.0f ms\n",
 		        progname(), 1e3 * (t_char - t0), 1e3 * (t_model - t_char), 1e3 * (t_renderer - t_model),
-		        1e3 * (now_seconds() - t_renderer));
+		        1e3 * (t_keys - t_renderer));
 	progress_start(&run.progress, frames, !quiet);
 	render_job_run(job, threads, tl.first, tl.last, frame_weights, frame_out, &run);
 	video_close(run.video);
 	double seconds = progress_end(&run.progress);
 	if (verbose)
 		fprintf(stderr, "%s: %ld frames of %dx%d, %zu triangles, %.0f%% of the pixels redrawn, in %.2f s, "
-		        "%.1f ms of CPU per frame: %.1f fps\n",
+		        "%.1f ms of CPU per frame: %.1f fps; the first frame out %.0f ms after the end of the keys (%.0f ms of CPU)\n",
 		        progname(), frames, ro.width, ro.height, m.nindices / 3, 100 * render_job_redrawn(job), seconds,
-		        1e3 * progress_cpu_seconds(&run.progress) / frames, frames / seconds);
+		        1e3 * progress_cpu_seconds(&run.progress) / frames, frames / seconds,
+		        1e3 * (run.first_wall - t_keys), 1e3 * run.first_cpu);
 	render_job_close(job);
 	model_free(&m);
 	character_free(&ch);

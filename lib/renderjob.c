@@ -2,6 +2,7 @@
 #include "renderjob.h"
 
 #include <pthread.h>
+#include <stdbool.h>
 #include <stdlib.h>
 
 #include "die.h"
@@ -18,6 +19,8 @@ struct render_job {
 	pthread_mutex_t lock;
 	pthread_cond_t turn;
 	long next, delivered, last;
+	long first;
+	bool first_drawn;       /* the run's first picture: drawn alone */
 	render_weights_fn *weights;
 	render_deliver_fn *deliver;
 	void *ctx;
@@ -36,13 +39,19 @@ struct render_job *render_job_open(const struct character *ch, const struct mode
 	return j;
 }
 
-void render_job_prestart(struct render_job *j, int nthreads)
+void render_job_prestart(struct render_job *j, int nthreads, const float *rest)
 {
 	if (nthreads > MAX_RENDERERS)
 		nthreads = MAX_RENDERERS;
 	while (j->nr < nthreads) {
 		j->r[j->nr] = render_open(j->ch, j->m, &j->opt);
 		j->nr++;
+	}
+	/* a renderer's first picture is drawn whole; later ones only where
+	 * the weights changed (render.h) */
+	for (int k = 0; k < j->nr; k++) {
+		render_make_current(j->r[k]);
+		render_frame(j->r[k], rest);
 	}
 	render_make_current(j->r[0]);
 }
@@ -58,8 +67,18 @@ static void work(struct render_job *j, struct renderer *r)
 		if (n > j->last)
 			return;
 		j->weights(j->ctx, n, w);
+		/* the first picture is what a viewer waits for: it has the
+		 * machine to itself (llvmpipe rasterises it with all the cores) */
+		pthread_mutex_lock(&j->lock);
+		while (n != j->first && !j->first_drawn)
+			pthread_cond_wait(&j->turn, &j->lock);
+		pthread_mutex_unlock(&j->lock);
 		const unsigned char *px = render_frame(r, w);
 		pthread_mutex_lock(&j->lock);
+		if (n == j->first) {
+			j->first_drawn = true;
+			pthread_cond_broadcast(&j->turn);
+		}
 		while (j->delivered != n)
 			pthread_cond_wait(&j->turn, &j->lock);
 		pthread_mutex_unlock(&j->lock);
@@ -89,7 +108,8 @@ static void *worker_main(void *arg)
 void render_job_run(struct render_job *j, int nthreads, long first, long last, render_weights_fn *weights,
                     render_deliver_fn *deliver, void *ctx)
 {
-	j->next = j->delivered = first;
+	j->next = j->delivered = j->first = first;
+	j->first_drawn = false;
 	j->last = last;
 	j->weights = weights;
 	j->deliver = deliver;

@@ -4,7 +4,9 @@
  * handling of a finished picture take turns; with two contexts one draws
  * while the other's picture is rasterised, converted and written.  Each
  * thread takes the next frame number when it is free; pictures are handed
- * to the caller strictly in frame order, one at a time.
+ * to the caller strictly in frame order, one at a time.  The first frame
+ * of a run is drawn alone (what a viewer waits for: llvmpipe rasterises it
+ * with every core), the others start once it is drawn.
  */
 #ifndef IFACE_RENDERJOB_H
 #define IFACE_RENDERJOB_H
@@ -26,10 +28,13 @@ typedef void render_deliver_fn(void *ctx, long n, const unsigned char *rgba);
 struct render_job *render_job_open(const struct character *ch, const struct model *m,
                                    const struct render_options *opt);
 /* Open the renderers up to nthreads now, in the calling thread (each is
- * handed to its own thread by render_job_run): for a caller that would
- * otherwise wait for its input, so that their start-up is not paid after
- * the input arrives.  They are used however short the run is. */
-void render_job_prestart(struct render_job *j, int nthreads);
+ * handed to its own thread by render_job_run), and draw the whole picture
+ * with weights rest in each (the character at rest: mouth closed, its
+ * expression): for a caller that would otherwise wait for its input, so
+ * that neither their start-up nor a whole first picture is paid after the
+ * input arrives; the first frames then redraw only what differs from rest.
+ * They are used however short the run is. */
+void render_job_prestart(struct render_job *j, int nthreads, const float *rest);
 /* Render frames first..last with up to nthreads renderers (the calling
  * thread's and nthreads - 1 more, made in their threads; one more per 48
  * frames at most, as a renderer's start-up costs some 6 frames). */

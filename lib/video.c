@@ -387,7 +387,9 @@ void video_frame(struct video *v, long n, const unsigned char *rgba)
 	size_t cw = (size_t)(w + 1) / 2, ch = (size_t)(h + 1) / 2;
 	size_t size = (size_t)w * h + 2 * cw * ch;
 	rgba_to_yuv420(rgba, w, h, v->yuv);
-	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size)
+	/* flushed: the whole frame goes now, not its tail with the next one
+	 * (a player shows it as soon as it is complete) */
+	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size || fflush(v->stream) != 0)
 		die_errno(v->kind == FFMPEG ? "cannot write to ffmpeg" : "cannot write to standard output");
 }
 
