@@ -43,6 +43,23 @@ struct renderer {
 	double redrawn;                  /* pixels drawn again, summed over them */
 };
 
+#ifdef __SANITIZE_ADDRESS__
+/* make SAN=1: the textures come through the image plugin (imageio.h), whose
+ * dlopen brings in some 270 libraries, several with dynamic TLS.  GCC 12's
+ * LeakSanitizer tracks dynamic TLS by intercepting __tls_get_addr and, not
+ * recognising this glibc ("Can't guess glibc version"), records some of
+ * those blocks with bogus bounds (e.g. 0x2559-0x80000365b); its tracer then
+ * crashes scanning them at exit, now and then (exit 1 instead of the
+ * program's own status).  Without the interception it scans the threads'
+ * static TLS only: a pointer kept in dynamic TLS alone would be reported as
+ * a leak (a false alarm), never hidden. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void)
+{
+	return "intercept_tls_get_addr=0";
+}
+#endif
+
 static char *read_text(const char *path)
 {
 	FILE *f = fopen(path, "rb");
