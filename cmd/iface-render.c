@@ -63,7 +63,8 @@ struct run {
 	const struct timeline *tl;
 	struct video *video;
 	struct progress progress;
-	double first_wall, first_cpu;   /* when the first picture was out, its CPU (-v) */
+	struct progress since_keys;     /* (a clock of wall and CPU time from the end of the keys) */
+	double first_wall, first_cpu;   /* the first picture out: seconds after the keys, CPU (-v) */
 };
 
 static void frame_weights(void *ctx, long n, float *w)
@@ -77,8 +78,8 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 	struct run *run = ctx;
 	video_frame(run->video, n, rgba);
 	if (run->progress.done == 0) {
-		run->first_wall = now_seconds();
-		run->first_cpu = progress_cpu_seconds(&run->progress);
+		run->first_wall = now_seconds() - run->since_keys.start;
+		run->first_cpu = progress_cpu_seconds(&run->since_keys);
 	}
 	progress_step(&run->progress);
 }
@@ -176,7 +177,9 @@ int main(int argc, char **argv)
 	double t_renderer = now_seconds();
 	struct key_seq keys;
 	keys_read(&keys, in_path);
-	double t_keys = now_seconds();
+	struct progress since_keys;
+	progress_start(&since_keys, 0, false);
+	double t_keys = since_keys.start;
 	double duration = 0;
 	if (audio_path) {
 		struct audio a;
@@ -192,7 +195,7 @@ int main(int argc, char **argv)
 	long frames = tl.last - tl.first + 1;
 	double length = (end >= 0 ? end : duration > 0 ? duration : (tl.last + 1) / (double)fps) - start;
 	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start };
-	struct run run = { &tl, video_open(out_path, &vo), { 0 }, 0, 0 };
+	struct run run = { &tl, video_open(out_path, &vo), { 0 }, since_keys, 0, 0 };
 	if (verbose)
 		fprintf(stderr, "%s: start-up: character %.0f ms, model %.0f ms, renderer %.0f ms, then the keys %.0f ms\n",
 		        progname(), 1e3 * (t_char - t0), 1e3 * (t_model - t_char), 1e3 * (t_renderer - t_model),
@@ -206,7 +209,7 @@ int main(int argc, char **argv)
 		        "%.1f ms of CPU per frame: %.1f fps; the first frame out %.0f ms after the end of the keys (%.0f ms of CPU)\n",
 		        progname(), frames, ro.width, ro.height, m.nindices / 3, 100 * render_job_redrawn(job), seconds,
 		        1e3 * progress_cpu_seconds(&run.progress) / frames, frames / seconds,
-		        1e3 * (run.first_wall - t_keys), 1e3 * run.first_cpu);
+		        1e3 * run.first_wall, 1e3 * run.first_cpu);
 	render_job_close(job);
 	model_free(&m);
 	character_free(&ch);
