@@ -43,12 +43,6 @@ static unsigned long long rng_next(struct rng *r)
 
 static double rng_uniform(struct rng *r) { return ((double)(rng_next(r) >> 11) + 0.5) / 9007199254740992.0; }
 
-static double rng_normal(struct rng *r)
-{
-	/* Box-Muller, one value per call (keeps the sequence simple to reason about) */
-	double u = rng_uniform(r), v = rng_uniform(r);
-	return sqrt(-2.0 * log(u)) * cos(2.0 * M_PI * v);
-}
 
 static void logmel_frames(const struct spectrogram *sg, const struct melbank *mb, float *y)
 {
@@ -96,6 +90,7 @@ struct pf {
 	float *n, *nbar, *nnew, *xhat;   /* P x D */
 	float *nb2;                      /* P x D scratch of the resampling */
 	double *logw, *w;                /* P */
+	float *z;                        /* P x D (rounded up to 16) normal draws */
 	float *noise_var;                /* D: intrinsic frame-to-frame noise variance */
 	float *vn;                       /* D: walk_var + noise_var, the predicted noise variance */
 	float *mu, *var, *emu, *logc;    /* GMM in float: K x D means, variances, e^-mean; K */
@@ -164,6 +159,42 @@ PF_INLINE v8f v8_log(v8f x)
 	p = p * s2 + 1.0f / 3;
 	p = p * s2 + 1.0f;
 	return __builtin_convertvector(ex, v8f) * 0.693147181f + 2.0f * s * p;
+}
+
+/* count standard normal values into z (room for count rounded up to 16):
+ * Box-Muller on vectors, both outputs used, u and v of 24 bits each from
+ * one 64-bit draw (|z| < 5.9).  cos and sin of a = 2 pi (v - 1/2) from
+ * their Taylor series at a/4 (to the 9th and 10th power) and two doublings. */
+static void normals(struct rng *r, float *z, size_t count)
+{
+	for (size_t i = 0; i < count; i += 2 * PF_LANES) {
+		v8f u, v;
+		for (int l = 0; l < PF_LANES; l++) {
+			unsigned long long b = rng_next(r);
+			u[l] = ((float)(b >> 40) + 0.5f) * (1.0f / 16777216);
+			v[l] = ((float)(b & 0xffffff) + 0.5f) * (1.0f / 16777216);
+		}
+		v8f R = v8_exp(0.5f * v8_log(-2.0f * v8_log(u)));
+		v8f a = (v - 0.5f) * (float)(M_PI / 2), a2 = a * a;
+		v8f sn = (v8f){ 0 } + 1.0f / 362880;
+		sn = sn * a2 - 1.0f / 5040;
+		sn = sn * a2 + 1.0f / 120;
+		sn = sn * a2 - 1.0f / 6;
+		sn = (sn * a2 + 1.0f) * a;
+		v8f cs = (v8f){ 0 } - 1.0f / 3628800;
+		cs = cs * a2 + 1.0f / 40320;
+		cs = cs * a2 - 1.0f / 720;
+		cs = cs * a2 + 1.0f / 24;
+		cs = cs * a2 - 0.5f;
+		cs = cs * a2 + 1.0f;
+		for (int twice = 0; twice < 2; twice++) {
+			v8f c2 = cs * cs - sn * sn;
+			sn = 2.0f * cs * sn;
+			cs = c2;
+		}
+		v8_store(z + i, R * cs);
+		v8_store(z + i + PF_LANES, R * sn);
+	}
 }
 
 PF_INLINE float v8_sum(v8f v)
@@ -299,6 +330,7 @@ static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *
 	f->nb2 = xmalloc(sizeof(float) * PD);
 	f->logw = xcalloc((size_t)f->P, sizeof(double));
 	f->w = xmalloc(sizeof(double) * (size_t)f->P);
+	f->z = xmalloc(sizeof(float) * (PD + 2 * PF_LANES));
 	f->noise_var = xmalloc(sizeof(float) * D);
 	f->vn = xmalloc(sizeof(float) * D);
 	f->mu = xmalloc(sizeof(float) * KD);
@@ -340,14 +372,14 @@ static void pf_init(struct pf *f, const struct gmm *g, const struct pf_options *
 		f->noise_var[d] = (float)fmin(fmax(m2[d], 0.02), 1.0);
 		f->vn[d] = (float)f->walk_var + f->noise_var[d];
 	}
-	for (int i = 0; i < f->P; i++)
-		for (int d = 0; d < D; d++)
-			f->n[i * D + d] = f->nbar[i * D + d] = (float)(mean[d] + o->walk_sd * rng_normal(&f->rng));
+	normals(&f->rng, f->z, PD);
+	for (size_t j = 0; j < PD; j++)
+		f->n[j] = f->nbar[j] = (float)(mean[j % D] + o->walk_sd * f->z[j]);
 }
 
 static void pf_free(struct pf *f)
 {
-	free(f->n); free(f->nbar); free(f->nnew); free(f->xhat); free(f->nb2); free(f->logw); free(f->w);
+	free(f->n); free(f->nbar); free(f->nnew); free(f->xhat); free(f->nb2); free(f->logw); free(f->w); free(f->z);
 	free(f->noise_var); free(f->vn); free(f->mu); free(f->var); free(f->emu); free(f->logc); free(f->ll);
 	free(f->innov); free(f->xk);
 }
@@ -359,10 +391,12 @@ static void pf_frame(struct pf *f, const float *y, const double *anchor, double 
 	const int P = f->P, D = PF_BANDS;
 	float np[PF_BANDS];
 	double *w = f->w;
+	const float rho = (float)f->rho, sd = (float)sqrt(f->walk_var);
+	normals(&f->rng, f->z, (size_t)P * D);
 	for (int i = 0; i < P; i++) {
 		for (int d = 0; d < D; d++) {
 			float nb = f->nbar[i * D + d];
-			np[d] = nb + (float)(f->rho * (anchor[d] - nb) + sqrt(f->walk_var) * rng_normal(&f->rng));
+			np[d] = nb + rho * ((float)anchor[d] - nb) + sd * f->z[i * D + d];
 		}
 		f->logw[i] += particle_step(f, y, np, f->nnew + i * D, f->xhat + i * D);
 	}
