@@ -138,11 +138,19 @@ bench: all
 	IFACE_BIN=$(BIN) scripts/bench
 
 # The clean-speech prior of iface-denoise, from the read speech of Debian's
-# pocketsphinx-testdata (scripts/setup installs it).  The result is committed.
+# pocketsphinx-testdata (scripts/setup installs it) and the spoken stamp
+# names of tuxpaint-stamps-default (many volunteers, 11 languages, ~1.4 s a
+# file; only this target needs it, 160 MB: apt-get install
+# tuxpaint-stamps-default): every 9th file of each language, at most 40,
+# 8 minutes in all.  The result is committed.
 GMM_SPEECH := /usr/share/pocketsphinx/test/data
+GMM_STAMPS := /usr/share/tuxpaint/stamps
+GMM_LANGS  := fr ru ro ca bg es be el da lt nl
 gmm: $(BIN)/iface-train-gmm
+	@[ -d $(GMM_STAMPS) ] || { echo "make gmm: needs $(GMM_STAMPS) (apt-get install tuxpaint-stamps-default)"; exit 1; }
 	$(BIN)/iface-train-gmm -o acoustic-models/denoise-gmm.txt \
-	  $(GMM_SPEECH)/librivox/*.wav $(GMM_SPEECH)/cards/*.wav
+	  $(GMM_SPEECH)/librivox/*.wav $(GMM_SPEECH)/cards/*.wav \
+	  $$(for l in $(GMM_LANGS); do find $(GMM_STAMPS) -name "*_desc_$$l.ogg" | LC_ALL=C sort | awk 'NR % 9 == 1' | head -n 40; done)
 
 # The mora bigram and trigram of iface-align --free, from the entries of
 # Debian's mecab-ipadic (EUC-JP CSV sources) and the running Japanese text

@@ -26,7 +26,8 @@ void pf_default_options(struct pf_options *o)
 	o->polyak = 0.3;
 	o->anchor = 0.2;
 	o->floor_db = -25;
-	o->speech_floor_db = -10;
+	o->speech_floor_db = -16;
+	o->smooth = 1;
 	o->seed = 1;
 }
 
@@ -429,6 +430,48 @@ static void pf_frame(struct pf *f, const float *y, const double *anchor, double 
 		resample(f, w);
 }
 
+/* Run the filter over the T frames of y: a burn-in over the first second
+ * (the start, from the quietest frames, is biased low), then again over
+ * every frame from where it got to; with nb and xb, then on from the last
+ * frame back to the first (the backward sweep starts from all that the
+ * forward one learnt).  Per frame t the posterior means of the noise and of
+ * the clean speech go to nf and xf (forward) and nb and xb (backward), T x
+ * PF_BANDS each; noise_var receives the filter's intrinsic noise variance. */
+static void pf_track(const struct gmm *g, const struct pf_options *o, const float *y, size_t T,
+                     float *nf, float *xf, float *nb, float *xb, float *noise_var)
+{
+	const int D = PF_BANDS;
+	struct pf f;
+	pf_init(&f, g, o, y, T);
+	double power[PF_BANDS], anchor[PF_BANDS], nh[PF_BANDS], xh[PF_BANDS];
+	struct minstat ms;
+	for (int d = 0; d < D; d++) {
+		power[d] = exp(f.nbar[d]);
+		noise_var[d] = f.noise_var[d];
+	}
+	minstat_init(&ms, D, power, MINSTAT_SUBLEN);
+	size_t burn = T < PF_BURN_IN ? T : PF_BURN_IN;
+	for (int pass = 0; pass < (nb ? 3 : 2); pass++)
+	for (size_t i = 0; i < (pass ? T : burn); i++) {
+		size_t t = pass == 2 ? T - 1 - i : i;
+		for (int d = 0; d < D; d++)
+			power[d] = exp(y[t * D + d]);
+		minstat_update(&ms, power, anchor);
+		for (int d = 0; d < D; d++)
+			anchor[d] = log(anchor[d]);
+		pf_frame(&f, y + t * D, anchor, nh, xh);
+		if (!pass)
+			continue;
+		float *n = pass == 1 ? nf : nb, *x = pass == 1 ? xf : xb;
+		for (int d = 0; d < D; d++) {
+			n[t * D + d] = (float)nh[d];
+			x[t * D + d] = (float)xh[d];
+		}
+	}
+	minstat_free(&ms);
+	pf_free(&f);
+}
+
 void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o)
 {
 	if (g->dim != PF_BANDS)
@@ -438,41 +481,39 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 	struct melbank mb;
 	float *y = front_end(x, count, &s, &sg, &mb);
 	const size_t T = sg.nframes;
-	struct pf f;
-	pf_init(&f, g, o, y, T);
-	double nhat[PF_BANDS], xhat[PF_BANDS], power[PF_BANDS], anchor[PF_BANDS];
 	double *gain = xmalloc(sizeof(double) * PF_BANDS * (T ? T : 1));
 	double *fsnr = xmalloc(sizeof(double) * (T ? T : 1));
-	struct minstat ms;
-	for (int d = 0; d < PF_BANDS; d++)
-		power[d] = exp(f.nbar[d]);
-	minstat_init(&ms, PF_BANDS, power, MINSTAT_SUBLEN);
-	/* burn-in: the start (quietest frames) is biased low, so the filter
-	 * first runs over the first second, then starts again at frame 0 from
-	 * where it got to */
-	size_t burn = T < PF_BURN_IN ? T : PF_BURN_IN;
-	for (size_t pass = 0; pass < 2; pass++)
-	for (size_t t = 0; t < (pass ? T : burn); t++) {
-		for (int d = 0; d < PF_BANDS; d++)
-			power[d] = exp(y[t * PF_BANDS + d]);
-		minstat_update(&ms, power, anchor);
-		for (int d = 0; d < PF_BANDS; d++)
-			anchor[d] = log(anchor[d]);
-		pf_frame(&f, y + t * PF_BANDS, anchor, nhat, xhat);
-		if (!pass)
-			continue;
+	size_t TD = PF_BANDS * (T ? T : 1);
+	float *nf = xmalloc(sizeof(float) * TD), *xf = xmalloc(sizeof(float) * TD);
+	float *nb = xmalloc(sizeof(float) * TD), *xb = xmalloc(sizeof(float) * TD);
+	float noise_var[PF_BANDS];
+	pf_track(g, o, y, T, nf, xf, o->smooth ? nb : NULL, xb, noise_var);
+	if (o->smooth)
+		/* the smoother: each sweep lags a change of the noise on its own
+		 * side, and a lagging sweep underestimates the noise (the extra
+		 * power is taken for speech) while an overestimate is soon
+		 * corrected (y cannot fall below the noise): per frame and band the
+		 * larger of the two noise estimates, with that sweep's clean
+		 * estimate. */
+		for (size_t j = 0; j < (size_t)T * PF_BANDS; j++)
+			if (nb[j] > nf[j]) {
+				nf[j] = nb[j];
+				xf[j] = xb[j];
+			}
+	for (size_t t = 0; t < T; t++) {
 		/* Wiener gain S / (S + N); the noise power is exp(n^ + var), n^
 		 * being a mean of log powers (log-normal mean correction, with
 		 * margin).  fsnr: the frame's clean-to-noise ratio in dB. */
 		double se = 0, ne = 0;
 		for (int d = 0; d < PF_BANDS; d++) {
-			double npow = exp(nhat[d] + f.noise_var[d]), xpow = exp(xhat[d]);
+			double npow = exp(nf[t * PF_BANDS + d] + noise_var[d]), xpow = exp(xf[t * PF_BANDS + d]);
 			gain[t * PF_BANDS + d] = xpow / (xpow + npow);
 			se += xpow;
 			ne += npow;
 		}
 		fsnr[t] = 10 * log10((se + 1e-30) / (ne + 1e-30));
 	}
+	free(nf); free(xf); free(nb); free(xb);
 	/* the floor: shallow (speech_floor) within 1.5 s of speech, so that weak
 	 * parts of speech and the pauses of an utterance keep their shape for the
 	 * aligner (deep suppression there costs alignment accuracy); deep (floor)
@@ -506,8 +547,6 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 	free(gain);
 	free(fsnr);
 	free(smooth);
-	minstat_free(&ms);
-	pf_free(&f);
 	free(y);
 	spectrogram_free(&sg);
 	melbank_free(&mb);

@@ -34,7 +34,8 @@ struct pf_options {
 	double polyak;        /* Polyak averaging rate beta in (0,1], 0.3 */
 	double anchor;        /* pull rho toward the minimum-statistics floor, 0.2 */
 	double floor_db;      /* lowest gain (dB) in stretches of noise only, -25 */
-	double speech_floor_db; /* lowest gain (dB) within 1.5 s of speech, -10 */
+	double speech_floor_db; /* lowest gain (dB) within 1.5 s of speech, -16 */
+	int smooth;           /* 1: forward and backward filters averaged (default); 0: forward only */
 	unsigned long seed;   /* random-number seed, 1 */
 };
 
