@@ -10,6 +10,9 @@
  * and then refined by one EM (extended-Kalman) step toward the noise that
  * explains y_t; nbar follows n by exponential Polyak averaging.  Systematic
  * resampling when the effective sample size falls under half the particles.
+ * The filter sweeps forward over the frames, then on backward from the end;
+ * per frame and band the sweep with the larger noise estimate is taken (a
+ * lagging sweep underestimates the noise).
  * The MMSE clean log-mel estimate x^ and noise estimate n^ give a Wiener gain
  * e^x^ / (e^x^ + e^n^) per band, floored (shallow near speech, deep in long
  * noise-only stretches), spread onto the FFT bins, applied to the STFT and
@@ -35,7 +38,7 @@ struct pf_options {
 	double anchor;        /* pull rho toward the minimum-statistics floor, 0.2 */
 	double floor_db;      /* lowest gain (dB) in stretches of noise only, -25 */
 	double speech_floor_db; /* lowest gain (dB) within 1.5 s of speech, -16 */
-	int smooth;           /* 1: forward and backward filters averaged (default); 0: forward only */
+	int smooth;           /* 1: forward and backward sweeps (default); 0: forward only */
 	unsigned long seed;   /* random-number seed, 1 */
 };
 
