@@ -51,6 +51,7 @@ struct net {
 	char ph[PH_MAX][8];
 	int *first, *last;               /* per unit: context index of its first and last phone */
 	struct hmmloc *loc;              /* per model of the set, made for those used */
+	int *cd_memo;                    /* per (l, p, r): find_cd's answer + 1, 0: not looked up */
 	bool pseudo;                     /* right contexts by pseudo-phones (else one node each) */
 	int npset, *pset_start, *pset_mem, *pset_hash;   /* pseudo-state sets: their states */
 	size_t pset_cap, pmem_n, pmem_cap;
@@ -125,20 +126,36 @@ static int ctx_index(struct net *n, const char *p)
 	return n->nph++;
 }
 
-/* The HMM of phone p between contexts l and r (NULL: silence, none): the
- * triphone "l-p+r" when the model lists it, else "l-p", "p+r", p. */
-static int find_cd(const struct hmm_set *set, const char *l, const char *p, const char *r, char *name)
+/* The name of phone p between contexts l and r (context indices, the
+ * silence's: none) in fallback kind k: 0 "l-p+r", 1 "l-p", 2 "p+r", 3 p. */
+static void cd_name(const struct net *n, int l, int p, int r, int k, char *name)
 {
-	const char *ls[4] = { l, l, NULL, NULL }, *rs[4] = { r, NULL, r, NULL };
-	for (int k = 0; k < 4; k++) {
-		if ((k < 2 && !l) || (k % 2 == 0 && k < 3 && !r))
-			continue;
-		snprintf(name, 32, "%s%s%s%s%s", ls[k] ? ls[k] : "", ls[k] ? "-" : "", p, rs[k] ? "+" : "", rs[k] ? rs[k] : "");
-		int m = hmm_find(set, name);
-		if (m >= 0)
-			return m;
+	const char *L = k < 2 ? n->ph[l] : NULL, *R = k % 2 == 0 && k < 3 ? n->ph[r] : NULL;
+	snprintf(name, 32, "%s%s%s%s%s", L ? L : "", L ? "-" : "", n->ph[p], R ? "+" : "", R ? R : "");
+}
+
+/* The HMM of phone p between contexts l and r (context indices, the
+ * silence's: none): the triphone "l-p+r" when the model lists it, else
+ * "l-p", "p+r", p; *kind says which.  Looked up once per triple. */
+static int find_cd(struct net *n, const struct hmm_set *set, int l, int p, int r, int *kind)
+{
+	int *memo = &n->cd_memo[((size_t)l * PH_MAX + (size_t)p) * PH_MAX + (size_t)r];
+	if (*memo == 0) {
+		*memo = -1;
+		for (int k = 0; k < 4 && *memo < 0; k++) {
+			if ((k < 2 && l == n->sil) || (k % 2 == 0 && k < 3 && r == n->sil))
+				continue;
+			char name[32];
+			cd_name(n, l, p, r, k, name);
+			int m = hmm_find(set, name);
+			if (m >= 0)
+				*memo = m * 4 + k + 1;
+		}
 	}
-	return -1;
+	if (*memo < 0)
+		return -1;
+	*kind = (*memo - 1) % 4;
+	return (*memo - 1) / 4;
 }
 
 /* The local structure of HMM m; false when it has too many states. */
@@ -230,19 +247,22 @@ static void unit_nodes(struct net *n, const struct hmm_set *set, const struct ph
 			add_node(n, set, u, h, 1, rs, model);
 		return;
 	}
-	int k = un->nph - 1;   /* the last phone */
-	if (un->nph == 2 && (h[0] = find_cd(set, L, un->ph[0], un->ph[1], model[0])) < 0)
-		return;
+	int k = un->nph - 1, kind;   /* the last phone */
+	if (un->nph == 2) {
+		if ((h[0] = find_cd(n, set, l, n->first[u], n->last[u], &kind)) < 0)
+			return;
+		cd_name(n, l, n->first[u], n->last[u], kind, model[0]);
+	}
 	const char *X = un->nph == 2 ? un->ph[0] : L;
+	int xi = un->nph == 2 ? n->first[u] : l;
 	/* the last phone's HMM for each right context; one node per distinct one */
-	int hm[PH_MAX];
-	char nm[PH_MAX][32];
+	int hm[PH_MAX], kd[PH_MAX];
 	for (int r = 0; r < n->nph + 1; r++) {
 		int ri = r == n->nph ? n->sil : r;
 		hm[ri] = -1;
 		if (!(rs >> ri & 1))
 			continue;
-		hm[ri] = find_cd(set, X, un->ph[k], ri == n->sil ? NULL : n->ph[ri], nm[ri]);
+		hm[ri] = find_cd(n, set, xi, n->last[u], ri, &kd[ri]);
 	}
 	if (n->pseudo) {
 		/* one node whose last phone is the pseudo-phone of all: each
@@ -263,7 +283,7 @@ static void unit_nodes(struct net *n, const struct hmm_set *set, const struct ph
 			return;
 		h[k] = hm[r0];
 		if (nd == 1)
-			snprintf(model[k], 32, "%s", nm[r0]);
+			cd_name(n, xi, n->last[u], r0, kd[r0], model[k]);
 		else
 			snprintf(model[k], 32, "%s%s%s+*", X ? X : "", X ? "-" : "", un->ph[k]);
 		add_node(n, set, u, h, un->nph, rs, model);
@@ -288,7 +308,7 @@ static void unit_nodes(struct net *n, const struct hmm_set *set, const struct ph
 				mask |= (uint64_t)1 << r2;
 		done |= mask;
 		h[k] = hm[r];
-		snprintf(model[k], 32, "%s", nm[r]);
+		cd_name(n, xi, n->last[u], r, kd[r], model[k]);
 		add_node(n, set, u, h, un->nph, mask, model);
 	}
 }
@@ -298,6 +318,7 @@ static void net_build(struct net *n, const struct hmm_set *set, const struct pho
 	memset(n, 0, sizeof *n);
 	n->sil = PH_MAX - 1;
 	n->loc = xcalloc(set->nmodels, sizeof *n->loc);
+	n->cd_memo = xcalloc((size_t)PH_MAX * PH_MAX * PH_MAX, sizeof *n->cd_memo);
 	n->pseudo = pseudo;
 	n->pset_hash = xmalloc(sizeof(int) * PSET_HASH);
 	for (int i = 0; i < PSET_HASH; i++)
@@ -382,6 +403,7 @@ static void net_free(struct net *n)
 	free(n->first);
 	free(n->last);
 	free(n->loc);
+	free(n->cd_memo);
 	free(n->nodes);
 	free(n->pset_start);
 	free(n->pset_mem);

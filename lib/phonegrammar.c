@@ -351,9 +351,15 @@ static void build_trigram(struct phone_grammar *g, const struct phone_counts *pc
 	for (int i = 0; i < n; i++)
 		if (from[i] >= 0)
 			to[from[i]] = i;
+	/* P(v | <w>), for a pause or silE P(</w> | w u) itself: 1 */
 	g->start_p = xmalloc(sizeof(float) * (size_t)n);
-	for (int v = 0; v < n; v++)
-		g->start_p[v] = from[v] >= 0 ? (float)cond(pc, rowsum, pc->n, from[v]) : 0;
+	for (int v = 0; v < n; v++) {
+		enum syl_class c = syl_class_of(g->units[v].ph[0]);
+		g->start_p[v] = c == SYLC_SILE || c == SYLC_PAUSE ? 1 : from[v] >= 0 ? (float)cond(pc, rowsum, pc->n, from[v]) : 0;
+	}
+	g->p2 = xmalloc(sizeof(float) * (size_t)n * (size_t)n);
+	for (size_t k = 0; k < (size_t)n * (size_t)n; k++)
+		g->p2[k] = expf(g->logp[k]);
 	/* the pairs: a = <w> is stored as w = silB; followers in key order */
 	g->pair = xmalloc(sizeof(int) * (size_t)n * (size_t)n);
 	for (size_t k = 0; k < (size_t)n * (size_t)n; k++)
@@ -424,23 +430,18 @@ void phone_grammar_row(const struct phone_grammar *g, int w, int u, float *row)
 		return;
 	}
 	const struct pg_pair *pp = &g->pairs[pi];
-	double sum = 0;
-	for (int v = 0; v < n; v++) {
-		if (lp2[v] == -INFINITY) {
-			row[v] = 0;
-			continue;
-		}
-		enum syl_class c = syl_class_of(g->units[v].ph[0]);
-		double t = c == SYLC_SILE || c == SYLC_PAUSE ? pp->end : pp->end * g->start_p[v];
-		row[v] = (float)(pp->lambda * t + (1 - pp->lambda) * exp(lp2[v]));
-	}
+	const float *p2 = g->p2 + (size_t)u * (size_t)n;
+	float lam = pp->lambda, end = lam * pp->end, sum = 0;
+	for (int v = 0; v < n; v++)
+		row[v] = p2[v] > 0 ? end * g->start_p[v] + (1 - lam) * p2[v] : 0;
 	for (int k = pp->start; k < pp->start + pp->count; k++)
-		if (lp2[g->tri_next[k]] > -INFINITY)
-			row[g->tri_next[k]] += pp->lambda * g->tri_p[k];
+		if (p2[g->tri_next[k]] > 0)
+			row[g->tri_next[k]] += lam * g->tri_p[k];
 	for (int v = 0; v < n; v++)
 		sum += row[v];
+	float lsum = logf(sum);
 	for (int v = 0; v < n; v++)
-		row[v] = lp2[v] == -INFINITY ? -INFINITY : (float)log(row[v] / sum);
+		row[v] = p2[v] > 0 ? logf(row[v]) - lsum : -INFINITY;
 }
 
 void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *pc, const char *source)
@@ -516,5 +517,6 @@ void phone_grammar_free(struct phone_grammar *g)
 	free(g->tri_next);
 	free(g->tri_p);
 	free(g->start_p);
+	free(g->p2);
 	memset(g, 0, sizeof *g);
 }

@@ -111,7 +111,8 @@ struct phone_grammar {
 	struct pg_pair *pairs;
 	int *tri_next;               /* followers v of the pairs */
 	float *tri_p;                /* their P_in(v | w u) */
-	float *start_p;              /* n: P(v | <w>) */
+	float *start_p;              /* n: P(v | <w>) (1 for a pause and silE) */
+	float *p2;                   /* n x n: P(next | prev), 0: not allowed */
 };
 
 /* Build the grammar, weighted by counts (NULL: uniform over allowed arcs). */
