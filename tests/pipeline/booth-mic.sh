@@ -31,17 +31,9 @@ while (1) { print "\0" x 3200; select(undef, undef, undef, 0.1); }
 EOS
 chmod +x fakebin/arecord
 { echo "# test lines"; echo "一つ目の台詞"; cat "$W/segkit-sample.txt"; } >lines.txt
-session=iface-booth-mic-$$
-export TMUX_TMPDIR=$TMP
-tmux -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
-	"TAKE_RAW='$TMP/take.raw' PATH='$TMP/fakebin':\$PATH $BIN/iface-booth --lines lines.txt --out '$TMP/out' \
-	  --player 'ffprobe -v error -count_packets -show_entries stream=codec_type,nb_read_packets -of csv=p=0'; echo BOOTH-EXITED \$?; sleep 30"
-trap 'tmux kill-session -t "$session" 2>/dev/null' EXIT
-screen() { tmux capture-pane -p -S -200 -t "$session"; }
-wait_for() {  # text, seconds[, how many times]
-	for _ in $(seq 1 $(( $2 * 10 ))); do [ "$(screen | grep -c -- "$1")" -ge "${3:-1}" ] && return 0; sleep 0.1; done
-	echo "timed out waiting for: $1"; screen; exit 1
-}
+. "$TESTS/pipeline/tmux.bash"
+export TAKE_RAW=$TMP/take.raw PATH=$TMP/fakebin:$PATH
+booth_start "--lines lines.txt --out '$TMP/out'"
 wait_for '\[1-2\] pick a line' 20
 tmux send-keys -t "$session" 2
 wait_for "Line 2:" 10

@@ -10,17 +10,8 @@ exec 2>&1
 W=$SHARED/data/speech/ja
 cd "$TMP"
 { echo "# test lines"; echo "一つ目の台詞"; echo "二つ目の台詞"; cat "$W/segkit-sample.txt"; echo "四つ目"; } >lines.txt
-session=iface-booth-test-$$
-export TMUX_TMPDIR=$TMP
-tmux -f /dev/null new-session -d -s "$session" -x 120 -y 40 \
-	"$BIN/iface-booth --lines lines.txt --input '$W/segkit-sample.wav' --out '$TMP/out' \
-	  --player 'ffprobe -v error -count_packets -show_entries stream=codec_type,nb_read_packets -of csv=p=0'; echo BOOTH-EXITED \$?; sleep 30"
-trap 'tmux kill-session -t "$session" 2>/dev/null' EXIT
-screen() { tmux capture-pane -p -S -200 -t "$session"; }
-wait_for() {  # text, seconds[, how many times]
-	for _ in $(seq 1 $(( $2 * 10 ))); do [ "$(screen | grep -c -- "$1")" -ge "${3:-1}" ] && return 0; sleep 0.1; done
-	echo "timed out waiting for: $1"; screen; exit 1
-}
+. "$TESTS/pipeline/tmux.bash"
+booth_start "--lines lines.txt --input '$W/segkit-sample.wav' --out '$TMP/out'"
 wait_for '\[1-4\] pick a line' 20
 text=$(head -n 1 "$W/segkit-sample.txt")
 screen | grep -qF "3  $text"
