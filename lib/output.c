@@ -5,7 +5,9 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
+#include <limits.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "die.h"
@@ -38,6 +40,25 @@ void write_file_atomic(const char *path, const void *data, size_t size)
 		write_all(STDOUT_FILENO, data, size, "to standard output");
 		return;
 	}
+	/* An existing path that is not a regular file (/dev/null, a named
+	 * pipe, a terminal) is written in place: a rename would put a file
+	 * where the device was.  A symbolic link keeps pointing where it did:
+	 * the file it names is the one replaced. */
+	struct stat st;
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		if (S_ISDIR(st.st_mode))
+			die_input(path, 0, "cannot write: it is a directory");
+		int fd = open(path, O_WRONLY | O_TRUNC);
+		if (fd < 0)
+			die_input(path, 0, "cannot write: %s", strerror(errno));
+		write_all(fd, data, size, path);
+		if (close(fd) < 0)
+			die_errno("cannot write %s", path);
+		return;
+	}
+	char resolved[PATH_MAX];
+	if (realpath(path, resolved))
+		path = resolved;
 	size_t len = strlen(path) + 32;
 	char *tmp = xmalloc(len);
 	snprintf(tmp, len, "%s.tmp.%ld", path, (long)getpid());
