@@ -107,7 +107,9 @@ struct pf {
  * Without FMA nothing is contracted, so both give the same bits.  exp and
  * log are written out here (exp: reduction by ln 2 and a degree-7 Taylor
  * polynomial; log: exponent and mantissa in [sqrt 1/2, sqrt 2), then
- * 2 atanh((m - 1)/(m + 1)) to s^9), both within a few float ulps. */
+ * 2 atanh((m - 1)/(m + 1)) to s^9), both within a few float ulps.  glibc's
+ * libmvec is not used for them: its AVX2 variants use FMA and its SSE ones
+ * do not, so the output (and the golden files) would depend on the CPU. */
 typedef float v8f __attribute__((vector_size(32)));
 typedef int v8i __attribute__((vector_size(32)));
 enum { PF_LANES = 8, PF_VECS = PF_BANDS / PF_LANES };
