@@ -4,12 +4,7 @@
 # booth stops it with SIGINT.  The take streams straight into iface run;
 # take-1.mp4 must have video and sound as long as what was recorded.
 # Needs ../shared and tmux.
-[ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
-command -v tmux >/dev/null || { echo "needs tmux"; exit 77; }
-set -e
-exec 2>&1
-W=$SHARED/data/speech/ja
-cd "$TMP"
+. "$TESTS/pipeline/tmux.bash"
 mkdir -p fakebin
 sox "$W/segkit-sample.wav" -r 16000 -c 1 -b 16 -e signed -t raw take.raw
 # (perl: a job started in the background by a script has SIGINT ignored, and
@@ -31,7 +26,6 @@ while (1) { print "\0" x 3200; select(undef, undef, undef, 0.1); }
 EOS
 chmod +x fakebin/arecord
 { echo "# test lines"; echo "一つ目の台詞"; cat "$W/segkit-sample.txt"; } >lines.txt
-. "$TESTS/pipeline/tmux.bash"
 export TAKE_RAW=$TMP/take.raw PATH=$TMP/fakebin:$PATH
 booth_start "--lines lines.txt --out '$TMP/out'"
 wait_for '\[1-2\] pick a line' 20

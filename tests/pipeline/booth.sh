@@ -3,14 +3,8 @@
 # as the player, counting its packets), take-1.mp4 is written, play again
 # starts the player on that file, retry makes a second take, q quits.
 # Needs ../shared and tmux.
-[ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
-command -v tmux >/dev/null || { echo "needs tmux"; exit 77; }
-set -e
-exec 2>&1
-W=$SHARED/data/speech/ja
-cd "$TMP"
-{ echo "# test lines"; echo "一つ目の台詞"; echo "二つ目の台詞"; cat "$W/segkit-sample.txt"; echo "四つ目"; } >lines.txt
 . "$TESTS/pipeline/tmux.bash"
+{ echo "# test lines"; echo "一つ目の台詞"; echo "二つ目の台詞"; cat "$W/segkit-sample.txt"; echo "四つ目"; } >lines.txt
 booth_start "--lines lines.txt --input '$W/segkit-sample.wav' --out '$TMP/out'"
 wait_for '\[1-4\] pick a line' 20
 text=$(head -n 1 "$W/segkit-sample.txt")

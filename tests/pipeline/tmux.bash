@@ -5,6 +5,14 @@
 #                      "BOOTH-EXITED status" when it ends
 #   screen             what the terminal shows (200 lines of history)
 #   wait_for TEXT SECONDS [N]  until TEXT (grep) is on it N times, else fail
+# Sourcing it skips the test without ../shared or tmux, and leaves the test
+# in $TMP with W the shared Japanese speech, errors fatal, stderr on stdout.
+[ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
+command -v tmux >/dev/null || { echo "needs tmux"; exit 77; }
+set -e
+exec 2>&1
+W=$SHARED/data/speech/ja
+cd "$TMP"
 booth_start() {
 	session=iface-booth-test-$$
 	export TMUX_TMPDIR=$TMP
