@@ -159,7 +159,7 @@ int main(int argc, char **argv)
 	long chunks = 0, bad = 0;
 	if (phones)
 		count_phones(pc, phones, pweight, &chunks, &bad);
-	char comment[512];
+	char comment[1024];  /* room for the fixed text and both parts below */
 	char ptext[256] = "", ttext[96] = "# no trigrams\n";
 	if (isfinite(min_tri))
 		snprintf(ttext, sizeof ttext, "# PREV2 PREV NEXT WEIGHT: trigrams of weight %g or more\n", min_tri);
