@@ -511,8 +511,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	 * they are compared at the largest of them */
 	double lmw = 0;
 	for (size_t k = 0; k < njobs && req->free_mode; k++)
-		if (free_lm_weight(&req->free_opt, jobs[k].set) > lmw)
-			lmw = free_lm_weight(&req->free_opt, jobs[k].set);
+		lmw = fmax(lmw, free_lm_weight(&req->free_opt, jobs[k].set));
 	double *cmp = xcalloc(njobs, sizeof *cmp);
 	for (size_t k = 0; k < njobs; k++)
 		cmp[k] = (req->free_mode ? free_compare_score(&jobs[k].res, &req->free_opt, jobs[k].set, lmw) : jobs[k].res.total) + jac[k];
@@ -546,14 +545,14 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		                  silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
 	if (njobs > 1 && !silent) {
-		for (size_t k = 0; k < njobs; k++)
+		for (size_t k = 0; k < njobs; k++) {
+			char compared[48] = "";   /* free mode: the score at the common weight */
 			if (req->free_mode)
-				phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f compared=%.1f",
-				                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp, jobs[k].res.total, jac[k],
-				                  cmp[k] - jac[k]);
-			else
-				phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f",
-				                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp, jobs[k].res.total, jac[k]);
+				snprintf(compared, sizeof compared, " compared=%.1f", cmp[k] - jac[k]);
+			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f%s",
+			                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp, jobs[k].res.total, jac[k],
+			                  compared);
+		}
 	}
 
 	if (req->timing)
