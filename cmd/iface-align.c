@@ -13,8 +13,8 @@
 
 static const char usage[] =
 "usage: iface-align [-m MODEL]... [--lang ja|en] (-t TEXTFILE | --text TEXT | -p PHONES)\n"
-"                   [--warp LIST | --child] [--format FMT] [-o OUT] [AUDIO|-]\n"
-"       iface-align --free [-m MODEL]... [--warp LIST | --child] [AUDIO|-]\n"
+"                   [--warp LIST | --child] [--adapt] [--format FMT] [-o OUT] [AUDIO|-]\n"
+"       iface-align --free [-m MODEL]... [--warp LIST | --child] [--adapt] [AUDIO|-]\n"
 "\n"
 "Align AUDIO (any format libsndfile reads; default stdin) to its transcript\n"
 "and write one line per phone: start end phone score (iface-phonemes 1).\n"
@@ -38,6 +38,15 @@ static const char usage[] =
 "                        1.0,0.94,0.88,0.82 (< 1: shorter vocal tract, child),\n"
 "                        compared with the warp's log-Jacobian added\n"
 "      --child           the same as --warp 1.0,0.94,0.88,0.82\n"
+"      --adapt           adapt the model to the utterance (MLLR of its means\n"
+"                        from a first pass, then a second pass): more\n"
+"                        accurate in noise, twice the CPU; Julius models\n"
+"                        only; the default with --free\n"
+"      --no-adapt        one pass with the model as it is (the default\n"
+"                        without --free)\n"
+"      --adapt-iterations N\n"
+"                        rounds of adaptation and decoding (default 1, at\n"
+"                        most 5)\n"
 "      --beam B          initial Viterbi beam, natural log (default 600;\n"
 "                        with --free: the pruning beam, default 150, 80 with a\n"
 "                        triphone model and exact contexts)\n"
@@ -78,6 +87,9 @@ int main(int argc, char **argv)
 		{ "penalty", required_argument, 0, 'P' },
 		{ "exact-contexts", no_argument, 0, 'E' },
 		{ "pseudo-contexts", no_argument, 0, 'S' },
+		{ "adapt", no_argument, 0, 'A' },
+		{ "no-adapt", no_argument, 0, 'N' },
+		{ "adapt-iterations", required_argument, 0, 'R' },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, 'I' },
@@ -111,6 +123,9 @@ int main(int argc, char **argv)
 		case 'P': req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
 		case 'E': req.free_opt.pseudo_contexts = false; break;
 		case 'S': req.free_opt.pseudo_contexts = true; break;
+		case 'A': req.adapt = 1; break;
+		case 'N': req.adapt = 0; break;
+		case 'R': align_request_adapt_iterations(&req, "--adapt-iterations", optarg); break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

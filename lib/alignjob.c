@@ -30,6 +30,17 @@ void align_request_init(struct align_request *req)
 	req->warps[0] = 1.0;
 	req->nwarps = 1;
 	free_options_default(&req->free_opt);
+	mllr_options_default(&req->adapt_opt);
+	req->adapt = ALIGN_ADAPT_DEFAULT;
+}
+
+void align_request_adapt_iterations(struct align_request *req, const char *option, const char *arg)
+{
+	char *end;
+	long n = strtol(arg, &end, 10);
+	if (end == arg || *end || n < 1 || n > ALIGN_MAX_ADAPT_ITERATIONS)
+		die_usage("%s: '%s' is not a whole number from 1 to %d", option, arg, ALIGN_MAX_ADAPT_ITERATIONS);
+	req->adapt_opt.iterations = (int)n;
 }
 
 void align_request_free_mode(struct align_request *req)
@@ -400,6 +411,51 @@ static void vtln_jacobians(const struct job *jobs, size_t njobs, double *jac)
 	}
 }
 
+/* The winner adapted: MLLR of its model from its own segmentation, the
+ * decoding done again with the adapted copy, opt->iterations times (each
+ * round's statistics under the previous round's model, its transform of
+ * the original means).  Writes what was done into note. */
+static void adapt_winner(struct job *j, const struct mllr_options *opt, char *note, size_t note_size)
+{
+	struct hmm_set prev = { 0 };
+	bool have_prev = false;
+	int done = 0;
+	char kinds[MLLR_MAX_CLASSES + 1] = "";
+	double frames = 0;
+	for (int it = 0; it < (opt->iterations > 0 ? opt->iterations : 1); it++) {
+		struct hmm_set adapted;
+		struct mllr_transform xf;
+		bool ok = mllr_adapt(j->set, have_prev ? &prev : j->set, j->feat.data, j->feat.nframes, &j->res, opt,
+		                     &adapted, &xf);
+		memcpy(kinds, xf.kind, (size_t)xf.classes);
+		kinds[xf.classes] = 0;
+		frames = 0;
+		for (int c = 0; c < xf.classes; c++)
+			frames += xf.occ[c];
+		mllr_transform_free(&xf);
+		if (!ok)
+			break;
+		struct job again = *j;
+		again.set = &adapted;
+		memset(&again.res, 0, sizeof again.res);
+		run_job(&again);
+		if (have_prev)
+			mllr_model_free(&prev);
+		prev = adapted;
+		have_prev = true;
+		if (again.res.fallback) {
+			align_result_free(&again.res);
+			break;
+		}
+		align_result_free(&j->res);
+		j->res = again.res;
+		done++;
+	}
+	if (have_prev)
+		mllr_model_free(&prev);
+	snprintf(note, note_size, "adapt=mllr rounds=%d classes=%s frames=%.0f", done, kinds[0] ? kinds : "-", frames);
+}
+
 void align_request_run(struct align_request *req, struct phone_seq *seq)
 {
 	double t0 = now();
@@ -519,6 +575,17 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 	for (size_t k = 1; k < njobs && !silent; k++)
 		if (cmp[k] > cmp[best])
 			best = k;
+	char adapt_note[96] = "";
+	double t_adapt0 = now();
+	bool adapt = req->adapt == ALIGN_ADAPT_DEFAULT ? req->free_mode : req->adapt != 0;
+	if (adapt && !silent && !jobs[best].res.fallback) {
+		if (mllr_supported(jobs[best].set))
+			adapt_winner(&jobs[best], &req->adapt_opt, adapt_note, sizeof adapt_note);
+		else if (req->adapt == 1)
+			warn("--adapt: the model %s has no Gaussians of its own (CMU Sphinx): not adapted",
+			     base_name(req->model_paths[jobs[best].model_index]));
+	}
+	double t_adapt = now();
 	if (mp[jobs[best].model_index].origin)
 		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
 	const struct job *j = &jobs[best];
@@ -544,6 +611,8 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		                  req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
 		                  silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
+	if (adapt_note[0])
+		phonemes_add_meta(seq, "%s", adapt_note);
 	if (njobs > 1 && !silent) {
 		for (size_t k = 0; k < njobs; k++) {
 			char compared[48] = "";   /* free mode: the score at the common weight */
@@ -557,11 +626,11 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 
 	if (req->timing)
 		fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio read %.2f ms, features %.2f ms, search %.2f ms"
-		        " (%zu decodings, %.3f ms per second of audio per decoding), back-pointers %.1f MB\n",
+		        " (%zu decodings, %.3f ms per second of audio per decoding), adaptation %.2f ms, back-pointers %.1f MB\n",
 		        progname(), duration, 1e3 * (t_text - t0), 1e3 * req->load_seconds,
 		        1e3 * t_audio, 1e3 * (t_feat - t_text - req->load_seconds - t_audio), 1e3 * (t_search - t_feat), njobs,
 		        1e3 * (t_search - t_text - req->load_seconds - t_audio) / (duration > 0 ? duration : 1) / (double)njobs,
-		        r->peak_bytes / 1e6);
+		        1e3 * (t_adapt - t_adapt0), r->peak_bytes / 1e6);
 	free(jac);
 	free(cmp);
 	for (size_t k = 0; k < njobs; k++) {

@@ -22,10 +22,12 @@
 #include "align.h"
 #include "freedecode.h"
 #include "hmm.h"
+#include "mllr.h"
 #include "phonemes.h"
 
 #define ALIGN_CHILD_WARPS "1.0,0.94,0.88,0.82"
 #define ALIGN_MAX_WARPS 16
+#define ALIGN_ADAPT_DEFAULT (-1)
 
 enum transcript_kind { TRANSCRIPT_NONE, TRANSCRIPT_FILE, TRANSCRIPT_TEXT, TRANSCRIPT_PHONES };
 /* The transcript's language: Japanese (Julius phones; through the
@@ -55,6 +57,11 @@ struct align_request {
 	const char *bigram;           /* bigram file, "none", NULL: the default */
 	struct free_options free_opt;
 
+	/* MLLR of the winner's model, then a second pass (mllr.h): 1 --adapt,
+	 * 0 --no-adapt, ALIGN_ADAPT_DEFAULT: in free mode only */
+	int adapt;
+	struct mllr_options adapt_opt;
+
 	char *default_model;          /* the installed model's path, when none was named */
 	struct hmm_set *models;       /* loaded */
 	bool loaded;
@@ -67,6 +74,10 @@ void align_request_transcript(struct align_request *req, enum transcript_kind ki
 void align_request_model(struct align_request *req, const char *path);
 /* "1.0,0.94,..." (each in [0.5, 2]); dies naming option on a bad list. */
 void align_request_warps(struct align_request *req, const char *option, const char *list);
+/* --adapt-iterations: an integer 1..ALIGN_MAX_ADAPT_ITERATIONS; dies
+ * naming option otherwise. */
+#define ALIGN_MAX_ADAPT_ITERATIONS 5
+void align_request_adapt_iterations(struct align_request *req, const char *option, const char *arg);
 /* Free mode (freedecode.h) with the default options. */
 void align_request_free_mode(struct align_request *req);
 /* Load the models (the default when none was named); idempotent. */
