@@ -576,7 +576,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		if (cmp[k] > cmp[best])
 			best = k;
 	char adapt_note[96] = "";
-	double t_adapt0 = now();
+	double t_adapt0 = now(), first_total = jobs[best].res.total;   /* the candidate lines': the first pass's */
 	bool adapt = req->adapt == ALIGN_ADAPT_DEFAULT ? req->free_mode : req->adapt != 0;
 	if (adapt && !silent && !jobs[best].res.fallback) {
 		if (mllr_supported(jobs[best].set))
@@ -619,7 +619,8 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			if (req->free_mode)
 				snprintf(compared, sizeof compared, " compared=%.1f", cmp[k] - jac[k]);
 			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f%s",
-			                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp, jobs[k].res.total, jac[k],
+			                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp,
+			                  k == best ? first_total : jobs[k].res.total, jac[k],
 			                  compared);
 		}
 	}

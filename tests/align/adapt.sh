@@ -7,9 +7,10 @@
 # the same phones come out, contiguous, and every boundary stays within
 # 30 ms of the unadapted one (the largest move: silE, +20 ms).  --no-adapt
 # writes no adapt= line, nor does forced alignment by default; two
-# iterations say rounds=2; free mode adapts by default, and not with
-# --no-adapt; a model without Gaussians (CMU Sphinx) is named in a warning,
-# not adapted.
+# iterations say rounds=2; with --child the winner alone is adapted and
+# the candidate lines keep the first pass's log-likelihoods; free mode
+# adapts by default, and not with --no-adapt; a model without Gaussians
+# (CMU Sphinx) is named in a warning, not adapted.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 set -e
 wav=$SHARED/data/speech/ja/segkit-sample.wav
@@ -29,6 +30,10 @@ paste <(grep -v '^#' "$TMP/plain") <(grep -v '^#' "$TMP/adapted") | awk '
 	END { printf "largest boundary move %.3f s\n", worst; exit bad || worst > 0.030 }'
 "$BIN/iface-align" --adapt --adapt-iterations 2 -p "$ph" "$wav" | grep -q '^# adapt=mllr rounds=2 '
 "$BIN/iface-align" -p "$ph" "$wav" | cmp - "$TMP/plain"
+"$BIN/iface-align" --child --no-adapt -p "$ph" "$wav" | grep '^# candidate=' >"$TMP/cand"
+"$BIN/iface-align" --child --adapt -p "$ph" "$wav" >"$TMP/child"
+grep '^# candidate=' "$TMP/child" | cmp - "$TMP/cand"
+[ "$(grep -c '^# adapt=mllr rounds=1 ' "$TMP/child")" = 1 ]
 "$BIN/iface-align" --free "$wav" | grep -q '^# adapt=mllr rounds=1 classes=fb '
 ! "$BIN/iface-align" --free --no-adapt "$wav" | grep -q '^# adapt='
 sphinx=/usr/share/pocketsphinx/model/en-us/en-us
