@@ -36,9 +36,11 @@ static const char usage[] =
 "  -F, --speech-floor DB  pf: lowest gain within 1.5 s of speech (-80 to 0,\n"
 "                       default -16: deeper suppression there costs\n"
 "                       alignment accuracy)\n"
-"  -1, --forward-only   pf: one filter forward in time instead of the\n"
-"                       forward and backward filters averaged (half the\n"
-"                       CPU time, less accurate alignment at 0 dB)\n"
+"  -l, --lookahead N    pf: per band the largest gain of the frame and the\n"
+"                       next N (0-10 frames of 10 ms, default 2; 0 = off)\n"
+"  -1, --forward-only   pf: one sweep forward in time instead of a forward\n"
+"                       and a backward sweep (per band the larger noise\n"
+"                       estimate of the two; less accurate alignment at 0 dB)\n"
 "  -s, --seed N         random-number seed for pf (default 1)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
@@ -56,6 +58,7 @@ int main(int argc, char **argv)
 		{ "floor", required_argument, 0, 'f' },
 		{ "speech-floor", required_argument, 0, 'F' },
 		{ "seed", required_argument, 0, 's' },
+		{ "lookahead", required_argument, 0, 'l' },
 		{ "forward-only", no_argument, 0, '1' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
@@ -68,7 +71,7 @@ int main(int argc, char **argv)
 	pf_default_options(&pf);
 	logmmse_default_options(&lm);
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:s:1o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:s:1o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'm': method = optarg; break;
 		case 'g': gmm_path = optarg; break;
@@ -79,6 +82,7 @@ int main(int argc, char **argv)
 		case 'f': pf.floor_db = lm.floor_db = cli_number("--floor", optarg, -80, 0); break;
 		case 'F': pf.speech_floor_db = cli_number("--speech-floor", optarg, -80, 0); break;
 		case 's': pf.seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
+		case 'l': pf.lookahead = (int)cli_number("--lookahead", optarg, 0, 10); break;
 		case '1': pf.smooth = 0; break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);

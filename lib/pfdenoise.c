@@ -27,6 +27,7 @@ void pf_default_options(struct pf_options *o)
 	o->anchor = 0.2;
 	o->floor_db = -25;
 	o->speech_floor_db = -16;
+	o->lookahead = 2;
 	o->smooth = 1;
 	o->seed = 1;
 }
@@ -516,6 +517,15 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 		fsnr[t] = 10 * log10((se + 1e-30) / (ne + 1e-30));
 	}
 	free(nf); free(xf); free(nb); free(xb);
+	/* the look-ahead: per band the largest gain of this frame and the next
+	 * o->lookahead ones (in place: frame t reads only frames >= t).  The
+	 * gain rises before a vowel's onset rather than with it: its first,
+	 * weak frames, whose noise estimate the speech already lifts, are not
+	 * taken down with the noise (the aligner placed such onsets late) */
+	for (size_t t = 0; t < T; t++)
+		for (int d = 0; d < PF_BANDS; d++)
+			for (size_t u = t + 1; u < T && u <= t + (size_t)o->lookahead; u++)
+				gain[t * PF_BANDS + d] = fmax(gain[t * PF_BANDS + d], gain[u * PF_BANDS + d]);
 	/* the floor: shallow (speech_floor) within 1.5 s of speech, so that weak
 	 * parts of speech and the pauses of an utterance keep their shape for the
 	 * aligner (deep suppression there costs alignment accuracy); deep (floor)

@@ -14,7 +14,8 @@
  * per frame and band the sweep with the larger noise estimate is taken (a
  * lagging sweep underestimates the noise).
  * The MMSE clean log-mel estimate x^ and noise estimate n^ give a Wiener gain
- * e^x^ / (e^x^ + e^n^) per band, floored (shallow near speech, deep in long
+ * e^x^ / (e^x^ + e^n^) per band, raised to the largest of the next two
+ * frames' (the look-ahead), floored (shallow near speech, deep in long
  * noise-only stretches), spread onto the FFT bins, applied to the STFT and
  * overlap-added.  man/iface-denoise.1 writes the model out in full.
  */
@@ -38,6 +39,7 @@ struct pf_options {
 	double anchor;        /* pull rho toward the minimum-statistics floor, 0.2 */
 	double floor_db;      /* lowest gain (dB) in stretches of noise only, -25 */
 	double speech_floor_db; /* lowest gain (dB) within 1.5 s of speech, -16 */
+	int lookahead;        /* per band the largest gain of the frame and the next N, 2 */
 	int smooth;           /* 1: forward and backward sweeps (default); 0: forward only */
 	unsigned long seed;   /* random-number seed, 1 */
 };

@@ -157,8 +157,10 @@ static void test_pf_deterministic(void)
 	pf_denoise(a, n, &g, &o);
 	pf_denoise(b, n, &g, &o);
 	CHECK("pf: the same seed gives the same output (forward only)", !memcmp(a, b, sizeof(float) * n));
+	/* the noise up to 50 ms before the tone: the look-ahead gives the last
+	 * frames before an onset the onset's gain */
 	double ea = 0, es = 0;
-	for (size_t i = 0; i < 4000; i++)
+	for (size_t i = 0; i < 3200; i++)
 		ea += (double)a[i] * a[i];
 	for (size_t i = 4000; i < n; i++)
 		es += (double)a[i] * a[i];
