@@ -2,10 +2,11 @@
 # transcript: the recognised phones (silences and pauses left out) must be
 # close to the transcript's "ky o: w a i i t e N k i d a".  Phone accuracy
 # (N - S - D - I)/N by minimum edit distance, with the monophone model
-# (measured 84.6%, 11 of 13: "ky o: w a r i t e N ch i d a"; asserted >= 75%)
-# and the triphone model, contexts across morae exact (the default) and by
-# pseudo-phones (both measured 92.3%: "ky o: w a r i t e N k i d a",
-# "ky o: w a i t e N k i d a"; asserted >= 84%).  Decoded with both models
+# (measured 84.6%: "ky o: w a r i e N k i d a"; asserted >= 75%) and the
+# triphone model, contexts across morae exact (the default) and by
+# pseudo-phones (both 84.6%: "ky o: w a r i g e N k i d a"; asserted
+# >= 84%), with --adapt, free mode's default (without it the same, but
+# 92.3% with pseudo-phones: "ky o: w a i q t e N k i d a").  Decoded with both models
 # at once, the triphone model wins, compared at its language-model weight.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 set -e
