@@ -47,6 +47,10 @@ static const char usage[] =
 "      --adapt-iterations N\n"
 "                        rounds of adaptation and decoding (default 1, at\n"
 "                        most 5)\n"
+"      --duration-prior R\n"
+"                        a phone state's stay costs 2 (log) per frame past R\n"
+"                        times the utterance's mean frames per state (at\n"
+"                        least 6); 0: none (default 4; forced alignment only)\n"
 "      --beam B          initial Viterbi beam, natural log (default 600;\n"
 "                        with --free: the pruning beam, default 150, 80 with a\n"
 "                        triphone model and exact contexts)\n"
@@ -81,6 +85,7 @@ int main(int argc, char **argv)
 		{ "warp", required_argument, 0, 'w' },
 		{ "child", no_argument, 0, 'c' },
 		{ "beam", required_argument, 0, 'b' },
+		{ "duration-prior", required_argument, 0, 'Z' },
 		{ "free", no_argument, 0, 'F' },
 		{ "bigram", required_argument, 0, 'G' },
 		{ "lm-weight", required_argument, 0, 'W' },
@@ -117,6 +122,9 @@ int main(int argc, char **argv)
 		case 'w': align_request_warps(&req, "--warp", optarg); break;
 		case 'c': align_request_warps(&req, "--child", ALIGN_CHILD_WARPS); break;
 		case 'b': req.beam = cli_number("--beam", optarg, 1, 1e9); break;
+		case 'Z': req.duration = cli_number("--duration-prior", optarg, 0, 1000);
+			if (req.duration == 0) req.duration = -1;   /* none */
+			break;
 		case 'F': align_request_free_mode(&req); break;
 		case 'G': req.bigram = optarg; break;
 		case 'W': req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;

@@ -264,12 +264,28 @@ long align_min_frames(const struct hmm_set *set, const char *const *phones, size
 	return total;
 }
 
+/* The duration prior's cap (align.h): rate times the mean frames per
+ * emitting state of the transcript's phones, at least ALIGN_DURATION_MIN. */
+static int duration_cap(const struct graph *g, size_t T, double rate)
+{
+	long nem = 0;
+	for (size_t i = 0; i < g->nslots; i++)
+		if (g->slots[i].kind == SLOT_PHONE)
+			nem += g->slots[i].nem;
+	double cap = ceil(rate * (double)T / (double)(nem ? nem : 1));
+	if (cap > 1e6) cap = 1e6;
+	return cap < ALIGN_DURATION_MIN ? ALIGN_DURATION_MIN : (int)cap;
+}
+
 /* One Viterbi pass with a given beam; false if no path reached the end. */
 static bool viterbi(const struct hmm_set *set, const struct graph *g, const float *frames, size_t T,
-                    double beam, int *path, size_t *peak)
+                    double beam, int cap, int *path, size_t *peak)
 {
 	int S = g->nstates, dim = set->dim;
 	double *cur = xmalloc(sizeof(double) * (size_t)S), *nxt = xmalloc(sizeof(double) * (size_t)S);
+	/* frames that the survivor of each state has spent in it (the
+	 * duration prior, align.h) */
+	int *dcur = xcalloc((size_t)S, sizeof(int)), *dnxt = xcalloc((size_t)S, sizeof(int));
 	for (int v = 0; v < S; v++)
 		cur[v] = nxt[v] = -INFINITY;
 	int *band_lo = xmalloc(sizeof(int) * T), *band_n = xmalloc(sizeof(int) * T);
@@ -288,6 +304,7 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 	for (int v = 0; v < S; v++)
 		if (g->init[v] > -INFINITY) {
 			cur[v] = g->init[v] + hmm_scorer_state(&sc, g->state_hmm[v]);
+			dcur[v] = 1;
 			if (v < lo) lo = v;
 			if (v > hi) hi = v;
 			if (cur[v] > best) best = cur[v];
@@ -317,12 +334,16 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 		for (int v = nlo; v <= nhi; v++) {
 			double b = -INFINITY;
 			int arg = 0;
+			/* past the cap a phone state's self-loop costs the penalty */
+			bool over = cap > 0 && dcur[v] >= cap && g->slots[g->state_slot[v]].kind == SLOT_PHONE;
 			/* cur is -inf outside [lo, hi]: no range test needed */
 			for (int p = g->pred_start[v], k = 0; p < g->pred_start[v + 1]; p++, k++) {
 				double s = cur[g->pred[p].u] + g->pred[p].lp;
+				if (over && g->pred[p].u == v) s -= ALIGN_DURATION_PENALTY;
 				if (s > b) { b = s; arg = k; }
 			}
 			bp[v - nlo] = (uint8_t)arg;
+			dnxt[v] = b > -INFINITY && g->pred[g->pred_start[v] + arg].u == v ? dcur[v] + 1 : 1;
 			if (b > -INFINITY && b >= best - beam) {
 				b += hmm_scorer_state(&sc, g->state_hmm[v]);
 				if (b > fbest) fbest = b;
@@ -339,6 +360,7 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 		for (int v = nlo; v <= nhi; v++) {
 			if (nxt[v] >= floor_ && nxt[v] > -INFINITY) {
 				cur[v] = nxt[v];
+				dcur[v] = dnxt[v];
 				if (v < lo) lo = v;
 				hi = v;
 			}
@@ -372,6 +394,8 @@ static bool viterbi(const struct hmm_set *set, const struct graph *g, const floa
 	hmm_scorer_free(&sc);
 	free(cur);
 	free(nxt);
+	free(dcur);
+	free(dnxt);
 	free(band_lo);
 	free(band_n);
 	for (size_t i = 0; i < nchunk; i++)
@@ -429,10 +453,13 @@ void align_run(const struct hmm_set *set, const float *frames, size_t nframes,
 	int *path = xmalloc(sizeof(int) * (nframes ? nframes : 1));
 	double beam = opt && opt->beam > 0 ? opt->beam : 600;
 	int retries = opt && opt->retries > 0 ? opt->retries : 3;
+	double rate = !opt || opt->duration == 0 ? ALIGN_DEFAULT_DURATION : opt->duration;
+	int cap = rate > 0 ? duration_cap(&g, nframes, rate) : 0;
+	out->duration_cap = cap;
 	bool ok = false;
 	for (int r = 0; r <= retries && !ok && nframes > 0; r++, beam *= 2) {
 		size_t peak = 0;
-		ok = viterbi(set, &g, frames, nframes, beam, path, &peak);
+		ok = viterbi(set, &g, frames, nframes, beam, cap, path, &peak);
 		if (peak > out->peak_bytes) out->peak_bytes = peak;
 		out->beam_used = beam;
 	}

@@ -19,6 +19,18 @@
  * last width the frames are split evenly over the phones within the
  * speech (energy-guided) and a warning says so.  Never "search failed".
  *
+ * Duration prior: a phone state's self-loop is free for the first `cap`
+ * frames of a stay and costs ALIGN_DURATION_PENALTY (log) for each frame
+ * after, where cap = rate x (frames of the recording / emitting states of
+ * the transcript's phones), at least ALIGN_DURATION_MIN frames: the HMM's
+ * geometric duration gets a steep tail past a few times the utterance's
+ * mean, so that a stretch of noise that one state happens to match better
+ * than the speech cannot hold the path there for half a second while the
+ * phones after it are squeezed to their minimum (issue 4: at 0 dB a vowel
+ * stayed 0.4 s over the next five morae).  Silences and pauses are free.
+ * The length of a stay is that of the state's survivor (the best path into
+ * it), so the cap is applied on the Viterbi path, not summed over paths.
+ *
  * Scores: natural-log acoustic likelihoods.  total = best path score
  * (acoustic + transitions); each phone gets the mean acoustic
  * log-likelihood per frame of its frames.
@@ -30,6 +42,12 @@
 #include <stddef.h>
 
 #include "hmm.h"
+
+/* The duration prior (see above): default rate, the cap's least value in
+ * frames, and the log penalty of each frame past it. */
+#define ALIGN_DEFAULT_DURATION 4.0
+#define ALIGN_DURATION_MIN 6
+#define ALIGN_DURATION_PENALTY 2.0
 
 struct align_seg {
 	char name[16];       /* phone as given (silB, sp, silE for the added ones) */
@@ -47,11 +65,14 @@ struct align_result {
 	bool fallback;       /* energy-guided even split, not a Viterbi path */
 	double beam_used;
 	size_t peak_bytes;   /* back-pointer memory of the search */
+	int duration_cap;    /* the duration prior's cap in frames (0: none) */
 };
 
 struct align_options {
 	double beam;         /* initial beam, natural log (default 600) */
 	int retries;         /* beam doublings before the fallback (default 3) */
+	double duration;     /* the duration prior's rate: 0 the default
+	                      * (ALIGN_DEFAULT_DURATION), < 0 none */
 };
 
 /* The fewest frames the sequence needs (mandatory phones only). */

@@ -539,6 +539,7 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			j->nphones = mp[m].n;
 			j->energy = energy;
 			j->opt.beam = req->beam;
+			j->opt.duration = req->duration;
 			j->grammar = req->free_mode ? &grammar : NULL;
 			j->free_opt = req->free_opt;
 			if (req->beam > 0)

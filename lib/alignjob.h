@@ -49,6 +49,7 @@ struct align_request {
 	double warps[ALIGN_MAX_WARPS];
 	int nwarps;
 	double beam;                  /* 0: align.h's default */
+	double duration;              /* align_options.duration: 0 the default, < 0 none */
 	const char *audio_path;
 	bool quiet;                   /* no warnings about bad phones */
 	bool timing;                  /* CPU times on stderr */
