@@ -6,6 +6,9 @@ for tool in sox espeak-ng; do
 	command -v $tool >/dev/null || { echo "skip: $tool is not installed"; exit 77; }
 done
 export IFACE_DATADIR=${IFACE_DATADIR:-$TESTS/..}
+# every sox call repeatable and undithered: the signals, and so the figures
+# checked, are the same on every run (dither made them move by ~1 dB)
+export SOX_OPTS="-R -D"
 cd "$TMP"
 fails=0
 
