@@ -95,9 +95,10 @@ void align_request_load_models(struct align_request *req)
 		align_request_model(req, ALIGN_SPHINX_EN);
 	} else if (req->nmodels == 0) {
 		req->default_model = data_path(DEFAULT_MODEL);
-		if (!req->default_model && access(ALIGN_SPHINX_EN "/mdef", R_OK) == 0)
+		if (!req->default_model && access(ALIGN_SPHINX_EN "/mdef", R_OK) == 0) {
 			align_request_model(req, ALIGN_SPHINX_EN);   /* warned about in align_request_run */
-		else
+			req->japanese_missing = true;
+		} else
 			align_request_model(req, req->default_model ? req->default_model : data_path_or_die(DEFAULT_MODEL));
 	}
 	req->models = xcalloc(req->nmodels, sizeof *req->models);
@@ -479,9 +480,16 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		model_phones_for(&pron, map, &mp[m]);
 		align_check_phones(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
 	}
-	if (mapped)
-		warn("aligning Japanese with the English model (%s) through the Japanese-to-English phone map:"
-		     " less accurate than a Japanese model", ALIGN_SPHINX_EN);
+	if (mapped) {
+		const char *env = getenv("IFACE_DATADIR");
+		if (req->japanese_missing)
+			warn("no Japanese model (%s in %s; 'make models' installs it): aligning with the English"
+			     " model (%s) through the Japanese-to-English phone map, less accurate", DEFAULT_MODEL,
+			     env && *env ? env : "the data directories beside the program", ALIGN_SPHINX_EN);
+		else
+			warn("aligning Japanese with the English model (%s) through the Japanese-to-English phone map:"
+			     " less accurate than a Japanese model", ALIGN_SPHINX_EN);
+	}
 
 	size_t njobs = req->nmodels * (size_t)req->nwarps;
 	double t_audio = 0;

@@ -64,6 +64,7 @@ struct align_request {
 	struct mllr_options adapt_opt;
 
 	char *default_model;          /* the installed model's path, when none was named */
+	bool japanese_missing;        /* no model named, the Japanese default not found: English fallback */
 	struct hmm_set *models;       /* loaded */
 	bool loaded;
 	double load_seconds;          /* CPU time spent loading models */
