@@ -34,15 +34,6 @@ void align_request_init(struct align_request *req)
 	req->adapt = ALIGN_ADAPT_DEFAULT;
 }
 
-void align_request_adapt_iterations(struct align_request *req, const char *option, const char *arg)
-{
-	char *end;
-	long n = strtol(arg, &end, 10);
-	if (end == arg || *end || n < 1 || n > ALIGN_MAX_ADAPT_ITERATIONS)
-		die_usage("%s: '%s' is not a whole number from 1 to %d", option, arg, ALIGN_MAX_ADAPT_ITERATIONS);
-	req->adapt_opt.iterations = (int)n;
-}
-
 void align_request_free_mode(struct align_request *req)
 {
 	req->free_mode = true;

@@ -76,10 +76,8 @@ void align_request_transcript(struct align_request *req, enum transcript_kind ki
 void align_request_model(struct align_request *req, const char *path);
 /* "1.0,0.94,..." (each in [0.5, 2]); dies naming option on a bad list. */
 void align_request_warps(struct align_request *req, const char *option, const char *list);
-/* --adapt-iterations: an integer 1..ALIGN_MAX_ADAPT_ITERATIONS; dies
- * naming option otherwise. */
+/* The most rounds --adapt-iterations takes. */
 #define ALIGN_MAX_ADAPT_ITERATIONS 5
-void align_request_adapt_iterations(struct align_request *req, const char *option, const char *arg);
 /* Free mode (freedecode.h) with the default options. */
 void align_request_free_mode(struct align_request *req);
 /* Load the models (the default when none was named); idempotent. */

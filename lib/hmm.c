@@ -101,6 +101,11 @@ float hmm_gauss_mean(const struct hmm_set *set, int g, int i)
 	return set->bmean[block_at((size_t)set->dim, (size_t)g, (size_t)i)];
 }
 
+void hmm_gauss_set_mean(struct hmm_set *set, int g, int i, float v)
+{
+	set->bmean[block_at((size_t)set->dim, (size_t)g, (size_t)i)] = v;
+}
+
 float hmm_gauss_ivar(const struct hmm_set *set, int g, int i)
 {
 	return set->bivar[block_at((size_t)set->dim, (size_t)g, (size_t)i)];

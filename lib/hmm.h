@@ -181,6 +181,8 @@ int hmm_find(const struct hmm_set *set, const char *logical);
 /* Dimension i of gaussian g's mean and inverse variance. */
 float hmm_gauss_mean(const struct hmm_set *set, int g, int i);
 float hmm_gauss_ivar(const struct hmm_set *set, int g, int i);
+/* Sets dimension i of gaussian g's mean (an adapted copy's, mllr.h). */
+void hmm_gauss_set_mean(struct hmm_set *set, int g, int i, float v);
 /* log N(x) of one gaussian, x of set->dim values. */
 float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x);
 /* log N(x) of the HMM_BLOCK gaussians of block b into out[HMM_BLOCK]

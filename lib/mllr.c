@@ -224,6 +224,14 @@ static bool full_row(const struct hmm_set *set, const struct mllr_stats *st, con
 	return solve_spd(G, k, n);
 }
 
+/* A = the dim x dim identity. */
+static void identity(double *A, int dim)
+{
+	memset(A, 0, sizeof(double) * (size_t)dim * (size_t)dim);
+	for (int i = 0; i < dim; i++)
+		A[i * dim + i] = 1;
+}
+
 /* Class c's bias with A = I (the closed form of mllr.h). */
 static void bias_only(const struct hmm_set *set, const struct mllr_stats *st, struct mllr_transform *xf, int c)
 {
@@ -270,8 +278,7 @@ void mllr_estimate(const struct hmm_set *set, const struct mllr_stats *st, const
 	for (int c = 0; c < xf->classes; c++) {
 		double *A = xf->A[c] = xcalloc((size_t)dim * (size_t)dim, sizeof(double));
 		xf->b[c] = xcalloc((size_t)dim, sizeof(double));
-		for (int i = 0; i < dim; i++)
-			A[i * dim + i] = 1;
+		identity(A, dim);
 		xf->kind[c] = '-';
 		if (xf->occ[c] < opt->min_bias || xf->occ[c] <= 0)
 			continue;
@@ -290,9 +297,7 @@ void mllr_estimate(const struct hmm_set *set, const struct mllr_stats *st, const
 			continue;
 		}
 		/* too few frames, or a singular block: a bias alone */
-		memset(A, 0, sizeof(double) * (size_t)dim * (size_t)dim);
-		for (int i = 0; i < dim; i++)
-			A[i * dim + i] = 1;
+		identity(A, dim);
 		bias_only(set, st, xf, c);
 		xf->kind[c] = 'b';
 	}
@@ -329,7 +334,7 @@ void mllr_apply(const struct hmm_set *set, const struct mllr_transform *xf, stru
 				double v = b[i];
 				for (int j = xf->block_at[k]; j < xf->block_at[k + 1]; j++)
 					v += A[(size_t)i * d + (size_t)j] * mu[j];
-				out->bmean[((g / HMM_BLOCK) * d + (size_t)i) * HMM_BLOCK + g % HMM_BLOCK] = (float)v;
+				hmm_gauss_set_mean(out, (int)g, i, (float)v);
 			}
 	}
 }
