@@ -133,7 +133,7 @@ int main(int argc, char **argv)
 		case 'S': req.free_opt.pseudo_contexts = true; break;
 		case 'A': req.adapt = 1; break;
 		case 'N': req.adapt = 0; break;
-		case 'R': req.adapt_opt.iterations = (int)cli_number("--adapt-iterations", optarg, 1, ALIGN_MAX_ADAPT_ITERATIONS); break;
+		case 'R': req.adapt_opt.iterations = (int)cli_integer("--adapt-iterations", optarg, 1, ALIGN_MAX_ADAPT_ITERATIONS); break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

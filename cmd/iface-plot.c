@@ -26,13 +26,6 @@ static const char usage[] =
 "  -h, --help            show this help\n"
 "      --version         show the version\n";
 
-static void parse_size(const char *arg, int *w, int *h)
-{
-	char x;
-	if (sscanf(arg, "%d%c%d", w, &x, h) != 3 || (x != 'x' && x != 'X') || *w < 200 || *h < 100 || *w > 16384 || *h > 16384)
-		die_usage("--size: '%s' is not WxH between 200x100 and 16384x16384", arg);
-}
-
 int main(int argc, char **argv)
 {
 	enum { OPT_SIZE = 256, OPT_FPS, OPT_FROM, OPT_TO, OPT_VERSION };
@@ -52,7 +45,7 @@ int main(int argc, char **argv)
 	for (int c; (c = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'o': out_path = optarg; break;
-		case OPT_SIZE: parse_size(optarg, &opt.width, &opt.height); break;
+		case OPT_SIZE: cli_size("--size", optarg, 200, 100, 16384, 16384, &opt.width, &opt.height); break;
 		case OPT_FPS: opt.fps = cli_number("--fps", optarg, 1, 1000); break;
 		case OPT_FROM: opt.from = cli_number("--from", optarg, 0, 1e6); break;
 		case OPT_TO: opt.to = cli_number("--to", optarg, 0, 1e6); break;

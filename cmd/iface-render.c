@@ -84,13 +84,6 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 	progress_step(&run->progress);
 }
 
-static void parse_size(const char *arg, int *w, int *h)
-{
-	char x;
-	if (sscanf(arg, "%d%c%d", w, &x, h) != 3 || x != 'x' || *w < 8 || *h < 8 || *w > 8192 || *h > 8192)
-		die_usage("--size: '%s' is not WIDTHxHEIGHT with each side from 8 to 8192", arg);
-}
-
 int main(int argc, char **argv)
 {
 	enum { OPT_FPS = 256, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
@@ -125,8 +118,8 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'c': char_dir = optarg; break;
 		case 'o': out_path = optarg; break;
-		case OPT_FPS: fps = (int)cli_number("--fps", optarg, 1, 240); break;
-		case OPT_SIZE: parse_size(optarg, &ro.width, &ro.height); break;
+		case OPT_FPS: fps = (int)cli_integer("--fps", optarg, 1, 240); break;
+		case OPT_SIZE: cli_size("--size", optarg, 8, 8, 8192, 8192, &ro.width, &ro.height); break;
 		case OPT_AUDIO: audio_path = optarg; break;
 		case OPT_START: start = cli_number("--start", optarg, 0, 1e6); break;
 		case OPT_END: end = cli_number("--end", optarg, 0, 1e6); break;
@@ -137,8 +130,8 @@ int main(int argc, char **argv)
 			break;
 		case OPT_NOBLINK: blink = false; break;
 		case OPT_TRANSPARENT: ro.transparent = true; break;
-		case OPT_SAMPLES: ro.samples = (int)cli_number("--samples", optarg, 1, 4); break;
-		case OPT_THREADS: threads = (int)cli_number("--threads", optarg, 1, 8); break;
+		case OPT_SAMPLES: ro.samples = (int)cli_integer("--samples", optarg, 1, 4); break;
+		case OPT_THREADS: threads = (int)cli_integer("--threads", optarg, 1, 8); break;
 		case 'q': quiet = true; break;
 		case 'v': verbose = true; break;
 		case 'h': cli_help(usage);

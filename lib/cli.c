@@ -1,6 +1,7 @@
 /* cli.c - shared command-line helpers (see cli.h). */
 #include "cli.h"
 
+#include <math.h>
 #include <poll.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,6 +42,35 @@ double cli_number(const char *option, const char *arg, double min, double max)
 	if (v < min || v > max)
 		die_usage("%s: %s is outside [%g, %g]", option, arg, min, max);
 	return v;
+}
+
+long cli_integer(const char *option, const char *arg, long min, long max)
+{
+	double v = cli_number(option, arg, (double)min, (double)max);
+	if (v != floor(v))
+		die_usage("%s: '%s' is not a whole number", option, arg);
+	return (long)v;
+}
+
+/* a run of decimal digits at *s (at most 9), its value; NULL if none */
+static const char *digits(const char *s, int *value)
+{
+	int n = 0, v = 0;
+	for (; *s >= '0' && *s <= '9' && n < 9; s++, n++)
+		v = v * 10 + (*s - '0');
+	*value = v;
+	return n && !(*s >= '0' && *s <= '9') ? s : NULL;
+}
+
+void cli_size(const char *option, const char *arg, int min_w, int min_h, int max_w, int max_h, int *w, int *h)
+{
+	const char *s = digits(arg, w);
+	if (s && (*s == 'x' || *s == 'X'))
+		s = digits(s + 1, h);
+	else
+		s = NULL;
+	if (!s || *s || *w < min_w || *h < min_h || *w > max_w || *h > max_h)
+		die_usage("%s: '%s' is not WIDTHxHEIGHT between %dx%d and %dx%d", option, arg, min_w, min_h, max_w, max_h);
 }
 
 double cli_percent(const char *option, const char *arg)

@@ -21,6 +21,13 @@ _Noreturn void cli_version(void);
 _Noreturn void cli_bad_option(char **argv);
 /* A number in [min, max], or die naming the option. */
 double cli_number(const char *option, const char *arg, double min, double max);
+/* A whole number in [min, max] ("2.5" is refused, "3" and "3.0" are 3), or
+ * die naming the option. */
+long cli_integer(const char *option, const char *arg, long min, long max);
+/* An image size "WIDTHxHEIGHT" (or "WIDTHXHEIGHT") with each side in
+ * [min_w, max_w] and [min_h, max_h], into *w and *h, or die naming the
+ * option. */
+void cli_size(const char *option, const char *arg, int min_w, int min_h, int max_w, int max_h, int *w, int *h);
 /* A percentage 0-100 ("30" or "30%"), returned as a fraction in [0,1]. */
 double cli_percent(const char *option, const char *arg);
 /* The single optional input operand after the options ("-" when absent);
