@@ -14,28 +14,47 @@
 #include "pfdenoise.h"
 
 static const char usage[] =
-"usage: iface-train-gmm [-k K] [-i ITERS] [-s SEED] [-o OUT] AUDIO...\n"
+"usage: iface-train-gmm [-k K] [-i ITERS] [-g GAINS] [-s SEED] [-o OUT] AUDIO...\n"
 "\n"
 "Train a diagonal-covariance Gaussian mixture on the log-mel spectra (24\n"
 "bands, 10 ms frames: the features of iface-denoise) of clean speech, and\n"
 "write it as an iface-gmm 1 text file.  Each file is scaled to a peak of\n"
-"-1 dBFS and its frames are used at gains of -20, -10 and 0 dB so that the\n"
-"prior covers speech recorded at different levels.\n"
+"-1 dBFS and its frames are used at each of GAINS (default -20, -10 and 0 dB)\n"
+"so that the prior covers speech recorded at different levels.\n"
 "\n"
 "  -k, --components K   mixture components (1-256, default 16)\n"
 "  -i, --iterations N   EM iterations (1-1000, default 30)\n"
+"  -g, --gains LIST     comma-separated gains in dB (-60 to 20, at most 16;\n"
+"                       default -20,-10,0)\n"
 "  -s, --seed N         seed of the initialisation (default 1)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
 
-static const double gains_db[] = { -20, -10, 0 };
+enum { MAX_GAINS = 16 };
+
+/* --gains: a comma-separated list of numbers in dB; returns their count */
+static size_t parse_gains(const char *arg, double *gains)
+{
+	char *copy = xstrdup(arg), *save = NULL;
+	size_t n = 0;
+	for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		if (n == MAX_GAINS)
+			die_usage("--gains: more than %d gains", MAX_GAINS);
+		gains[n++] = cli_number("--gains", tok, -60, 20);
+	}
+	free(copy);
+	if (!n)
+		die_usage("--gains: '%s' names no gain", arg);
+	return n;
+}
 
 int main(int argc, char **argv)
 {
 	static const struct option options[] = {
 		{ "components", required_argument, 0, 'k' },
 		{ "iterations", required_argument, 0, 'i' },
+		{ "gains", required_argument, 0, 'g' },
 		{ "seed", required_argument, 0, 's' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
@@ -43,13 +62,17 @@ int main(int argc, char **argv)
 		{ 0, 0, 0, 0 },
 	};
 	int k = 16, iters = 30;
+	double gains_db[MAX_GAINS] = { -20, -10, 0 };
+	size_t ng = 3;
+	const char *gains_arg = "-20,-10,0";
 	unsigned long seed = 1;
 	const char *out_path = "-";
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "k:i:s:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "k:i:g:s:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'k': k = (int)cli_number("--components", optarg, 1, 256); break;
 		case 'i': iters = (int)cli_number("--iterations", optarg, 1, 1000); break;
+		case 'g': ng = parse_gains(optarg, gains_db); gains_arg = optarg; break;
 		case 's': seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
@@ -63,7 +86,6 @@ int main(int argc, char **argv)
 	float *data = NULL;
 	size_t n = 0, cap = 0;
 	double seconds = 0;
-	const size_t ng = sizeof gains_db / sizeof gains_db[0];
 	for (int f = optind; f < argc; f++) {
 		struct audio a;
 		audio_read(&a, argv[f], PF_RATE);
@@ -95,8 +117,8 @@ int main(int argc, char **argv)
 	char line[256];
 	snprintf(line, sizeof line, "feature=logmel%d rate=%d frame=%d hop=%d nfft=%d", PF_BANDS, PF_RATE, PF_FRAME, PF_HOP, PF_NFFT);
 	gmm_add_meta(&g, line);
-	snprintf(line, sizeof line, "files=%d seconds=%.1f vectors=%zu gains_db=-20,-10,0 iterations=%d seed=%lu",
-	         argc - optind, seconds, n, iters, seed);
+	snprintf(line, sizeof line, "files=%d seconds=%.1f vectors=%zu gains_db=%s iterations=%d seed=%lu",
+	         argc - optind, seconds, n, gains_arg, iters, seed);
 	gmm_add_meta(&g, line);
 	snprintf(line, sizeof line, "avg_loglik=%.4f", gmm_avg_loglik(&g, data, n));
 	gmm_add_meta(&g, line);
