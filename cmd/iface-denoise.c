@@ -42,6 +42,10 @@ static const char usage[] =
 "                       and a backward sweep (per band the larger noise\n"
 "                       estimate of the two; less accurate alignment at 0 dB)\n"
 "  -s, --seed N         random-number seed for pf (default 1)\n"
+"  -N, --known-noise FILE  pf, for measurements: the noise is not tracked but\n"
+"                       read from FILE (the noise alone, as long as the input,\n"
+"                       e.g. the mix minus the clean speech); the clean estimate\n"
+"                       is the prior's given it (a ceiling of the filter)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
@@ -60,18 +64,19 @@ int main(int argc, char **argv)
 		{ "seed", required_argument, 0, 's' },
 		{ "lookahead", required_argument, 0, 'l' },
 		{ "forward-only", no_argument, 0, '1' },
+		{ "known-noise", required_argument, 0, 'N' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, 'V' },
 		{ 0, 0, 0, 0 },
 	};
-	const char *method = "pf", *gmm_path = NULL, *out_path = "-";
+	const char *method = "pf", *gmm_path = NULL, *out_path = "-", *noise_path = NULL;
 	struct pf_options pf;
 	struct logmmse_options lm;
 	pf_default_options(&pf);
 	logmmse_default_options(&lm);
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:s:1o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:s:1N:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'm': method = optarg; break;
 		case 'g': gmm_path = optarg; break;
@@ -84,6 +89,7 @@ int main(int argc, char **argv)
 		case 's': pf.seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
 		case 'l': pf.lookahead = (int)cli_number("--lookahead", optarg, 0, 10); break;
 		case '1': pf.smooth = 0; break;
+		case 'N': noise_path = optarg; break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
@@ -93,6 +99,8 @@ int main(int argc, char **argv)
 	int use_pf = !strcmp(method, "pf");
 	if (!use_pf && strcmp(method, "logmmse"))
 		die_usage("--method: '%s' is neither pf nor logmmse", method);
+	if (noise_path && !use_pf)
+		die_usage("--known-noise: only for --method pf");
 	const char *in_path = cli_one_input(argc, argv);
 
 	struct gmm g = { 0 };
@@ -101,7 +109,14 @@ int main(int argc, char **argv)
 		gmm_read(&g, gmm_path ? gmm_path : (found = data_path_or_die("acoustic-models/denoise-gmm.txt")));
 	struct audio a;
 	audio_read(&a, in_path, PF_RATE);
-	if (use_pf)
+	if (noise_path) {
+		struct audio n;
+		audio_read(&n, noise_path, PF_RATE);
+		if (n.count != a.count)
+			die_input(noise_path, 0, "the known noise has %zu samples at 16 kHz, the input %zu", n.count, a.count);
+		pf_denoise_known_noise(a.samples, n.samples, a.count, &g, &pf);
+		audio_free(&n);
+	} else if (use_pf)
 		pf_denoise(a.samples, a.count, &g, &pf);
 	else
 		logmmse_denoise(a.samples, a.count, &lm);

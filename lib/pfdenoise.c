@@ -475,7 +475,65 @@ static void pf_track(const struct gmm *g, const struct pf_options *o, const floa
 	pf_free(&f);
 }
 
-void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o)
+/* The estimates when the noise is known (pf_denoise_known_noise): n^ the
+ * noise's log band power averaged over +-PF_SMOOTH frames (in power), its
+ * variance 0, and x^ the prior's MMSE clean estimate given n^: the same
+ * VTS linearisation per component as the particles', with the noise's
+ * uncertainty in the observation variance set to PF_KNOWN_VAR. */
+static const double PF_KNOWN_VAR = 0.3;
+
+static void known_noise_estimates(const struct gmm *g, const float *y, const float *noise, size_t count, size_t T,
+                                  float *nf, float *xf, float *noise_var)
+{
+	const int D = PF_BANDS, K = g->k;
+	size_t TN;
+	float *ny = pf_logmel(noise, count, &TN);
+	for (size_t t = 0; t < T; t++)
+		for (int d = 0; d < D; d++) {
+			double sum = 0;
+			size_t n = 0;
+			for (size_t u = t > PF_SMOOTH ? t - PF_SMOOTH : 0; u < TN && u <= t + PF_SMOOTH; u++, n++)
+				sum += exp(ny[u * D + d]);
+			nf[t * D + d] = (float)fmax(log(sum / (double)(n ? n : 1) + 1e-30), PF_LOG_FLOOR);
+		}
+	free(ny);
+	for (int d = 0; d < D; d++)
+		noise_var[d] = 0;
+	double *ll = xmalloc(sizeof(double) * (size_t)K), *xk = xmalloc(sizeof(double) * (size_t)K * D);
+	for (size_t t = 0; t < T; t++) {
+		const float *yt = y + t * D, *nt = nf + t * D;
+		double top = -INFINITY;
+		for (int k = 0; k < K; k++) {
+			double q = 0;
+			for (int d = 0; d < D; d++) {
+				size_t o = (size_t)k * D + d;
+				double mu = g->mean[o], e = exp(nt[d] - mu), G = 1 / (1 + e), H = 1 - G;
+				double r = yt[d] - (mu + log1p(e)), vy = G * G * g->var[o] + H * H * PF_KNOWN_VAR;
+				xk[o] = mu + G * g->var[o] / vy * r;
+				q += r * r / vy + log(vy);
+			}
+			ll[k] = log(g->weight[k]) - 0.5 * q;
+			if (ll[k] > top)
+				top = ll[k];
+		}
+		double sum = 0;
+		for (int k = 0; k < K; k++)
+			sum += (ll[k] = exp(ll[k] - top));
+		for (int d = 0; d < D; d++) {
+			double v = 0;
+			for (int k = 0; k < K; k++)
+				v += ll[k] / sum * xk[(size_t)k * D + d];
+			xf[t * D + d] = (float)v;
+		}
+	}
+	free(ll);
+	free(xk);
+}
+
+/* pf_denoise and pf_denoise_known_noise: the estimates of the noise and
+ * the clean speech, from the filter or (noise given) from the known noise,
+ * then the gain, the look-ahead, the floor and the synthesis. */
+static void pf_run(float *x, const float *noise, size_t count, const struct gmm *g, const struct pf_options *o)
 {
 	if (g->dim != PF_BANDS)
 		die("the clean-speech GMM has dimension %d, the denoiser needs %d", g->dim, PF_BANDS);
@@ -490,8 +548,11 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 	float *nf = xmalloc(sizeof(float) * TD), *xf = xmalloc(sizeof(float) * TD);
 	float *nb = xmalloc(sizeof(float) * TD), *xb = xmalloc(sizeof(float) * TD);
 	float noise_var[PF_BANDS];
-	pf_track(g, o, y, T, nf, xf, o->smooth ? nb : NULL, xb, noise_var);
-	if (o->smooth)
+	if (noise)
+		known_noise_estimates(g, y, noise, count, T, nf, xf, noise_var);
+	else
+		pf_track(g, o, y, T, nf, xf, o->smooth ? nb : NULL, xb, noise_var);
+	if (!noise && o->smooth)
 		/* the smoother: each sweep lags a change of the noise on its own
 		 * side, and a lagging sweep underestimates the noise (the extra
 		 * power is taken for speech) while an overestimate is soon
@@ -563,4 +624,15 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
 	spectrogram_free(&sg);
 	melbank_free(&mb);
 	stft_free(&s);
+}
+
+void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o)
+{
+	pf_run(x, NULL, count, g, o);
+}
+
+void pf_denoise_known_noise(float *x, const float *noise, size_t count, const struct gmm *g,
+                            const struct pf_options *o)
+{
+	pf_run(x, noise, count, g, o);
 }

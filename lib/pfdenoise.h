@@ -51,5 +51,12 @@ float *pf_logmel(const float *x, size_t count, size_t *nframes);
 /* Denoise x (count samples at PF_RATE) in place with the clean-speech
  * prior g (dimension PF_BANDS). */
 void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o);
+/* The same with the noise known instead of tracked (a ceiling, for
+ * measuring the prior): noise holds count samples of the noise alone in x
+ * (x minus the clean speech); its log band powers averaged over +-50 ms are
+ * the noise estimate, and the clean estimate is the prior's given them.
+ * The gain, look-ahead and floor are pf_denoise's. */
+void pf_denoise_known_noise(float *x, const float *noise, size_t count, const struct gmm *g,
+                            const struct pf_options *o);
 
 #endif
