@@ -1,7 +1,8 @@
 /* iface-train-bigram - estimate the mora bigram and trigram of iface-align --free
  * (phonegrammar.h) from the entries of a MeCab IPADIC dictionary: each
  * entry's pronunciation through our kana rules, weighted by its word cost,
- * and optionally running text (iface-g2p phone lines, -p).
+ * and optionally running text (iface-g2p phone lines, -p, each file with
+ * a weight of its own).
  * See man/iface-train-bigram.1; `make bigram` runs it on Debian's
  * mecab-ipadic sources. */
 #include <math.h>
@@ -18,7 +19,7 @@
 #include "utf8.h"
 
 static const char usage[] =
-"usage: iface-train-bigram [-F FACTOR] [-T W] [-p PHONES [-w W]] [-o OUT] [CSV...]\n"
+"usage: iface-train-bigram [-F FACTOR] [-d W] [-T W] [-p PHONES [-w W]]... [-o OUT] [CSV...]\n"
 "\n"
 "Read MeCab IPADIC dictionary entries (UTF-8 CSV: surface, left id, right id,\n"
 "cost, six part-of-speech fields, base form, reading, pronunciation; default\n"
@@ -28,12 +29,14 @@ static const char usage[] =
 "(iface-mora-bigram 1).\n"
 "\n"
 "  -F, --cost-factor F  scale of the word costs (default 2000)\n"
+"  -d, --dict-weight W  the mean weight of a dictionary entry (default 1)\n"
 "  -T, --min-trigram W  write the trigrams whose weight is W or more (default\n"
 "                       2; 'inf': none, a bigram alone)\n"
 "  -p, --phones FILE    also count running text: iface-g2p's phone lines,\n"
-"                       each stretch between pauses ('|') as one word\n"
-"  -w, --phones-weight W  the weight of each such stretch (default 1, the\n"
-"                       mean weight of a dictionary entry)\n"
+"                       each stretch between pauses ('|') as one word; may\n"
+"                       be given up to 8 times\n"
+"  -w, --phones-weight W  the weight of each stretch of the -p FILE given\n"
+"                       just before it (default 1)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
@@ -95,6 +98,7 @@ int main(int argc, char **argv)
 {
 	static const struct option options[] = {
 		{ "cost-factor", required_argument, 0, 'F' },
+		{ "dict-weight", required_argument, 0, 'd' },
 		{ "min-trigram", required_argument, 0, 'T' },
 		{ "phones", required_argument, 0, 'p' },
 		{ "phones-weight", required_argument, 0, 'w' },
@@ -103,15 +107,27 @@ int main(int argc, char **argv)
 		{ "version", no_argument, 0, 'V' },
 		{ 0, 0, 0, 0 },
 	};
-	double factor = 2000, min_tri = 2, pweight = 1;
-	const char *out_path = "-", *phones = NULL;
+	enum { MAX_TEXTS = 8 };
+	double factor = 2000, min_tri = 2, dweight = 1, pweight[MAX_TEXTS];
+	const char *out_path = "-", *phones[MAX_TEXTS];
+	int ntexts = 0;
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "F:T:p:w:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "F:d:T:p:w:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'F': factor = cli_number("--cost-factor", optarg, 1, 1e6); break;
+		case 'd': dweight = cli_number("--dict-weight", optarg, 1e-6, 1e6); break;
 		case 'T': min_tri = strcmp(optarg, "inf") == 0 ? INFINITY : cli_number("--min-trigram", optarg, 0, 1e9); break;
-		case 'p': phones = optarg; break;
-		case 'w': pweight = cli_number("--phones-weight", optarg, 0, 1e6); break;
+		case 'p':
+			if (ntexts == MAX_TEXTS)
+				die_usage("--phones: at most %d files", MAX_TEXTS);
+			phones[ntexts] = optarg;
+			pweight[ntexts++] = 1;
+			break;
+		case 'w':
+			if (ntexts == 0)
+				die_usage("--phones-weight: give it after the --phones file it weighs");
+			pweight[ntexts - 1] = cli_number("--phones-weight", optarg, 0, 1e6);
+			break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
@@ -154,23 +170,27 @@ int main(int argc, char **argv)
 	}
 	if (used == 0)
 		die_usage("no dictionary entry with a kana pronunciation was read");
-	/* scale so that the mean entry weighs 1 (the smoothing adds 0.5 a pair) */
-	phone_counts_scale(pc, (double)used / pc->words);
-	long chunks = 0, bad = 0;
-	if (phones)
-		count_phones(pc, phones, pweight, &chunks, &bad);
-	char comment[1024];  /* room for the fixed text and both parts below */
-	char ptext[256] = "", ttext[96] = "# no trigrams\n";
+	/* scale so that the mean entry weighs dweight (the smoothing adds 0.5 a pair) */
+	phone_counts_scale(pc, dweight * (double)used / pc->words);
+	/* one comment line a text file: its base name (at most 100 bytes) and figures */
+	char ptext[MAX_TEXTS * 192] = "", ttext[96] = "# no trigrams\n";
+	size_t plen = 0;
+	for (int t = 0; t < ntexts; t++) {
+		long chunks = 0, bad = 0;
+		count_phones(pc, phones[t], pweight[t], &chunks, &bad);
+		const char *base = strrchr(phones[t], '/') ? strrchr(phones[t], '/') + 1 : phones[t];
+		plen += (size_t)snprintf(ptext + plen, sizeof ptext - plen,
+		                         "# and %ld stretches between pauses of running text (%.100s; %ld skipped), weight %g each\n",
+		                         chunks, base, bad, pweight[t]);
+	}
 	if (isfinite(min_tri))
 		snprintf(ttext, sizeof ttext, "# PREV2 PREV NEXT WEIGHT: trigrams of weight %g or more\n", min_tri);
-	if (phones)
-		snprintf(ptext, sizeof ptext, "# and %ld stretches between pauses of running text (%ld skipped), weight %g each\n",
-		         chunks, bad, pweight);
+	char comment[sizeof ptext + 512];  /* room for the fixed text and both parts */
 	snprintf(comment, sizeof comment,
 	         "# weighted mora bigram counts from %ld IPADIC entries (%ld skipped: no kana pronunciation),\n"
-	         "# weight exp(-cost/%g), scaled to a mean of 1 per entry; made by iface-train-bigram (make bigram)\n%s"
+	         "# weight exp(-cost/%g), scaled to a mean of %g per entry; made by iface-train-bigram (make bigram)\n%s"
 	         "# PREV NEXT WEIGHT: morae C_V, V, N, q; <w> = word start, </w> = word end\n%s",
-	         used, skipped, factor, ptext, ttext);
+	         used, skipped, factor, dweight, ptext, ttext);
 	struct output out;
 	output_open(&out, out_path);
 	phone_counts_write(pc, out.mem, comment, min_tri);
