@@ -80,14 +80,14 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'm': method = optarg; break;
 		case 'g': gmm_path = optarg; break;
-		case 'p': pf.particles = (int)cli_number("--particles", optarg, 1, 1024); break;
+		case 'p': pf.particles = (int)cli_integer("--particles", optarg, 1, 1024); break;
 		case 'w': pf.walk_sd = cli_number("--walk", optarg, 0, 5); break;
 		case 'a': pf.polyak = cli_number("--polyak", optarg, 0, 1); break;
 		case 'r': pf.anchor = cli_number("--anchor", optarg, 0, 1); break;
 		case 'f': pf.floor_db = lm.floor_db = cli_number("--floor", optarg, -80, 0); break;
 		case 'F': pf.speech_floor_db = cli_number("--speech-floor", optarg, -80, 0); break;
-		case 's': pf.seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
-		case 'l': pf.lookahead = (int)cli_number("--lookahead", optarg, 0, 10); break;
+		case 's': pf.seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
+		case 'l': pf.lookahead = (int)cli_integer("--lookahead", optarg, 0, 10); break;
 		case '1': pf.smooth = 0; break;
 		case 'N': noise_path = optarg; break;
 		case 'o': out_path = optarg; break;

@@ -70,10 +70,10 @@ int main(int argc, char **argv)
 	cli_start(argc, argv);
 	for (int c; (c = getopt_long(argc, argv, "k:i:g:s:o:h", options, NULL)) != -1;) {
 		switch (c) {
-		case 'k': k = (int)cli_number("--components", optarg, 1, 256); break;
-		case 'i': iters = (int)cli_number("--iterations", optarg, 1, 1000); break;
+		case 'k': k = (int)cli_integer("--components", optarg, 1, 256); break;
+		case 'i': iters = (int)cli_integer("--iterations", optarg, 1, 1000); break;
 		case 'g': ng = parse_gains(optarg, gains_db); gains_arg = optarg; break;
-		case 's': seed = (unsigned long)cli_number("--seed", optarg, 0, 4294967295.0); break;
+		case 's': seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
