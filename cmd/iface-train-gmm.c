@@ -33,22 +33,6 @@ static const char usage[] =
 
 enum { MAX_GAINS = 16 };
 
-/* --gains: a comma-separated list of numbers in dB; returns their count */
-static size_t parse_gains(const char *arg, double *gains)
-{
-	char *copy = xstrdup(arg), *save = NULL;
-	size_t n = 0;
-	for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-		if (n == MAX_GAINS)
-			die_usage("--gains: more than %d gains", MAX_GAINS);
-		gains[n++] = cli_number("--gains", tok, -60, 20);
-	}
-	free(copy);
-	if (!n)
-		die_usage("--gains: '%s' names no gain", arg);
-	return n;
-}
-
 int main(int argc, char **argv)
 {
 	static const struct option options[] = {
@@ -72,7 +56,7 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'k': k = (int)cli_integer("--components", optarg, 1, 256); break;
 		case 'i': iters = (int)cli_integer("--iterations", optarg, 1, 1000); break;
-		case 'g': ng = parse_gains(optarg, gains_db); gains_arg = optarg; break;
+		case 'g': ng = cli_number_list("--gains", optarg, -60, 20, gains_db, MAX_GAINS); gains_arg = optarg; break;
 		case 's': seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);

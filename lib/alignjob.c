@@ -11,6 +11,7 @@
 
 #include "acmodel.h"
 #include "audio.h"
+#include "cli.h"
 #include "cmudict.h"
 #include "datadir.h"
 #include "die.h"
@@ -55,19 +56,7 @@ void align_request_model(struct align_request *req, const char *path)
 
 void align_request_warps(struct align_request *req, const char *option, const char *list)
 {
-	char *copy = xstrdup(list), *save = NULL;
-	req->nwarps = 0;
-	for (char *tok = strtok_r(copy, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
-		double w;
-		if (!parse_double(tok, &w) || w < 0.5 || w > 2.0)
-			die_usage("%s: '%s' is not a warp factor between 0.5 and 2", option, tok);
-		if (req->nwarps == ALIGN_MAX_WARPS)
-			die_usage("%s: at most %d warp factors", option, ALIGN_MAX_WARPS);
-		req->warps[req->nwarps++] = w;
-	}
-	free(copy);
-	if (req->nwarps == 0)
-		die_usage("%s: no warp factor given", option);
+	req->nwarps = (int)cli_number_list(option, list, 0.5, 2.0, req->warps, ALIGN_MAX_WARPS);
 }
 
 static double now(void)

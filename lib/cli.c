@@ -52,6 +52,21 @@ long cli_integer(const char *option, const char *arg, long min, long max)
 	return (long)v;
 }
 
+size_t cli_number_list(const char *option, const char *arg, double min, double max, double *out, size_t max_count)
+{
+	char *copy = xstrdup(arg), *save = NULL;
+	size_t n = 0;
+	for (char *tok = strtok_r(copy, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
+		if (n == max_count)
+			die_usage("%s: at most %zu values", option, max_count);
+		out[n++] = cli_number(option, tok, min, max);
+	}
+	free(copy);
+	if (n == 0)
+		die_usage("%s: '%s' gives no value", option, arg);
+	return n;
+}
+
 /* a run of decimal digits at *s (at most 9), its value; NULL if none */
 static const char *digits(const char *s, int *value)
 {

@@ -6,6 +6,7 @@
 #define IFACE_CLI_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include <getopt.h>
 
@@ -24,6 +25,10 @@ double cli_number(const char *option, const char *arg, double min, double max);
 /* A whole number in [min, max] ("2.5" is refused, "3" and "3.0" are 3), or
  * die naming the option. */
 long cli_integer(const char *option, const char *arg, long min, long max);
+/* A list of numbers separated by commas or spaces, each in [min, max], at
+ * most max_count of them, into out; returns their count (at least 1) or
+ * dies naming the option. */
+size_t cli_number_list(const char *option, const char *arg, double min, double max, double *out, size_t max_count);
 /* An image size "WIDTHxHEIGHT" (or "WIDTHXHEIGHT") with each side in
  * [min_w, max_w] and [min_h, max_h], into *w and *h, or die naming the
  * option. */

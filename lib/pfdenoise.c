@@ -477,15 +477,15 @@ static void pf_track(const struct gmm *g, const struct pf_options *o, const floa
 
 /* The estimates when the noise is known (pf_denoise_known_noise): n^ the
  * noise's log band power averaged over +-PF_SMOOTH frames (in power), its
- * variance 0, and x^ the prior's MMSE clean estimate given n^: the same
- * VTS linearisation per component as the particles', with the noise's
- * uncertainty in the observation variance set to PF_KNOWN_VAR. */
+ * variance 0, and x^ the prior's MMSE clean estimate given n^: one
+ * particle at n^ through the particles' own step (particle_step), the
+ * noise's uncertainty in the observation variance set to PF_KNOWN_VAR. */
 static const double PF_KNOWN_VAR = 0.3;
 
-static void known_noise_estimates(const struct gmm *g, const float *y, const float *noise, size_t count, size_t T,
-                                  float *nf, float *xf, float *noise_var)
+static void known_noise_estimates(const struct gmm *g, const struct pf_options *o, const float *y,
+                                  const float *noise, size_t count, size_t T, float *nf, float *xf, float *noise_var)
 {
-	const int D = PF_BANDS, K = g->k;
+	const int D = PF_BANDS;
 	size_t TN;
 	float *ny = pf_logmel(noise, count, &TN);
 	for (size_t t = 0; t < T; t++)
@@ -497,37 +497,18 @@ static void known_noise_estimates(const struct gmm *g, const float *y, const flo
 			nf[t * D + d] = (float)fmax(log(sum / (double)(n ? n : 1) + 1e-30), PF_LOG_FLOOR);
 		}
 	free(ny);
-	for (int d = 0; d < D; d++)
+	struct pf_options one = *o;
+	one.particles = 1;
+	struct pf f;
+	pf_init(&f, g, &one, y, T);
+	float updated[PF_BANDS];   /* the step's noise update: unused, the noise is known */
+	for (int d = 0; d < D; d++) {
+		f.vn[d] = (float)PF_KNOWN_VAR;
 		noise_var[d] = 0;
-	double *ll = xmalloc(sizeof(double) * (size_t)K), *xk = xmalloc(sizeof(double) * (size_t)K * D);
-	for (size_t t = 0; t < T; t++) {
-		const float *yt = y + t * D, *nt = nf + t * D;
-		double top = -INFINITY;
-		for (int k = 0; k < K; k++) {
-			double q = 0;
-			for (int d = 0; d < D; d++) {
-				size_t o = (size_t)k * D + d;
-				double mu = g->mean[o], e = exp(nt[d] - mu), G = 1 / (1 + e), H = 1 - G;
-				double r = yt[d] - (mu + log1p(e)), vy = G * G * g->var[o] + H * H * PF_KNOWN_VAR;
-				xk[o] = mu + G * g->var[o] / vy * r;
-				q += r * r / vy + log(vy);
-			}
-			ll[k] = log(g->weight[k]) - 0.5 * q;
-			if (ll[k] > top)
-				top = ll[k];
-		}
-		double sum = 0;
-		for (int k = 0; k < K; k++)
-			sum += (ll[k] = exp(ll[k] - top));
-		for (int d = 0; d < D; d++) {
-			double v = 0;
-			for (int k = 0; k < K; k++)
-				v += ll[k] / sum * xk[(size_t)k * D + d];
-			xf[t * D + d] = (float)v;
-		}
 	}
-	free(ll);
-	free(xk);
+	for (size_t t = 0; t < T; t++)
+		particle_step(&f, y + t * D, nf + t * D, updated, xf + t * D);
+	pf_free(&f);
 }
 
 /* pf_denoise and pf_denoise_known_noise: the estimates of the noise and
@@ -549,7 +530,7 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 	float *nb = xmalloc(sizeof(float) * TD), *xb = xmalloc(sizeof(float) * TD);
 	float noise_var[PF_BANDS];
 	if (noise)
-		known_noise_estimates(g, y, noise, count, T, nf, xf, noise_var);
+		known_noise_estimates(g, o, y, noise, count, T, nf, xf, noise_var);
 	else
 		pf_track(g, o, y, T, nf, xf, o->smooth ? nb : NULL, xb, noise_var);
 	if (!noise && o->smooth)
