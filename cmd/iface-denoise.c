@@ -46,6 +46,9 @@ static const char usage[] =
 "                       read from FILE (the noise alone, as long as the input,\n"
 "                       e.g. the mix minus the clean speech); the clean estimate\n"
 "                       is the prior's given it (a ceiling of the filter)\n"
+"  -E, --estimates FILE pf, for measurements: also write the per-frame\n"
+"                       log-mel observation, noise and clean estimates behind\n"
+"                       the gain to FILE (text, iface-denoise-estimates 1)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
@@ -65,18 +68,19 @@ int main(int argc, char **argv)
 		{ "lookahead", required_argument, 0, 'l' },
 		{ "forward-only", no_argument, 0, '1' },
 		{ "known-noise", required_argument, 0, 'N' },
+		{ "estimates", required_argument, 0, 'E' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, 'V' },
 		{ 0, 0, 0, 0 },
 	};
-	const char *method = "pf", *gmm_path = NULL, *out_path = "-", *noise_path = NULL;
+	const char *method = "pf", *gmm_path = NULL, *out_path = "-", *noise_path = NULL, *estimates_path = NULL;
 	struct pf_options pf;
 	struct logmmse_options lm;
 	pf_default_options(&pf);
 	logmmse_default_options(&lm);
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:s:1N:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:s:1N:E:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'm': method = optarg; break;
 		case 'g': gmm_path = optarg; break;
@@ -90,6 +94,7 @@ int main(int argc, char **argv)
 		case 'l': pf.lookahead = (int)cli_integer("--lookahead", optarg, 0, 10); break;
 		case '1': pf.smooth = 0; break;
 		case 'N': noise_path = optarg; break;
+		case 'E': estimates_path = optarg; break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
@@ -101,6 +106,8 @@ int main(int argc, char **argv)
 		die_usage("--method: '%s' is neither pf nor logmmse", method);
 	if (noise_path && !use_pf)
 		die_usage("--known-noise: only for --method pf");
+	if (estimates_path && !use_pf)
+		die_usage("--estimates: only for --method pf");
 	const char *in_path = cli_one_input(argc, argv);
 
 	struct gmm g = { 0 };
@@ -108,19 +115,23 @@ int main(int argc, char **argv)
 	if (use_pf)
 		gmm_read(&g, gmm_path ? gmm_path : (found = data_path_or_die("acoustic-models/denoise-gmm.txt")));
 	struct audio a;
+	struct pf_estimates est = { 0 }, *want = estimates_path ? &est : NULL;
 	audio_read(&a, in_path, PF_RATE);
 	if (noise_path) {
 		struct audio n;
 		audio_read(&n, noise_path, PF_RATE);
 		if (n.count != a.count)
 			die_input(noise_path, 0, "the known noise has %zu samples at 16 kHz, the input %zu", n.count, a.count);
-		pf_denoise_known_noise(a.samples, n.samples, a.count, &g, &pf);
+		pf_denoise_known_noise(a.samples, n.samples, a.count, &g, &pf, want);
 		audio_free(&n);
 	} else if (use_pf)
-		pf_denoise(a.samples, a.count, &g, &pf);
+		pf_denoise(a.samples, a.count, &g, &pf, want);
 	else
 		logmmse_denoise(a.samples, a.count, &lm);
+	if (want)
+		pf_estimates_write(&est, estimates_path);
 	audio_write_wav(&a, out_path);
+	pf_estimates_free(&est);
 
 	audio_free(&a);
 	gmm_free(&g);

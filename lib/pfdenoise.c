@@ -85,6 +85,25 @@ float *pf_logmel(const float *x, size_t count, size_t *nframes)
 	return y;
 }
 
+float *pf_logmel_smoothed(const float *x, size_t count, size_t *nframes)
+{
+	const int D = PF_BANDS;
+	size_t T;
+	float *y = pf_logmel(x, count, &T);
+	float *out = xmalloc(sizeof(float) * D * (T ? T : 1));
+	for (size_t t = 0; t < T; t++)
+		for (int d = 0; d < D; d++) {
+			double sum = 0;
+			size_t n = 0;
+			for (size_t u = t > PF_SMOOTH ? t - PF_SMOOTH : 0; u < T && u <= t + PF_SMOOTH; u++, n++)
+				sum += exp(y[u * D + d]);
+			out[t * D + d] = (float)fmax(log(sum / (double)n + 1e-30), PF_LOG_FLOOR);
+		}
+	free(y);
+	*nframes = T;
+	return out;
+}
+
 /* The filter's state: P particles of PF_BANDS noise values each. */
 struct pf {
 	int P, K;
@@ -487,16 +506,9 @@ static void known_noise_estimates(const struct gmm *g, const struct pf_options *
 {
 	const int D = PF_BANDS;
 	size_t TN;
-	float *ny = pf_logmel(noise, count, &TN);
-	for (size_t t = 0; t < T; t++)
-		for (int d = 0; d < D; d++) {
-			double sum = 0;
-			size_t n = 0;
-			for (size_t u = t > PF_SMOOTH ? t - PF_SMOOTH : 0; u < TN && u <= t + PF_SMOOTH; u++, n++)
-				sum += exp(ny[u * D + d]);
-			nf[t * D + d] = (float)fmax(log(sum / (double)(n ? n : 1) + 1e-30), PF_LOG_FLOOR);
-		}
-	free(ny);
+	float *smoothed = pf_logmel_smoothed(noise, count, &TN);
+	memcpy(nf, smoothed, sizeof(float) * D * (TN < T ? TN : T));
+	free(smoothed);
 	struct pf_options one = *o;
 	one.particles = 1;
 	struct pf f;
@@ -514,7 +526,8 @@ static void known_noise_estimates(const struct gmm *g, const struct pf_options *
 /* pf_denoise and pf_denoise_known_noise: the estimates of the noise and
  * the clean speech, from the filter or (noise given) from the known noise,
  * then the gain, the look-ahead, the floor and the synthesis. */
-static void pf_run(float *x, const float *noise, size_t count, const struct gmm *g, const struct pf_options *o)
+static void pf_run(float *x, const float *noise, size_t count, const struct gmm *g, const struct pf_options *o,
+                   struct pf_estimates *est)
 {
 	if (g->dim != PF_BANDS)
 		die("the clean-speech GMM has dimension %d, the denoiser needs %d", g->dim, PF_BANDS);
@@ -558,7 +571,18 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 		}
 		fsnr[t] = 10 * log10((se + 1e-30) / (ne + 1e-30));
 	}
-	free(nf); free(xf); free(nb); free(xb);
+	if (est) {
+		est->nframes = T;
+		est->observed = xmalloc(sizeof(float) * TD);
+		memcpy(est->observed, y, sizeof(float) * T * PF_BANDS);
+		est->noise = nf;
+		est->clean = xf;
+	} else {
+		free(nf);
+		free(xf);
+	}
+	free(nb);
+	free(xb);
 	/* the look-ahead: per band the largest gain of this frame and the next
 	 * o->lookahead ones (in place: frame t reads only frames >= t).  The
 	 * gain rises before a vowel's onset rather than with it: its first,
@@ -607,13 +631,14 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 	stft_free(&s);
 }
 
-void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o)
+void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o,
+                struct pf_estimates *est)
 {
-	pf_run(x, NULL, count, g, o);
+	pf_run(x, NULL, count, g, o, est);
 }
 
 void pf_denoise_known_noise(float *x, const float *noise, size_t count, const struct gmm *g,
-                            const struct pf_options *o)
+                            const struct pf_options *o, struct pf_estimates *est)
 {
-	pf_run(x, noise, count, g, o);
+	pf_run(x, noise, count, g, o, est);
 }

@@ -25,6 +25,7 @@
 #include <stddef.h>
 
 #include "gmm.h"
+#include "pfestimates.h"
 
 /* The front end shared by the denoiser and the GMM trainer: 16 kHz audio,
  * 30 ms periodic-Hann frames every 10 ms, 512-point FFT, 24 HTK mel bands
@@ -48,15 +49,21 @@ void pf_default_options(struct pf_options *o);
 /* Log-mel features of x (count samples at PF_RATE): *nframes vectors of
  * PF_BANDS values, malloc'd.  Frame t is the STFT frame t of stft.h. */
 float *pf_logmel(const float *x, size_t count, size_t *nframes);
+/* The log-mel features of x averaged over +-50 ms in power: the known
+ * noise's estimate (pf_denoise_known_noise), also the reference when the
+ * tracking is measured. */
+float *pf_logmel_smoothed(const float *x, size_t count, size_t *nframes);
 /* Denoise x (count samples at PF_RATE) in place with the clean-speech
- * prior g (dimension PF_BANDS). */
-void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o);
+ * prior g (dimension PF_BANDS); est, when not NULL, receives the estimates
+ * (free them with pf_estimates_free). */
+void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o,
+                struct pf_estimates *est);
 /* The same with the noise known instead of tracked (a ceiling, for
  * measuring the prior): noise holds count samples of the noise alone in x
  * (x minus the clean speech); its log band powers averaged over +-50 ms are
  * the noise estimate, and the clean estimate is the prior's given them.
  * The gain, look-ahead and floor are pf_denoise's. */
 void pf_denoise_known_noise(float *x, const float *noise, size_t count, const struct gmm *g,
-                            const struct pf_options *o);
+                            const struct pf_options *o, struct pf_estimates *est);
 
 #endif

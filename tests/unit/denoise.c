@@ -145,8 +145,8 @@ static void test_pf_deterministic(void)
 	float *c = malloc(sizeof(float) * n), *d = malloc(sizeof(float) * n);
 	memcpy(c, a, sizeof(float) * n);
 	memcpy(d, a, sizeof(float) * n);
-	pf_denoise(c, n, &g, &o);
-	pf_denoise(d, n, &g, &o);
+	pf_denoise(c, n, &g, &o, NULL);
+	pf_denoise(d, n, &g, &o, NULL);
 	CHECK("pf: the same seed gives the same output (forward and backward sweeps)", !memcmp(c, d, sizeof(float) * n));
 	free(c);
 	free(d);
@@ -154,8 +154,8 @@ static void test_pf_deterministic(void)
 	 * explains no tone, and the backward sweep, which starts inside the
 	 * tone, takes much of it for noise (real speech: tests/denoise/) */
 	o.smooth = 0;
-	pf_denoise(a, n, &g, &o);
-	pf_denoise(b, n, &g, &o);
+	pf_denoise(a, n, &g, &o, NULL);
+	pf_denoise(b, n, &g, &o, NULL);
 	CHECK("pf: the same seed gives the same output (forward only)", !memcmp(a, b, sizeof(float) * n));
 	/* the noise up to 50 ms before the tone: the look-ahead gives the last
 	 * frames before an onset the onset's gain */
