@@ -46,6 +46,9 @@ static const char usage[] =
 "                       read from FILE (the noise alone, as long as the input,\n"
 "                       e.g. the mix minus the clean speech); the clean estimate\n"
 "                       is the prior's given it (a ceiling of the filter)\n"
+"      --known-span MS  the known noise is averaged over +-MS milliseconds\n"
+"                       (0-60000, default 50): how closely a perfect tracker\n"
+"                       would follow the noise\n"
 "  -E, --estimates FILE pf, for measurements: also write the per-frame\n"
 "                       log-mel observation, noise and clean estimates behind\n"
 "                       the gain to FILE (text, iface-denoise-estimates 1)\n"
@@ -69,6 +72,7 @@ int main(int argc, char **argv)
 		{ "forward-only", no_argument, 0, '1' },
 		{ "known-noise", required_argument, 0, 'N' },
 		{ "estimates", required_argument, 0, 'E' },
+		{ "known-span", required_argument, 0, 'K' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, 'V' },
@@ -76,6 +80,7 @@ int main(int argc, char **argv)
 	};
 	const char *method = "pf", *gmm_path = NULL, *out_path = "-", *noise_path = NULL, *estimates_path = NULL;
 	struct pf_options pf;
+	int known_span_given = 0;
 	struct logmmse_options lm;
 	pf_default_options(&pf);
 	logmmse_default_options(&lm);
@@ -95,6 +100,10 @@ int main(int argc, char **argv)
 		case '1': pf.smooth = 0; break;
 		case 'N': noise_path = optarg; break;
 		case 'E': estimates_path = optarg; break;
+		case 'K': /* milliseconds to frames of PF_HOP samples, rounded */
+			pf.known_span = (int)((cli_integer("--known-span", optarg, 0, 60000) * (PF_RATE / 1000) + PF_HOP / 2) / PF_HOP);
+			known_span_given = 1;
+			break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
 		case 'V': cli_version();
@@ -102,6 +111,8 @@ int main(int argc, char **argv)
 		}
 	}
 	int use_pf = !strcmp(method, "pf");
+	if (known_span_given && !noise_path)
+		die_usage("--known-span: only with --known-noise");
 	if (!use_pf && strcmp(method, "logmmse"))
 		die_usage("--method: '%s' is neither pf nor logmmse", method);
 	if (noise_path && !use_pf)

@@ -30,6 +30,7 @@ void pf_default_options(struct pf_options *o)
 	o->lookahead = 2;
 	o->smooth = 1;
 	o->seed = 1;
+	o->known_span = PF_KNOWN_SPAN;
 }
 
 /* splitmix64: a small, well-mixed, reproducible generator */
@@ -85,7 +86,7 @@ float *pf_logmel(const float *x, size_t count, size_t *nframes)
 	return y;
 }
 
-float *pf_logmel_smoothed(const float *x, size_t count, size_t *nframes)
+float *pf_logmel_smoothed(const float *x, size_t count, int span, size_t *nframes)
 {
 	const int D = PF_BANDS;
 	size_t T;
@@ -95,7 +96,7 @@ float *pf_logmel_smoothed(const float *x, size_t count, size_t *nframes)
 		for (int d = 0; d < D; d++) {
 			double sum = 0;
 			size_t n = 0;
-			for (size_t u = t > PF_SMOOTH ? t - PF_SMOOTH : 0; u < T && u <= t + PF_SMOOTH; u++, n++)
+			for (size_t u = t > (size_t)span ? t - (size_t)span : 0; u < T && u <= t + (size_t)span; u++, n++)
 				sum += exp(y[u * D + d]);
 			out[t * D + d] = (float)fmax(log(sum / (double)n + 1e-30), PF_LOG_FLOOR);
 		}
@@ -495,7 +496,7 @@ static void pf_track(const struct gmm *g, const struct pf_options *o, const floa
 }
 
 /* The estimates when the noise is known (pf_denoise_known_noise): n^ the
- * noise's log band power averaged over +-PF_SMOOTH frames (in power), its
+ * noise's log band power averaged over +-o->known_span frames (in power), its
  * variance 0, and x^ the prior's MMSE clean estimate given n^: one
  * particle at n^ through the particles' own step (particle_step), the
  * noise's uncertainty in the observation variance set to PF_KNOWN_VAR. */
@@ -506,7 +507,7 @@ static void known_noise_estimates(const struct gmm *g, const struct pf_options *
 {
 	const int D = PF_BANDS;
 	size_t TN;
-	float *smoothed = pf_logmel_smoothed(noise, count, &TN);
+	float *smoothed = pf_logmel_smoothed(noise, count, o->known_span, &TN);
 	memcpy(nf, smoothed, sizeof(float) * D * (TN < T ? TN : T));
 	free(smoothed);
 	struct pf_options one = *o;

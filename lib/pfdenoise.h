@@ -32,6 +32,7 @@
  * over 0-8 kHz, natural log of band power (floored at PF_LOG_FLOOR). */
 enum { PF_RATE = 16000, PF_FRAME = 480, PF_HOP = 160, PF_NFFT = 512, PF_BANDS = 24 };
 #define PF_LOG_FLOOR (-20.0)
+enum { PF_KNOWN_SPAN = 5 };
 
 struct pf_options {
 	int particles;        /* default 32 */
@@ -43,16 +44,17 @@ struct pf_options {
 	int lookahead;        /* per band the largest gain of the frame and the next N, 2 */
 	int smooth;           /* 1: forward and backward sweeps (default); 0: forward only */
 	unsigned long seed;   /* random-number seed, 1 */
+	int known_span;       /* known noise: averaged over +-known_span frames, PF_KNOWN_SPAN */
 };
 
 void pf_default_options(struct pf_options *o);
 /* Log-mel features of x (count samples at PF_RATE): *nframes vectors of
  * PF_BANDS values, malloc'd.  Frame t is the STFT frame t of stft.h. */
 float *pf_logmel(const float *x, size_t count, size_t *nframes);
-/* The log-mel features of x averaged over +-50 ms in power: the known
- * noise's estimate (pf_denoise_known_noise), also the reference when the
- * tracking is measured. */
-float *pf_logmel_smoothed(const float *x, size_t count, size_t *nframes);
+/* The log-mel features of x averaged in power over +-span frames: with
+ * PF_KNOWN_SPAN (+-50 ms) the known noise's estimate (pf_denoise_known_noise),
+ * also the reference when the tracking is measured. */
+float *pf_logmel_smoothed(const float *x, size_t count, int span, size_t *nframes);
 /* Denoise x (count samples at PF_RATE) in place with the clean-speech
  * prior g (dimension PF_BANDS); est, when not NULL, receives the estimates
  * (free them with pf_estimates_free). */

@@ -55,7 +55,7 @@ int main(int argc, char **argv)
 		audio_read(&n, argv[i + 2], PF_RATE);
 		audio_read(&c, argv[i + 3], PF_RATE);
 		size_t tn, tc;
-		float *truth = pf_logmel_smoothed(n.samples, n.count, &tn);
+		float *truth = pf_logmel_smoothed(n.samples, n.count, PF_KNOWN_SPAN, &tn);
 		float *clean = pf_logmel(c.samples, c.count, &tc);
 		if (mix.nframes != tn || noise_only.nframes != tn || tc != tn)
 			die_input(argv[i], 0, "%zu frames, %s %zu, %s %zu, %s %zu: not one take", mix.nframes,

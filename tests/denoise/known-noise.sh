@@ -5,7 +5,8 @@
 # silent noise keeps its level (within 1 dB); noise alone given as its own noise
 # is taken down by 15 dB or more; the output has the input's length; a
 # noise of another length, or --known-noise with logmmse, is refused with
-# one line and exit status 2.
+# one line and exit status 2, and so are --known-span without --known-noise
+# and a fraction of a millisecond; --known-span 50 is the default, 0 is not.
 . "$TESTS/denoise/lib.bash"
 
 speech clean.wav "きょうはいいてんきですね。あしたもはれるでしょう。"
@@ -27,8 +28,13 @@ check "clean speech, silent known noise: level change dB" "$(awk -v a="$(rms_db 
 check "known noise: the seed changes nothing" "$(cmp -s known.wav seed7.wav && echo 1 || echo 0)" '==' 1
 "$BIN/iface-denoise" -N noise.wav noise.wav >out.wav || fails=$((fails + 1))
 check "noise alone, known: attenuation dB" "$(awk -v a="$(rms_db noise.wav)" -v b="$(rms_db out.wav)" 'BEGIN { print a - b }')" '>=' 15
+"$BIN/iface-denoise" -N noise.wav --known-span 50 mix.wav >span50.wav || fails=$((fails + 1))
+check "--known-span 50 is the default" "$(cmp -s known.wav span50.wav && echo 1 || echo 0)" '==' 1
+"$BIN/iface-denoise" -N noise.wav --known-span 0 mix.wav >span0.wav || fails=$((fails + 1))
+check "--known-span 0 (the noise of each frame) changes the output" "$(cmp -s known.wav span0.wav && echo 0 || echo 1)" '==' 1
+check "--known-span 0 output samples" "$(soxi -s span0.wav)" '==' "$n"
 sox noise.wav short.wav trim 0 1
-for args in "-N short.wav mix.wav" "-m logmmse -N noise.wav mix.wav"; do
+for args in "-N short.wav mix.wav" "-m logmmse -N noise.wav mix.wav" "--known-span 100 mix.wav" "-N noise.wav --known-span 2.5 mix.wav"; do
 	"$BIN/iface-denoise" $args >out.wav 2>err.txt
 	check "'$args': exit status" $? '==' 2
 	check "'$args': one line on stderr" "$(wc -l <err.txt)" '==' 1
