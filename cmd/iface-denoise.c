@@ -51,7 +51,8 @@ static const char usage[] =
 "                       would follow the noise\n"
 "  -E, --estimates FILE pf, for measurements: also write the per-frame\n"
 "                       log-mel observation, noise and clean estimates behind\n"
-"                       the gain to FILE (text, iface-denoise-estimates 1)\n"
+"                       the gain to FILE (text, iface-denoise-estimates 1;\n"
+"                       - is standard output, with -o OUT for the WAV)\n"
 "  -o, --output OUT     write to OUT (atomically) instead of stdout\n"
 "  -h, --help           show this help\n"
 "      --version        show the version\n";
@@ -119,6 +120,8 @@ int main(int argc, char **argv)
 		die_usage("--known-noise: only for --method pf");
 	if (estimates_path && !use_pf)
 		die_usage("--estimates: only for --method pf");
+	if (estimates_path && !strcmp(estimates_path, "-") && !strcmp(out_path, "-"))
+		die_usage("--estimates: '-' would share standard output with the WAV (give -o OUT)");
 	const char *in_path = cli_one_input(argc, argv);
 
 	struct gmm g = { 0 };

@@ -4,7 +4,8 @@
 # it does not change the audio; for noise alone the noise estimate follows
 # the observation (mean difference under 1 nat) and the clean estimate
 # stays well under it; with logmmse, or to a directory that does not exist,
-# it is refused with one line and nothing on stdout.  tracking-error, given
+# it is refused with one line and nothing on stdout, and so is '-E -' while
+# the WAV goes to stdout too (with -o OUT the estimates go there).  tracking-error, given
 # the same estimates as "with speech" and "alone", reports a leak of 0 in
 # every bin, and refuses a truncated file with one line naming its line.
 . "$TESTS/denoise/lib.bash"
@@ -30,7 +31,9 @@ gap() {  # FILE FROM TO: mean over frames and bands of column block TO minus blo
 g=$(gap noise.est 1 2)
 check "noise alone: |noise estimate - observed| (nat)" "$(awk -v g=$g 'BEGIN { print g < 0 ? -g : g }')" '<' 1
 check "noise alone: clean estimate - observed (nat)" "$(gap noise.est 1 3)" '<' -2
-for args in "-m logmmse -E x.est mix.wav" "-E no/such/dir/x.est mix.wav"; do
+"$BIN/iface-denoise" -E - -o out.wav mix.wav >stdout.est || fails=$((fails + 1))
+check "-E - with -o OUT: the estimates on stdout" "$(cmp -s stdout.est mix.est && echo 1 || echo 0)" '==' 1
+for args in "-m logmmse -E x.est mix.wav" "-E no/such/dir/x.est mix.wav" "-E - mix.wav"; do
 	"$BIN/iface-denoise" $args >out.wav 2>err.txt
 	check "'$args': exit status" "$([ $? -ne 0 ] && echo nonzero)" '==' nonzero
 	check "'$args': one line on stderr" "$(wc -l <err.txt)" '==' 1
