@@ -92,14 +92,19 @@ float *pf_logmel_smoothed(const float *x, size_t count, int span, size_t *nframe
 	size_t T;
 	float *y = pf_logmel(x, count, &T);
 	float *out = xmalloc(sizeof(float) * D * (T ? T : 1));
-	for (size_t t = 0; t < T; t++)
-		for (int d = 0; d < D; d++) {
-			double sum = 0;
-			size_t n = 0;
-			for (size_t u = t > (size_t)span ? t - (size_t)span : 0; u < T && u <= t + (size_t)span; u++, n++)
-				sum += exp(y[u * D + d]);
-			out[t * D + d] = (float)fmax(log(sum / (double)n + 1e-30), PF_LOG_FLOOR);
+	/* per band the running sum of the powers: any span in one pass */
+	double *cum = xmalloc(sizeof(double) * (T + 1));
+	for (int d = 0; d < D; d++) {
+		cum[0] = 0;
+		for (size_t t = 0; t < T; t++)
+			cum[t + 1] = cum[t] + exp(y[t * D + d]);
+		for (size_t t = 0; t < T; t++) {
+			size_t lo = t > (size_t)span ? t - (size_t)span : 0, hi = t + (size_t)span + 1 < T ? t + (size_t)span + 1 : T;
+			double mean = (cum[hi] - cum[lo]) / (double)(hi - lo);
+			out[t * D + d] = (float)fmax(log(fmax(mean, 0) + 1e-30), PF_LOG_FLOOR);
 		}
+	}
+	free(cum);
 	free(y);
 	*nframes = T;
 	return out;
