@@ -48,7 +48,6 @@ int main(int argc, char **argv)
 	int k = 16, iters = 30;
 	double gains_db[MAX_GAINS] = { -20, -10, 0 };
 	size_t ng = 3;
-	const char *gains_arg = "-20,-10,0";
 	unsigned long seed = 1;
 	const char *out_path = "-";
 	cli_start(argc, argv);
@@ -56,7 +55,7 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'k': k = (int)cli_integer("--components", optarg, 1, 256); break;
 		case 'i': iters = (int)cli_integer("--iterations", optarg, 1, 1000); break;
-		case 'g': ng = cli_number_list("--gains", optarg, -60, 20, gains_db, MAX_GAINS); gains_arg = optarg; break;
+		case 'g': ng = cli_number_list("--gains", optarg, -60, 20, gains_db, MAX_GAINS); break;
 		case 's': seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
@@ -98,11 +97,14 @@ int main(int argc, char **argv)
 		die_usage("%zu frames of speech are too few for %d components", n, k);
 	struct gmm g;
 	gmm_train(&g, data, n, PF_BANDS, k, iters, 0.01, seed);
-	char line[256];
+	char line[512];  /* the longest: the files line with 16 gains */
 	snprintf(line, sizeof line, "feature=logmel%d rate=%d frame=%d hop=%d nfft=%d", PF_BANDS, PF_RATE, PF_FRAME, PF_HOP, PF_NFFT);
 	gmm_add_meta(&g, line);
+	char gains_text[16 * MAX_GAINS] = "";  /* "%g," of each gain: at most 14 bytes */
+	for (size_t i = 0, len = 0; i < ng; i++)
+		len += (size_t)snprintf(gains_text + len, sizeof gains_text - len, "%s%g", i ? "," : "", gains_db[i]);
 	snprintf(line, sizeof line, "files=%d seconds=%.1f vectors=%zu gains_db=%s iterations=%d seed=%lu",
-	         argc - optind, seconds, n, gains_arg, iters, seed);
+	         argc - optind, seconds, n, gains_text, iters, seed);
 	gmm_add_meta(&g, line);
 	snprintf(line, sizeof line, "avg_loglik=%.4f", gmm_avg_loglik(&g, data, n));
 	gmm_add_meta(&g, line);

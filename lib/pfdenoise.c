@@ -513,7 +513,7 @@ static void known_noise_estimates(const struct gmm *g, const struct pf_options *
 	const int D = PF_BANDS;
 	size_t TN;
 	float *smoothed = pf_logmel_smoothed(noise, count, o->known_span, &TN);
-	memcpy(nf, smoothed, sizeof(float) * D * (TN < T ? TN : T));
+	memcpy(nf, smoothed, sizeof(float) * D * T);  /* TN == T: the same count of samples */
 	free(smoothed);
 	struct pf_options one = *o;
 	one.particles = 1;
@@ -579,8 +579,8 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 	}
 	if (est) {
 		est->nframes = T;
-		est->observed = xmalloc(sizeof(float) * TD);
-		memcpy(est->observed, y, sizeof(float) * T * PF_BANDS);
+		est->observed = y;  /* handed over: y is not read past this point */
+		y = NULL;
 		est->noise = nf;
 		est->clean = xf;
 	} else {

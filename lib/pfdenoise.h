@@ -62,8 +62,8 @@ void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_opt
                 struct pf_estimates *est);
 /* The same with the noise known instead of tracked (a ceiling, for
  * measuring the prior): noise holds count samples of the noise alone in x
- * (x minus the clean speech); its log band powers averaged over +-50 ms are
- * the noise estimate, and the clean estimate is the prior's given them.
+ * (x minus the clean speech); its log band powers averaged over
+ * +-o->known_span frames (default +-50 ms) are the noise estimate, and the clean estimate is the prior's given them.
  * The gain, look-ahead and floor are pf_denoise's. */
 void pf_denoise_known_noise(float *x, const float *noise, size_t count, const struct gmm *g,
                             const struct pf_options *o, struct pf_estimates *est);
