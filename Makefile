@@ -6,11 +6,11 @@
 #   make characters    regenerate characters/woman and characters/man
 #   make install PREFIX=/usr/local
 #
-# Every lib/*.c (and lib/*.cpp, for C++-only libraries) goes into one static
+# Every lib/LAYER/*.c (and .cpp, for C++-only libraries) goes into one static
 # archive; programs link against it with --as-needed, so each program pulls
 # only the modules and shared libraries it uses.  OpenImageIO (with ~270
 # shared libraries behind it) is a plugin instead, $(BUILD)/iface-imageio.so
-# from plugins/imageio-oiio.cpp, that lib/imageio.c dlopen()s when a run
+# from plugins/imageio-oiio.cpp, that lib/render/imageio.c dlopen()s when a run
 # first reads or writes an image; it installs into PREFIX/lib/iface.
 
 PREFIX  ?= /usr/local
@@ -47,8 +47,8 @@ ALL_CXXFLAGS := -std=c++17 -Wall -Wextra $(CXXFLAGS) $(SANFLAGS) -Ilib $(shell p
 LDFLAGS_ALL  := $(SANFLAGS) -Wl,--as-needed $(LDFLAGS)
 LDLIBS_ALL   := $(BUILD)/libiface.a $(PKGLIBS) $(MECABLIBS) -lstdc++ -lm -ldl $(LDLIBS)
 
-LIB_C    := $(wildcard lib/*.c)
-LIB_CXX  := $(wildcard lib/*.cpp)
+LIB_C    := $(wildcard lib/*/*.c)
+LIB_CXX  := $(wildcard lib/*/*.cpp)
 LIB_OBJ  := $(LIB_C:lib/%.c=$(BUILD)/lib/%.o) $(LIB_CXX:lib/%.cpp=$(BUILD)/lib/%.o)
 CMD_SRC  := $(wildcard cmd/*.c)
 PROGS    := $(CMD_SRC:cmd/%.c=$(BIN)/%)
@@ -74,11 +74,6 @@ all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR) $(IMAGEIO_PLUGIN)
 $(SCRIPT_PROGS): $(BIN)/%: scripts/%
 	@mkdir -p $(@D)
 	install -m 755 $< $@
-
-# A source that moved away (lib/imageio.cpp is now plugins/imageio-oiio.cpp)
-# must not stop a build whose old dependency files still name it (only this
-# name: a pattern would let make build every missing .d from a .cpp).
-lib/imageio.cpp: ;
 
 $(BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)

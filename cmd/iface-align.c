@@ -4,12 +4,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "align.h"
-#include "alignjob.h"
-#include "cli.h"
-#include "die.h"
-#include "output.h"
-#include "phone_formats.h"
+#include "asr/align.h"
+#include "asr/alignjob.h"
+#include "streams/phone_formats.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/output.h"
 
 static const char usage[] =
 "usage: iface-align [-m MODEL]... [--lang ja|en] (-t TEXTFILE | --text TEXT | -p PHONES)\n"

@@ -4,13 +4,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "audio.h"
-#include "cli.h"
-#include "datadir.h"
-#include "die.h"
-#include "gmm.h"
-#include "logmmse.h"
-#include "pfdenoise.h"
+#include "audio/audio.h"
+#include "denoise/gmm.h"
+#include "denoise/logmmse.h"
+#include "denoise/pfdenoise.h"
+#include "util/cli.h"
+#include "util/datadir.h"
+#include "util/die.h"
 
 static const char usage[] =
 "usage: iface-denoise [--method pf|logmmse] [options] [-o OUT] [AUDIO|-]\n"

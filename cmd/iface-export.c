@@ -2,9 +2,9 @@
  * (Praat, HTK, Julius, Moho/OpenToonz, MMD, glTF).  See man/iface-export.1. */
 #include <stddef.h>
 
-#include "cli.h"
-#include "die.h"
-#include "export.h"
+#include "export/export.h"
+#include "util/cli.h"
+#include "util/die.h"
 
 static const char usage[] =
 "usage: iface-export --format FORMAT [-c CHARACTER] [--audio AUDIO] [--fps N]\n"

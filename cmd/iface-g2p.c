@@ -4,13 +4,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "cmudict.h"
-#include "die.h"
-#include "g2p.h"
-#include "output.h"
-#include "phonemap.h"
-#include "textin.h"
+#include "text/cmudict.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "text/g2p.h"
+#include "text/phonemap.h"
+#include "util/output.h"
+#include "util/textin.h"
 
 static const char usage[] =
 "usage: iface-g2p [-p] [--lang ja|en] [--english] [--dict FILE] [--text TEXT]\n"

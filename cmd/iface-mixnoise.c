@@ -1,10 +1,10 @@
 /* iface-mixnoise - add noise to speech at a given signal-to-noise ratio,
  * for the noise-robustness benchmarks (DESIGN.md "Measuring", paper
  * Tables 1-3).  See man/iface-mixnoise.1. */
-#include "audio.h"
-#include "cli.h"
-#include "die.h"
-#include "syncscore.h"
+#include "anim/syncscore.h"
+#include "audio/audio.h"
+#include "util/cli.h"
+#include "util/die.h"
 
 static const char usage[] =
 "usage: iface-mixnoise -n NOISE -s SNR [--offset SEC] [-o OUT] [AUDIO|-]\n"

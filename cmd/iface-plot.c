@@ -5,10 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "die.h"
-#include "keys.h"
-#include "plot.h"
+#include "anim/plot.h"
+#include "streams/keys.h"
+#include "util/cli.h"
+#include "util/die.h"
 
 static const char usage[] =
 "usage: iface-plot [-o OUT.png] [--size WxH] [--fps FPS] [--from S] [--to S]\n"

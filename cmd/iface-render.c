@@ -6,17 +6,17 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "audio.h"
-#include "character.h"
-#include "cli.h"
-#include "die.h"
-#include "keys.h"
-#include "model.h"
-#include "progress.h"
-#include "render.h"
-#include "renderjob.h"
-#include "timeline.h"
-#include "video.h"
+#include "audio/audio.h"
+#include "render/character_load.h"
+#include "render/model.h"
+#include "render/render.h"
+#include "render/renderjob.h"
+#include "render/timeline.h"
+#include "render/video.h"
+#include "streams/keys.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/progress.h"
 
 static const char usage[] =
 "usage: iface-render -c CHARACTER [-o OUT] [--fps N] [--size WxH] [--audio AUDIO]\n"

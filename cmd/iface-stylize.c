@@ -3,13 +3,13 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "audio.h"
-#include "character.h"
-#include "cli.h"
-#include "die.h"
-#include "keys.h"
-#include "output.h"
-#include "stylize.h"
+#include "anim/stylize.h"
+#include "audio/audio.h"
+#include "render/character_load.h"
+#include "streams/keys.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/output.h"
 
 static const char usage[] =
 "usage: iface-stylize [--cut PCT] [--power PCT] [--decay PCT] [--wav AUDIO]\n"
@@ -72,16 +72,16 @@ int main(int argc, char **argv)
 	struct stylize_params p = { .nvertices = 1 };
 	double gram[MAX_SHAPES * MAX_SHAPES];
 	if (char_dir) {
-		character_gram(&ch, &keys, gram);
+		stylize_gram(&ch, &keys, gram);
 		p.gram = gram;
 		p.nvertices = (double)ch.neutral.npositions;
 		if (isnan(cut)) cut = ch.cut / 100;
 		if (isnan(power)) power = ch.power / 100;
 		if (isnan(decay)) decay = ch.decay / 100;
 	}
-	p.cut = isnan(cut) ? 0.10 : cut;
-	p.power = isnan(power) ? 0.30 : power;
-	p.decay = isnan(decay) ? 0.30 : decay;
+	p.cut = isnan(cut) ? STYLIZE_DEFAULT_CUT / 100.0 : cut;
+	p.power = isnan(power) ? STYLIZE_DEFAULT_POWER / 100.0 : power;
+	p.decay = isnan(decay) ? STYLIZE_DEFAULT_DECAY / 100.0 : decay;
 
 	struct audio audio;
 	if (wav) {

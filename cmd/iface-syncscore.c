@@ -3,10 +3,10 @@
  * share within 20 ms (DESIGN.md "Measuring").  See man/iface-syncscore.1. */
 #include <stdio.h>
 
-#include "cli.h"
-#include "die.h"
-#include "output.h"
-#include "syncscore.h"
+#include "anim/syncscore.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/output.h"
 
 static const char usage[] =
 "usage: iface-syncscore [-d] [-o OUT] REF EST [REF EST]...\n"

@@ -10,13 +10,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "die.h"
-#include "kana.h"
-#include "output.h"
-#include "phonegrammar.h"
-#include "textin.h"
-#include "utf8.h"
+#include "asr/phonegrammar.h"
+#include "text/kana.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/output.h"
+#include "util/textin.h"
+#include "util/utf8.h"
 
 static const char usage[] =
 "usage: iface-train-bigram [-F FACTOR] [-d W] [-T W] [-p PHONES [-w W]]... [-o OUT] [CSV...]\n"

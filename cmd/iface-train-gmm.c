@@ -6,12 +6,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "audio.h"
-#include "cli.h"
-#include "die.h"
-#include "gmm.h"
-#include "output.h"
-#include "pfdenoise.h"
+#include "audio/audio.h"
+#include "denoise/gmm.h"
+#include "denoise/pfdenoise.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/output.h"
 
 static const char usage[] =
 "usage: iface-train-gmm [-k K] [-i ITERS] [-g GAINS] [-s SEED] [-o OUT] AUDIO...\n"

@@ -1,10 +1,10 @@
 /* iface-visemes - phoneme stream in, mouth-shape key stream out (paper §4.1,
  * Table 4).  See man/iface-visemes.1. */
-#include "cli.h"
-#include "keys.h"
-#include "output.h"
-#include "phonemes.h"
-#include "visemes.h"
+#include "anim/visemes.h"
+#include "streams/keys.h"
+#include "streams/phonemes.h"
+#include "util/cli.h"
+#include "util/output.h"
 
 static const char usage[] =
 "usage: iface-visemes [-m TABLE] [-o OUT] [PHONEMES|-]\n"

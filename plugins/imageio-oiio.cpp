@@ -2,7 +2,7 @@
 // of imageio.h, built as a shared object of its own (iface-imageio.so) that
 // lib/imageio.c loads only when a run reads or writes an image (see
 // imageio_plugin.h).
-#include "imageio_plugin.h"
+#include "render/imageio_plugin.h"
 
 #include <cstdlib>
 #include <cstring>

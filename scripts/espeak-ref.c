@@ -14,9 +14,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "audio.h"
-#include "die.h"
-#include "phonemes.h"
+#include "audio/audio.h"
+#include "streams/phonemes.h"
+#include "util/die.h"
 
 static float *pcm;
 static size_t npcm, cap_pcm;

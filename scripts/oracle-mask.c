@@ -17,11 +17,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "audio.h"
-#include "die.h"
-#include "melbank.h"
-#include "pfdenoise.h"
-#include "stft.h"
+#include "audio/audio.h"
+#include "audio/melbank.h"
+#include "audio/stft.h"
+#include "denoise/pfdenoise.h"
+#include "util/die.h"
 
 enum { SMOOTH = 5 };  /* frames each side for the noise mode */
 

@@ -7,8 +7,8 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "audio.h"
-#include "die.h"
+#include "audio/audio.h"
+#include "util/die.h"
 
 int main(int argc, char **argv)
 {

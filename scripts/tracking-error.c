@@ -15,9 +15,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "audio.h"
-#include "die.h"
-#include "pfdenoise.h"
+#include "audio/audio.h"
+#include "denoise/pfdenoise.h"
+#include "util/die.h"
 
 enum { NBINS = 4 };
 static const double edges[NBINS + 1] = { -INFINITY, -2, 0, 2, INFINITY };

@@ -3,7 +3,7 @@
 
 #include <stdlib.h>
 
-#include "die.h"
+#include "util/die.h"
 #include "head.h"
 
 #define TORSO_TOP (-1.32)

@@ -3,7 +3,7 @@
 
 #include <stdlib.h>
 
-#include "die.h"
+#include "util/die.h"
 
 struct lids { const struct spec *s; const struct pose *p; };
 

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "body.h"
-#include "die.h"
+#include "util/die.h"
 #include "eyes.h"
 #include "hair.h"
 #include "head.h"

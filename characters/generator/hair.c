@@ -3,7 +3,7 @@
 
 #include <stdlib.h>
 
-#include "die.h"
+#include "util/die.h"
 #include "head.h"
 
 /* A point off the skull: longitude, latitude, height above the skin. */

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "die.h"
+#include "util/die.h"
 #include "mouth.h"
 
 vec3 head_dir(double lon, double lat)

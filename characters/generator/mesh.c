@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "die.h"
+#include "util/die.h"
 
 void mesh_init(struct mesh *m, const struct mesh *reference)
 {

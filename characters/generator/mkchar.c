@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "util/cli.h"
 #include "design.h"
-#include "die.h"
+#include "util/die.h"
 #include "figure.h"
 #include "writer.h"
 

@@ -3,7 +3,7 @@
 
 #include <stdlib.h>
 
-#include "die.h"
+#include "util/die.h"
 
 /* Into the head: level, whatever the mouth's direction on the sphere. */
 static const vec3 back = { 0, 0, -1 };

@@ -7,8 +7,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "die.h"
-#include "output.h"
+#include "util/die.h"
+#include "util/output.h"
+#include "util/path.h"
 
 /* A coordinate with 4 decimals and no trailing zeros ("-0" as "0"). */
 static void number(FILE *f, double x)
@@ -29,18 +30,10 @@ static void number(FILE *f, double x)
 	fputs(b, f);
 }
 
-static char *join(const char *dir, const char *file)
-{
-	size_t n = strlen(dir) + strlen(file) + 2;
-	char *p = xmalloc(n);
-	snprintf(p, n, "%s/%s", dir, file);
-	return p;
-}
-
 static void write_obj(const char *dir, const struct figure *md, int pose)
 {
 	const struct mesh *m = &md->mesh[pose];
-	char *path = join(dir, poses[pose].file);
+	char *path = path_join(dir, poses[pose].file);
 	struct output out;
 	output_open(&out, path);
 	FILE *f = out.mem;
@@ -72,7 +65,7 @@ static void write_mtl(const char *dir, const struct figure *md)
 	const struct spec *s = &md->spec;
 	char file[64];
 	snprintf(file, sizeof file, "%s.mtl", s->name);
-	char *path = join(dir, file);
+	char *path = path_join(dir, file);
 	struct output out;
 	output_open(&out, path);
 	FILE *f = out.mem;
@@ -91,7 +84,7 @@ static void write_mtl(const char *dir, const struct figure *md)
 static void write_conf(const char *dir, const struct figure *md)
 {
 	const struct spec *s = &md->spec;
-	char *path = join(dir, "character.conf");
+	char *path = path_join(dir, "character.conf");
 	struct output out;
 	output_open(&out, path);
 	FILE *f = out.mem;

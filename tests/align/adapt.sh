@@ -1,5 +1,5 @@
 # iface-align --adapt (MLLR of the model's means from the utterance, then a
-# second pass, lib/mllr.h) on the segmentation kit's sample: the adaptation
+# second pass, lib/asr/mllr.h) on the segmentation kit's sample: the adaptation
 # must be applied and must fit the audio better: its "# adapt=" line names a
 # full transform for speech and a bias for silence (204 frames, 55 of them
 # silence: fewer than the full transform's 100), the path's log-likelihood

@@ -15,8 +15,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "align.h"
-#include "htkmmf.h"
+#include "asr/align.h"
+#include "asr/htkmmf.h"
 
 static int failed;
 static void check(int ok, const char *what)

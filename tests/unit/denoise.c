@@ -8,11 +8,11 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "gmm.h"
-#include "logmmse.h"
-#include "minstat.h"
-#include "pfdenoise.h"
-#include "stft.h"
+#include "audio/stft.h"
+#include "denoise/gmm.h"
+#include "denoise/logmmse.h"
+#include "denoise/minstat.h"
+#include "denoise/pfdenoise.h"
 
 static double max_diff(const float *a, const float *b, size_t n)
 {

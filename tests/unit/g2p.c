@@ -6,11 +6,11 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "cmudict.h"
-#include "g2p.h"
-#include "kana.h"
-#include "phonemap.h"
-#include "yomi.h"
+#include "text/cmudict.h"
+#include "text/g2p.h"
+#include "text/kana.h"
+#include "text/phonemap.h"
+#include "text/yomi.h"
 
 static char *str(const struct pron *p)
 {

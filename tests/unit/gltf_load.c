@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "character.h"
+#include "render/character_load.h"
 
 static void check(const char *path)
 {

@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hmm.h"
+#include "asr/hmm.h"
 
 static void check(int ok, const char *what) { printf("%s %s\n", ok ? "ok" : "not ok", what); }
 

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "binhmm.h"
-#include "htkmmf.h"
+#include "asr/htkmmf.h"
+#include "asr/binhmm.h"
 
 static void check(int ok, const char *what) { printf("%s %s\n", ok ? "ok" : "not ok", what); }
 

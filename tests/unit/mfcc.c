@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "hmm.h"
-#include "mfcc.h"
+#include "asr/mfcc.h"
+#include "asr/hmm.h"
 
 /* the test signal: 0.5 s at 16 kHz, two tones and a chirp under a slow envelope, 16-bit values */
 static void test_signal(short *w, int n)

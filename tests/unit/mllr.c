@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "mllr.h"
+#include "asr/mllr.h"
 
 #define DIM 6      /* MFCC_D: 3 static | 3 delta */
 #define NG 24      /* speech gaussians, one single-state HMM each */

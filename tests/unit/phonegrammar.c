@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "phonegrammar.h"
+#include "asr/phonegrammar.h"
 
 int main(void)
 {

@@ -6,9 +6,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "character.h"
-#include "model.h"
-#include "render.h"
+#include "render/character_load.h"
+#include "render/model.h"
+#include "render/render.h"
 
 int main(void)
 {

@@ -15,9 +15,9 @@
 #include <time.h>
 
 #include "check.h"
-#include "hmm.h"
-#include "sphinxfe.h"
-#include "sphinxmodel.h"
+#include "asr/hmm.h"
+#include "asr/sphinxfe.h"
+#include "asr/sphinxmodel.h"
 
 #define MODEL "/usr/share/pocketsphinx/model/en-us/en-us"
 

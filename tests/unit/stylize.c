@@ -5,11 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "audio.h"
-#include "character.h"
+#include "audio/audio.h"
+#include "render/character_load.h"
 #include "check.h"
-#include "keys.h"
-#include "stylize.h"
+#include "anim/stylize.h"
+#include "streams/keys.h"
 
 static char shapes5[MAX_SHAPES][SHAPE_NAME_MAX] = { "A", "I", "U", "E", "O" };
 
@@ -185,7 +185,7 @@ int main(void)
 		struct character ch;
 		character_load(&ch, "tests/fixtures/mouth");
 		double G[25];
-		character_gram(&ch, &base, G);
+		stylize_gram(&ch, &base, G);
 		struct key a = base.keys[0], b = base.keys[1];   /* closed -> A in 0.2 s */
 		double rms = 0;
 		int ia = character_shape_index(&ch, "A");

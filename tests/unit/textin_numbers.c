@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "textin.h"
+#include "util/textin.h"
 
 static unsigned long long state = 88172645463325252ull;
 static unsigned long long next(void)

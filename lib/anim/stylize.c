@@ -1,0 +1,131 @@
+/* stylize.c - Cut, Power and Decay on key streams (see stylize.h). */
+#include "anim/stylize.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "util/die.h"
+
+/* Keys closer than this count as this far apart: a speed, not infinity. */
+#define MIN_KEY_GAP 0.001
+
+double stylize_speed(const struct key *a, const struct key *b, int n, const double *G, double nvertices)
+{
+	double dw[MAX_SHAPES], q = 0;
+	for (int i = 0; i < n; i++)
+		dw[i] = b->w[i] - a->w[i];
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			q += dw[i] * (G ? G[i * n + j] : (i == j)) * dw[j];
+	double dt = b->time - a->time;
+	if (dt < MIN_KEY_GAP)
+		dt = MIN_KEY_GAP;
+	return sqrt(fmax(q, 0) / nvertices) / dt;
+}
+
+bool stylize_power_factors(const struct key_seq *keys, const struct audio *audio, double *P)
+{
+	double max = 0;
+	for (size_t k = 0; k < keys->count; k++) {
+		double end = k + 1 < keys->count ? keys->keys[k + 1].time : keys->keys[k].time;
+		P[k] = audio_rms(audio, keys->keys[k].time, end);
+		if (P[k] > max)
+			max = P[k];
+	}
+	for (size_t k = 0; k < keys->count; k++)
+		P[k] = max > 0 ? P[k] / max : 0;
+	return max > 0;
+}
+
+/* Cut: returns the keep flags.  Kept keys form a linked list; speed[k] is
+ * the speed from kept key k to the next kept key. */
+static void cut_keys(const struct key_seq *keys, const struct stylize_params *p, bool *keep)
+{
+	size_t K = keys->count;
+	for (size_t k = 0; k < K; k++)
+		keep[k] = true;
+	if (K < 3 || p->cut <= 0)
+		return;
+	size_t remove = (size_t)llround(p->cut * (double)(K - 2));
+	size_t *prev = xmalloc(sizeof(size_t) * K), *next = xmalloc(sizeof(size_t) * K);
+	double *speed = xmalloc(sizeof(double) * K);
+	int n = keys->nshapes;
+	for (size_t k = 0; k < K; k++) {
+		prev[k] = k - 1;
+		next[k] = k + 1;
+		if (k + 1 < K)
+			speed[k] = stylize_speed(&keys->keys[k], &keys->keys[k + 1], n, p->gram, p->nvertices);
+	}
+	for (size_t r = 0; r < remove; r++) {
+		size_t best = 0;
+		double best_v = -1;
+		for (size_t k = next[0]; k != K - 1; k = next[k]) {
+			double v = 0.5 * (speed[prev[k]] + speed[k]);
+			if (v > best_v) {
+				best_v = v;
+				best = k;
+			}
+		}
+		keep[best] = false;
+		size_t a = prev[best], b = next[best];
+		next[a] = b;
+		prev[b] = a;
+		speed[a] = stylize_speed(&keys->keys[a], &keys->keys[b], n, p->gram, p->nvertices);
+	}
+	free(prev);
+	free(next);
+	free(speed);
+}
+
+void stylize(struct key_seq *keys, const struct stylize_params *p)
+{
+	size_t K = keys->count;
+	int n = keys->nshapes;
+	double *P = NULL;
+	if (p->audio && p->power > 0) {
+		P = xmalloc(sizeof(double) * (K ? K : 1));
+		if (!stylize_power_factors(keys, p->audio, P))
+			warn("the audio is silent where the keys are: Power makes every mouth shape %g%% of its weight", 100 * (1 - p->power));
+	}
+	bool *keep = xmalloc(sizeof(bool) * (K ? K : 1));
+	cut_keys(keys, p, keep);
+	size_t out = 0;
+	for (size_t k = 0; k < K; k++) {
+		if (!keep[k])
+			continue;
+		struct key key = keys->keys[k];
+		if (P)
+			for (int i = 0; i < n; i++)
+				key.w[i] *= (1 - p->power) + p->power * P[k];
+		/* the closing key stays closed: the mouth comes to rest after the line */
+		if (out > 0 && p->decay > 0 && k + 1 < K)
+			for (int i = 0; i < n; i++)
+				key.w[i] = (1 - p->decay) * key.w[i] + p->decay * keys->keys[out - 1].w[i];
+		keys->keys[out++] = key;
+	}
+	keys->count = out;
+	free(keep);
+	free(P);
+}
+
+void stylize_gram(const struct character *ch, const struct key_seq *keys, double *G)
+{
+	int n = keys->nshapes;
+	int idx[MAX_SHAPES];
+	for (int i = 0; i < n; i++) {
+		idx[i] = character_shape_index(ch, keys->shapes[i]);
+		if (idx[i] < 0)
+			die_input(ch->dir, 0, "character '%s' has no shape '%s' (the key stream's shapes must all be in character.conf's 'shapes')",
+			          ch->name, keys->shapes[i]);
+	}
+	size_t nv = ch->neutral.npositions;
+	for (int i = 0; i < n; i++)
+		for (int j = i; j < n; j++) {
+			const float *a = ch->deltas[idx[i]], *b = ch->deltas[idx[j]];
+			double sum = 0;
+			for (size_t v = 0; v < 3 * nv; v++)
+				sum += (double)a[v] * b[v];
+			G[i * n + j] = G[j * n + i] = sum;
+		}
+}

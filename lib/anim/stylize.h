@@ -1,0 +1,44 @@
+/* stylize.h - the cartoon look of a key stream (paper §4.2-4.3, Kawamoto et
+ * al. 2008): Cut, Power and Decay, applied in that order.  The exact
+ * formulas are in man/iface-stylize.1; in short:
+ *
+ *   speed between keys k-1 and k:  s_k = sqrt(dw' G dw / N) / (t_k - t_{k-1})
+ *   V_k = (s_k + s_{k+1}) / 2
+ *   Cut c:    remove round(c (K-2)) inner keys one by one, largest V first,
+ *             recomputing V of the neighbours after each removal
+ *   Power p:  w <- w ((1-p) + p P_k), P_k = RMS over the key's phoneme / max
+ *   Decay d:  w'_k = (1-d) w_k + d w'_{k-1}
+ */
+#ifndef IFACE_STYLIZE_H
+#define IFACE_STYLIZE_H
+
+#include "audio/audio.h"
+#include "render/character.h"
+#include "streams/keys.h"
+
+/* The paper's values (§5.1), in percent: used where neither the command
+ * line nor the character's character.conf sets Cut, Power or Decay. */
+#define STYLIZE_DEFAULT_CUT   10
+#define STYLIZE_DEFAULT_POWER 30
+#define STYLIZE_DEFAULT_DECAY 30
+
+struct stylize_params {
+	double cut, power, decay;  /* fractions in [0,1] */
+	const double *gram;        /* nshapes x nshapes; NULL: identity */
+	double nvertices;          /* N of the speed formula (1 with the identity) */
+	const struct audio *audio; /* for Power; NULL: Power is not applied */
+};
+
+/* The mouth speed between two keys (RMS vertex speed, units per second). */
+double stylize_speed(const struct key *a, const struct key *b, int nshapes, const double *gram, double nvertices);
+/* Power factors P_k in [0,1] of every key: RMS of the audio from the key to
+ * the next one, over the largest such RMS.  Returns false if all are 0. */
+bool stylize_power_factors(const struct key_seq *keys, const struct audio *audio, double *P);
+/* G[i][j] = sum over vertices of d_i . d_j for the key stream's shapes, in
+ * its order (G is nshapes x nshapes, row-major), d the character's shape
+ * minus its neutral; dies if the character lacks one of them. */
+void stylize_gram(const struct character *ch, const struct key_seq *keys, double *G);
+/* Apply Cut, Power, Decay to keys in place. */
+void stylize(struct key_seq *keys, const struct stylize_params *p);
+
+#endif

@@ -1,0 +1,89 @@
+/* syncscore.c - vowel-onset sync accuracy and noise mixing (see syncscore.h). */
+#include "anim/syncscore.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "util/die.h"
+
+bool sync_is_vowel(const char *p)
+{
+	return p[0] && strchr("aiueo", p[0]) && (p[1] == 0 || (p[1] == ':' && p[2] == 0));
+}
+
+static size_t vowels_of(const struct phone_seq *s, const struct phone **out)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < s->count; i++)
+		if (sync_is_vowel(s->phones[i].name))
+			out[n++] = &s->phones[i];
+	return n;
+}
+
+/* the vowel's quality without length: "o:" and "o" match */
+static bool same_vowel(const struct phone *a, const struct phone *b) { return a->name[0] == b->name[0]; }
+
+void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail)
+{
+	const struct phone **r = xmalloc(sizeof *r * (ref->count + 1)), **e = xmalloc(sizeof *e * (est->count + 1));
+	size_t nr = vowels_of(ref, r), ne = vowels_of(est, e);
+	/* longest common subsequence of the vowel qualities */
+	size_t W = ne + 1;
+	unsigned *L = xcalloc((nr + 1) * W, sizeof *L);
+	for (size_t i = nr; i-- > 0;)
+		for (size_t j = ne; j-- > 0;)
+			L[i * W + j] = same_vowel(r[i], e[j]) ? L[(i + 1) * W + j + 1] + 1
+			             : (L[(i + 1) * W + j] > L[i * W + j + 1] ? L[(i + 1) * W + j] : L[i * W + j + 1]);
+	size_t i = 0, j = 0;
+	while (i < nr) {
+		if (j < ne && same_vowel(r[i], e[j]) && L[i * W + j] == L[(i + 1) * W + j + 1] + 1) {
+			double err = 1000.0 * (e[j]->start - r[i]->start);
+			acc->matched++;
+			acc->sum_abs_ms += fabs(err);
+			/* times have 3 decimals: a hair of tolerance for binary rounding */
+			if (err >= -SYNC_LEAD_MS - 1e-6 && err <= SYNC_LAG_MS + 1e-6) acc->correct++;
+			if (fabs(err) <= SYNC_TIGHT_MS + 1e-6) acc->tight++;
+			if (detail) fprintf(detail, "%.3f %.3f %+.1f %s\n", r[i]->start, e[j]->start, err, r[i]->name);
+			i++, j++;
+		} else if (j < ne && L[i * W + j + 1] >= L[(i + 1) * W + j]) {
+			j++;
+		} else {
+			if (detail) fprintf(detail, "%.3f - - %s\n", r[i]->start, r[i]->name);
+			i++;
+		}
+	}
+	acc->vowels += nr;
+	free(L);
+	free(r);
+	free(e);
+}
+
+double sync_correct_pct(const struct sync_stats *s) { return s->vowels ? 100.0 * s->correct / s->vowels : 0; }
+double sync_tight_pct(const struct sync_stats *s) { return s->vowels ? 100.0 * s->tight / s->vowels : 0; }
+double sync_mae_ms(const struct sync_stats *s) { return s->matched ? s->sum_abs_ms / s->matched : 0; }
+
+void sync_mix_noise(struct audio *speech, const struct audio *noise, double snr_db, double offset_seconds)
+{
+	if (noise->count == 0 || speech->count == 0)
+		return;
+	size_t off = (size_t)(offset_seconds * noise->rate) % noise->count;
+	double ps = 0, pn = 0;
+	for (size_t k = 0; k < speech->count; k++) {
+		double n = noise->samples[(off + k) % noise->count];
+		ps += (double)speech->samples[k] * speech->samples[k];
+		pn += n * n;
+	}
+	if (pn <= 0)
+		return;
+	double gain = sqrt(ps / pn / pow(10.0, snr_db / 10.0));
+	float peak = 0;
+	for (size_t k = 0; k < speech->count; k++) {
+		speech->samples[k] += (float)(gain * noise->samples[(off + k) % noise->count]);
+		if (fabsf(speech->samples[k]) > peak) peak = fabsf(speech->samples[k]);
+	}
+	/* no clipping in the 16-bit file: scale the mix down (the SNR stays) */
+	if (peak > 0.999f)
+		for (size_t k = 0; k < speech->count; k++)
+			speech->samples[k] *= 0.999f / peak;
+}

@@ -1,0 +1,55 @@
+/* syncscore.h - the lip-sync accuracy metric of DESIGN.md "Measuring"
+ * (paper §3.1) and the noisy test material it is measured on, shared by
+ * the aligner's and the denoiser's benchmarks (tools: iface-syncscore,
+ * iface-mixnoise).
+ *
+ * Metric: for each vowel of the reference, onset error = estimated onset
+ * minus reference onset; correct when the error lies in [-125 ms, +45 ms]
+ * (the mouth may lead the sound by 125 ms or lag it by 45 ms, ITU-R
+ * BT.1359).  Also the mean absolute error and the share within +-20 ms.
+ * Vowels are matched by a longest-common-subsequence alignment of the two
+ * vowel sequences (so one inserted or missing vowel does not shift all the
+ * others); reference vowels without a match count as errors of +-infinity
+ * (incorrect, left out of the MAE).
+ *
+ * Mixing: noise is added at a signal-to-noise ratio over the whole file,
+ * SNR = 10 log10(P_speech / P_noise) with P the mean square of the
+ * samples; the noise is read from an offset and looped; a mix that would
+ * clip is scaled down as a whole.
+ */
+#ifndef IFACE_SYNCSCORE_H
+#define IFACE_SYNCSCORE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "audio/audio.h"
+#include "streams/phonemes.h"
+
+#define SYNC_LEAD_MS 125.0
+#define SYNC_LAG_MS 45.0
+#define SYNC_TIGHT_MS 20.0
+
+struct sync_stats {
+	size_t vowels;       /* reference vowels */
+	size_t matched;      /* with a matching estimated vowel */
+	size_t correct;      /* error in [-125, +45] ms */
+	size_t tight;        /* |error| <= 20 ms */
+	double sum_abs_ms;   /* over matched vowels */
+};
+
+/* a i u e o and the long a: i: u: e: o: (Julius), plus "-" is not one. */
+bool sync_is_vowel(const char *phone);
+/* Add the vowel onsets of est against ref to acc; with detail, one line per
+ * reference vowel ("ref_onset est_onset error_ms phone"). */
+void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail);
+double sync_correct_pct(const struct sync_stats *s);
+double sync_tight_pct(const struct sync_stats *s);
+double sync_mae_ms(const struct sync_stats *s);
+
+/* speech += noise scaled to snr_db (noise looped from offset seconds; it
+ * must have speech's rate). */
+void sync_mix_noise(struct audio *speech, const struct audio *noise, double snr_db, double offset_seconds);
+
+#endif

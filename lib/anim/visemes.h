@@ -1,0 +1,46 @@
+/* visemes.h - phonemes to mouth-shape keys by a viseme table (paper §4.1,
+ * Table 4).  The table is a data file (characters/visemes.table by default;
+ * format in man/iface-formats.5):
+ *
+ *   shapes A I U E O
+ *   a          100 0 0 0 0      weights in percent, one per shape
+ *   g,k,ng     13 0 0 31 0      several phones share a row
+ *   h,q        nokey            the phone makes no key
+ *   -          previous 80      80% of the previous key's mouth shape
+ *   a:         long a           key as 'a', then as '-' half-way through
+ */
+#ifndef IFACE_VISEMES_H
+#define IFACE_VISEMES_H
+
+#include "streams/keys.h"
+#include "streams/phonemes.h"
+
+enum viseme_kind { VISEME_WEIGHTS, VISEME_NOKEY, VISEME_PREVIOUS, VISEME_LONG };
+
+struct viseme_row {
+	char phone[PHONE_NAME_MAX];
+	enum viseme_kind kind;
+	double w[MAX_SHAPES];        /* VISEME_WEIGHTS: in [0,1] */
+	double fraction;             /* VISEME_PREVIOUS: in [0,1] */
+	int base;                    /* VISEME_LONG: row index of the vowel */
+	long line;
+};
+
+struct viseme_table {
+	char *path;
+	int nshapes;
+	char shapes[MAX_SHAPES][SHAPE_NAME_MAX];
+	struct viseme_row *rows;
+	size_t count, cap;
+};
+
+/* Read a table; path NULL reads the installed default. */
+void viseme_table_read(struct viseme_table *t, const char *path);
+void viseme_table_free(struct viseme_table *t);
+const struct viseme_row *viseme_lookup(const struct viseme_table *t, const char *phone);
+
+/* One key per phone at its start (rules above), and a closing key at the end
+ * of the last phone.  An unknown phone dies naming it and its input line. */
+void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq *phones, struct key_seq *keys);
+
+#endif

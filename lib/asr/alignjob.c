@@ -1,0 +1,648 @@
+/* alignjob.c - iface-align's work from transcript and audio to the winning
+ * phone sequence (see alignjob.h). */
+#include "asr/alignjob.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "asr/acmodel.h"
+#include "audio/audio.h"
+#include "text/cmudict.h"
+#include "util/cli.h"
+#include "util/datadir.h"
+#include "util/die.h"
+#include "text/g2p.h"
+#include "asr/mfcc.h"
+#include "text/phonemap.h"
+#include "util/textin.h"
+
+/* a phone this far (natural log per frame) below the median phone is reported */
+#define ALIGN_BAD_MARGIN 15.0
+#define DEFAULT_BIGRAM "acoustic-models/mora-bigram.txt"
+#define DEFAULT_MODEL "acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm"
+
+void align_request_init(struct align_request *req)
+{
+	memset(req, 0, sizeof *req);
+	req->warps[0] = 1.0;
+	req->nwarps = 1;
+	free_options_default(&req->free_opt);
+	mllr_options_default(&req->adapt_opt);
+	req->adapt = ALIGN_ADAPT_DEFAULT;
+}
+
+void align_request_free_mode(struct align_request *req)
+{
+	req->free_mode = true;
+}
+
+void align_request_transcript(struct align_request *req, enum transcript_kind kind, const char *arg)
+{
+	if (req->kind != TRANSCRIPT_NONE)
+		die_usage("give the transcript once (-t, --text or -p; see --help)");
+	req->kind = kind;
+	req->transcript = arg;
+}
+
+void align_request_model(struct align_request *req, const char *path)
+{
+	GROW(req->model_paths, req->models_cap, req->nmodels + 1);
+	req->model_paths[req->nmodels++] = path;
+}
+
+void align_request_warps(struct align_request *req, const char *option, const char *list)
+{
+	req->nwarps = (int)cli_number_list(option, list, 0.5, 2.0, req->warps, ALIGN_MAX_WARPS);
+}
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+void align_request_load_models(struct align_request *req)
+{
+	if (req->loaded)
+		return;
+	double t0 = now();
+	if (req->nmodels == 0 && req->lang == ALIGN_LANG_EN) {
+		align_request_model(req, ALIGN_SPHINX_EN);
+	} else if (req->nmodels == 0) {
+		req->default_model = data_path(DEFAULT_MODEL);
+		if (!req->default_model && access(ALIGN_SPHINX_EN "/mdef", R_OK) == 0) {
+			align_request_model(req, ALIGN_SPHINX_EN);   /* warned about in align_request_run */
+			req->japanese_missing = true;
+		} else
+			align_request_model(req, req->default_model ? req->default_model : data_path_or_die(DEFAULT_MODEL));
+	}
+	req->models = xcalloc(req->nmodels, sizeof *req->models);
+	for (size_t i = 0; i < req->nmodels; i++)
+		acmodel_load(&req->models[i], req->model_paths[i], req->hmmlist);
+	req->loaded = true;
+	req->load_seconds = now() - t0;
+}
+
+void align_request_info(const struct align_request *req, FILE *out)
+{
+	for (size_t i = 0; i < req->nmodels; i++) {
+		const struct hmm_set *s = &req->models[i];
+		char kind[64];
+		const char *slash = strrchr(s->source, '/');
+		fprintf(out, "model %s\n", slash ? slash + 1 : s->source);
+		fprintf(out, "  feature %s, %d dims\n", hmm_kind_name(s->param_kind, kind), s->dim);
+		fprintf(out, "  hmms %zu, logical names %zu\n", s->nmodels, s->nlogical);
+		fprintf(out, "  states %zu, transition matrices %zu\n", s->nstates, s->ntrans);
+		fprintf(out, "  gaussians %zu, mixture components %zu%s\n", s->ngauss, hmm_total_components(s),
+		        s->tied_mixture ? " (tied mixtures)" : "");
+	}
+}
+
+/* The whole transcript file as one string (lines joined by LF). */
+static char *read_transcript(const char *path, const char **name)
+{
+	struct textin in;
+	textin_open(&in, path);
+	size_t len = 0, cap = 256;
+	char *text = xmalloc(cap), *line;
+	text[0] = 0;
+	while ((line = textin_next(&in))) {
+		size_t n = strlen(line);
+		GROW(text, cap, len + n + 2);
+		memcpy(text + len, line, n);
+		len += n;
+		text[len++] = '\n';
+		text[len] = 0;
+	}
+	*name = xstrdup(in.name);
+	textin_close(&in);
+	return text;
+}
+
+void align_request_lang(struct align_request *req, const char *option, const char *lang)
+{
+	if (strcmp(lang, "ja") == 0)
+		req->lang = ALIGN_LANG_JA;
+	else if (strcmp(lang, "en") == 0)
+		req->lang = ALIGN_LANG_EN;
+	else
+		die_usage("%s: '%s' is not ja or en", option, lang);
+}
+
+/* The transcript in its language's phone set, without a leading pause. */
+static void transcript_pron(const struct align_request *req, struct pron *pron)
+{
+	const char *name = NULL;
+	char *text = NULL;
+	enum phone_set set = req->lang == ALIGN_LANG_EN ? PHONESET_ARPABET : PHONESET_JULIUS;
+	struct cmudict *dict = NULL;
+	switch (req->kind) {
+	case TRANSCRIPT_NONE:
+		die_usage("no transcript: give -t FILE, --text TEXT or -p PHONES (see --help)");
+	case TRANSCRIPT_PHONES:
+		g2p_phones_in(pron, req->transcript, "-p", set);
+		break;
+	case TRANSCRIPT_TEXT:
+	case TRANSCRIPT_FILE:
+		if (req->kind == TRANSCRIPT_FILE)
+			text = read_transcript(req->transcript, &name);
+		if (req->lang == ALIGN_LANG_EN) {
+			dict = cmudict_load(req->dict);
+			cmudict_text(dict, pron, text ? text : req->transcript, name ? name : "--text", 1);
+		} else {
+			g2p_text(pron, text ? text : req->transcript, name ? name : "--text", 1);
+		}
+		break;
+	}
+	pron_trim(pron);
+	size_t real = 0;
+	for (size_t i = 0; i < pron->count; i++)
+		real += strcmp(pron->units[i].phone, "|") != 0;
+	cmudict_free(dict);
+	free(text);
+	if (real == 0) {
+		if (req->kind == TRANSCRIPT_FILE)
+			die_input(name, 0, "the transcript is empty (no phones to align)");
+		die_usage("the transcript is empty (no phones to align)");
+	}
+	free((char *)name);
+}
+
+/* The units of pron as a phone list, a leading pause dropped; origin (if
+ * not NULL) follows the same dropping. */
+static size_t pron_to_list(const struct pron *pron, const size_t *origin, char ***phones, size_t **origins)
+{
+	size_t n = 0;
+	*phones = xmalloc(sizeof(char *) * (pron->count ? pron->count : 1));
+	if (origins)
+		*origins = xmalloc(sizeof(size_t) * (pron->count ? pron->count : 1));
+	for (size_t i = 0; i < pron->count; i++) {
+		if (n == 0 && strcmp(pron->units[i].phone, "|") == 0)
+			continue;
+		if (origins)
+			(*origins)[n] = origin[i];
+		(*phones)[n++] = xstrdup(pron->units[i].phone);
+	}
+	return n;
+}
+
+size_t align_request_phones(const struct align_request *req, char ***phones)
+{
+	struct pron pron = { 0 };
+	transcript_pron(req, &pron);
+	size_t n = pron_to_list(&pron, NULL, phones, NULL);
+	pron_free(&pron);
+	return n;
+}
+
+/* A model whose phones are ARPAbet (the CMU Sphinx English model). */
+static bool english_model(const struct hmm_set *set) { return strcmp(set->frontend, "sphinx") == 0; }
+
+/* The phones one model aligns: the transcript's, or for Japanese and an
+ * English model the phone map's, with the Japanese unit each stands for. */
+struct model_phones {
+	char **phones;
+	size_t n;
+	size_t *origin;     /* NULL unless mapped */
+};
+
+static void model_phones_for(const struct pron *pron, bool map, struct model_phones *mp)
+{
+	memset(mp, 0, sizeof *mp);
+	if (!map) {
+		mp->n = pron_to_list(pron, NULL, &mp->phones, NULL);
+		return;
+	}
+	struct pron en = { 0 };
+	size_t *origin = NULL;
+	phonemap_ja_to_en(pron, &en, &origin);
+	pron_trim(&en);
+	mp->n = pron_to_list(&en, origin, &mp->phones, &mp->origin);
+	free(origin);
+	pron_free(&en);
+}
+
+static void model_phones_free(struct model_phones *mp)
+{
+	for (size_t i = 0; i < mp->n; i++)
+		free(mp->phones[i]);
+	free(mp->phones);
+	free(mp->origin);
+}
+
+/* An alignment of mapped English phones back in the Japanese ones: the
+ * segments of one Japanese unit joined (score: mean per frame), silences
+ * named silB, sp and silE as the Julius models name them. */
+static void relabel_japanese(struct align_result *r, const struct model_phones *mp, const struct pron *ja)
+{
+	size_t out = 0, next = 0, prev = (size_t)-1;
+	for (size_t i = 0; i < r->count; i++) {
+		struct align_seg g = r->segs[i];
+		while (next < mp->n && strcmp(mp->phones[next], "|") == 0)
+			next++;
+		if (next < mp->n && strcmp(g.name, mp->phones[next]) == 0) {
+			size_t o = mp->origin[next++];
+			if (out && o == prev) {   /* more of the same Japanese unit */
+				struct align_seg *p = &r->segs[out - 1];
+				p->score = (p->score * (double)p->frames + g.score * (double)g.frames) / (double)(p->frames + g.frames);
+				p->frames += g.frames;
+				continue;
+			}
+			snprintf(g.name, sizeof g.name, "%s", ja->units[o].phone);
+			prev = o;
+		} else {
+			snprintf(g.name, sizeof g.name, "%s", i == 0 ? "silB" : i + 1 == r->count ? "silE" : "sp");
+			prev = (size_t)-1;
+		}
+		r->segs[out++] = g;
+	}
+	r->count = out;
+}
+
+/* Free mode's grammar: the bigram file named, none, or the installed one. */
+static void free_grammar(struct align_request *req, struct phone_grammar *g)
+{
+	if (req->kind != TRANSCRIPT_NONE)
+		die_usage("--free takes no transcript (-t, --text, -p)");
+	if (req->bigram && strcmp(req->bigram, "none") == 0) {
+		phone_grammar_build(g, NULL, NULL);
+		return;
+	}
+	char *installed = req->bigram ? NULL : data_path_or_die(DEFAULT_BIGRAM);
+	const char *path = installed ? installed : req->bigram;
+	struct phone_counts pc;
+	phone_counts_read(&pc, path);
+	const char *slash = strrchr(path, '/');
+	phone_grammar_build(g, &pc, slash ? slash + 1 : path);
+	phone_counts_free(&pc);
+	free(installed);
+}
+
+/* A silent input in free mode: one silence over all of it. */
+static void silent_result(struct align_result *r, size_t nframes)
+{
+	memset(r, 0, sizeof *r);
+	r->segs = xcalloc(1, sizeof *r->segs);
+	r->count = 1;
+	snprintf(r->segs[0].name, sizeof r->segs[0].name, "silB");
+	r->segs[0].frames = (long)nframes;
+}
+
+struct job {
+	const struct hmm_set *set;
+	size_t model_index;
+	double warp;
+	struct mfcc_config cfg;
+	struct mfcc_features feat;
+	const char *const *phones;
+	size_t nphones;
+	const struct phone_grammar *grammar;   /* free mode */
+	struct free_options free_opt;
+	const float *energy;
+	struct align_options opt;
+	struct align_result res;
+};
+
+static void *run_job(void *arg)
+{
+	struct job *j = arg;
+	if (j->grammar)
+		free_decode(j->set, j->grammar, j->feat.data, j->feat.nframes, &j->free_opt, &j->res);
+	else
+		align_run(j->set, j->feat.data, j->feat.nframes, j->phones, j->nphones, j->energy, &j->opt, &j->res);
+	return NULL;
+}
+
+static const char *base_name(const char *path)
+{
+	const char *s = strrchr(path, '/');
+	return s ? s + 1 : path;
+}
+
+/* Phones whose mean log-likelihood per frame is far below the utterance's
+ * typical phone (the median, by more than ALIGN_BAD_MARGIN or three robust
+ * standard deviations, whichever is more): named on stderr so that a user
+ * can check them. */
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return x < y ? -1 : x > y;
+}
+
+static void report_bad(const struct align_result *r, const struct mfcc_config *cfg)
+{
+	size_t n = r->count;
+	if (n == 0)
+		return;
+	double *s = xmalloc(sizeof(double) * n);
+	for (size_t i = 0; i < n; i++)
+		s[i] = r->segs[i].score;
+	qsort(s, n, sizeof *s, cmp_double);
+	double median = s[n / 2];
+	for (size_t i = 0; i < n; i++)
+		s[i] = fabs(s[i] - median);
+	qsort(s, n, sizeof *s, cmp_double);
+	double margin = 3 * 1.4826 * s[n / 2];
+	if (margin < ALIGN_BAD_MARGIN)
+		margin = ALIGN_BAD_MARGIN;
+	free(s);
+	for (size_t i = 0; i < n; i++) {
+		const struct align_seg *g = &r->segs[i];
+		if (g->score < median - margin)
+			warn("phone %zu '%s' at %.3f s scored badly (%.1f per frame, typical %.1f): check the transcript there",
+			     i + 1, g->name, (double)g->first * cfg->shift / cfg->rate, g->score, median);
+	}
+}
+
+/* Log-likelihoods of one model under different VTLN warps are densities
+ * of different features of the same audio: comparable only with the
+ * log-Jacobian of the feature transform, T log |det A|, added (without it
+ * a warp that squeezes the features together scores higher for that
+ * alone, which made adult voices choose 0.94).  The warps differ, to first
+ * order, by a linear map A of the cepstra, so that the features'
+ * covariances are A S Aᵀ and S: log |det A| is the difference of their log
+ * volumes (mfcc_log_volume), measured on this utterance against the
+ * model's warp nearest 1.  (The analytic A of the warped filterbank,
+ * Pitz & Ney's, was tried too: it penalised every warp, children's as
+ * well, and lost accuracy at 0 dB.)  jac[k] = 0 for the reference warp,
+ * for a model decoded with one warp, and where a volume cannot be
+ * measured. */
+static void vtln_jacobians(const struct job *jobs, size_t njobs, double *jac)
+{
+	for (size_t k = 0; k < njobs; k++) {
+		size_t ref = k;
+		int same = 0;
+		for (size_t i = 0; i < njobs; i++)
+			if (jobs[i].model_index == jobs[k].model_index) {
+				same++;
+				if (fabs(jobs[i].warp - 1) < fabs(jobs[ref].warp - 1))
+					ref = i;
+			}
+		jac[k] = 0;
+		if (same < 2 || ref == k || jobs[k].res.fallback)
+			continue;
+		double v = mfcc_log_volume(&jobs[k].feat), v0 = mfcc_log_volume(&jobs[ref].feat);
+		if (isfinite(v) && isfinite(v0))
+			jac[k] = (double)jobs[k].feat.nframes * (v - v0);
+	}
+}
+
+/* The winner adapted: MLLR of its model from its own segmentation, the
+ * decoding done again with the adapted copy, opt->iterations times (each
+ * round's statistics under the previous round's model, its transform of
+ * the original means).  Writes what was done into note. */
+static void adapt_winner(struct job *j, const struct mllr_options *opt, char *note, size_t note_size)
+{
+	struct hmm_set prev = { 0 };
+	bool have_prev = false;
+	int done = 0;
+	char kinds[MLLR_MAX_CLASSES + 1] = "";
+	double frames = 0;
+	for (int it = 0; it < (opt->iterations > 0 ? opt->iterations : 1); it++) {
+		struct hmm_set adapted;
+		struct mllr_transform xf;
+		bool ok = mllr_adapt(j->set, have_prev ? &prev : j->set, j->feat.data, j->feat.nframes, &j->res, opt,
+		                     &adapted, &xf);
+		memcpy(kinds, xf.kind, (size_t)xf.classes);
+		kinds[xf.classes] = 0;
+		frames = 0;
+		for (int c = 0; c < xf.classes; c++)
+			frames += xf.occ[c];
+		mllr_transform_free(&xf);
+		if (!ok)
+			break;
+		struct job again = *j;
+		again.set = &adapted;
+		memset(&again.res, 0, sizeof again.res);
+		run_job(&again);
+		if (have_prev)
+			mllr_model_free(&prev);
+		prev = adapted;
+		have_prev = true;
+		if (again.res.fallback) {
+			align_result_free(&again.res);
+			break;
+		}
+		align_result_free(&j->res);
+		j->res = again.res;
+		done++;
+	}
+	if (have_prev)
+		mllr_model_free(&prev);
+	snprintf(note, note_size, "adapt=mllr rounds=%d classes=%s frames=%.0f", done, kinds[0] ? kinds : "-", frames);
+}
+
+void align_request_run(struct align_request *req, struct phone_seq *seq)
+{
+	double t0 = now();
+	struct pron pron = { 0 };
+	struct phone_grammar grammar = { 0 };
+	if (req->free_mode)
+		free_grammar(req, &grammar);
+	else
+		transcript_pron(req, &pron);
+	double t_text = now();
+	align_request_load_models(req);
+	struct model_phones *mp = xcalloc(req->nmodels, sizeof *mp);
+	bool mapped = false, silent = false;
+	for (size_t m = 0; m < req->nmodels; m++) {
+		if (req->free_mode) {
+			free_check_model(&req->models[m]);
+			continue;
+		}
+		bool map = req->lang == ALIGN_LANG_JA && english_model(&req->models[m]);
+		mapped |= map;
+		model_phones_for(&pron, map, &mp[m]);
+		align_check_phones(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
+	}
+	if (mapped) {
+		const char *env = getenv("IFACE_DATADIR");
+		if (req->japanese_missing)
+			warn("no Japanese model (%s in %s; 'make models' installs it): aligning with the English"
+			     " model (%s) through the Japanese-to-English phone map, less accurate", DEFAULT_MODEL,
+			     env && *env ? env : "the data directories beside the program", ALIGN_SPHINX_EN);
+		else
+			warn("aligning Japanese with the English model (%s) through the Japanese-to-English phone map:"
+			     " less accurate than a Japanese model", ALIGN_SPHINX_EN);
+	}
+
+	size_t njobs = req->nmodels * (size_t)req->nwarps;
+	double t_audio = 0;
+	struct job *jobs = xcalloc(njobs, sizeof *jobs);
+	struct audio audio = { 0 };
+	float *samples = NULL, *energy = NULL;
+	int rate = 0;
+	double duration = 0;
+	for (size_t m = 0, k = 0; m < req->nmodels; m++) {
+		struct mfcc_config base;
+		mfcc_config_for_model(&base, &req->models[m]);
+		if (base.rate != rate) {
+			audio_free(&audio);
+			free(energy);
+			double ta = now();
+			audio_read(&audio, req->audio_path, base.rate);
+			t_audio += now() - ta;
+			rate = base.rate;
+			duration = audio_duration(&audio);
+			samples = audio.samples;
+			for (size_t i = 0; i < audio.count; i++)
+				samples[i] *= 32768.0f;  /* Julius works on 16-bit samples */
+			size_t T = audio.count < (size_t)base.window ? 0 : (audio.count - (size_t)base.window) / (size_t)base.shift + 1;
+			if (T == 0)
+				die_input(req->audio_path, 0, "the audio is empty or shorter than one %.0f ms frame",
+				          1000.0 * base.window / base.rate);
+			energy = xmalloc(sizeof(float) * T);
+			mfcc_frame_energy(&base, samples, audio.count, energy);
+			float peak = energy[0];
+			for (size_t t = 0; t < T; t++)
+				if (energy[t] > peak) peak = energy[t];
+			/* loudest frame's RMS below -60 dBFS: nothing to align */
+			double rms_db = 10 * log10(exp(peak) / base.window) - 20 * log10(32768.0);
+			if (rms_db < -60 && req->free_mode)
+				silent = true;
+			else if (rms_db < -60)
+				die_input(req->audio_path, 0, "the audio is silent (loudest frame %.0f dBFS): nothing to align", rms_db);
+			long need = req->free_mode ? 0 : align_min_frames(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
+			if ((long)T < need)
+				die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
+				          duration, ((double)(need - 1) * base.shift + base.window) / base.rate);
+		}
+		/* all warps of the model in one pass (one spectrum per frame) */
+		struct mfcc_features *feat = xcalloc((size_t)req->nwarps, sizeof *feat);
+		mfcc_compute_warps(&base, req->warps, req->nwarps, samples, audio.count, feat);
+		for (int w = 0; w < req->nwarps; w++, k++) {
+			struct job *j = &jobs[k];
+			j->set = &req->models[m];
+			j->model_index = m;
+			j->warp = req->warps[w];
+			j->cfg = base;
+			j->cfg.warp = req->warps[w];
+			j->feat = feat[w];
+			j->phones = (const char *const *)mp[m].phones;
+			j->nphones = mp[m].n;
+			j->energy = energy;
+			j->opt.beam = req->beam;
+			j->opt.duration = req->duration;
+			j->grammar = req->free_mode ? &grammar : NULL;
+			j->free_opt = req->free_opt;
+			if (req->beam > 0)
+				j->free_opt.beam = req->beam;
+		}
+		free(feat);
+	}
+	double t_feat = now();
+	pthread_t *th = xcalloc(njobs, sizeof *th);
+	for (size_t k = 1; k < njobs && !silent; k++)
+		if (pthread_create(&th[k], NULL, run_job, &jobs[k]) != 0)
+			die("cannot start a decoding thread");
+	if (silent)
+		silent_result(&jobs[0].res, jobs[0].feat.nframes);
+	else
+		run_job(&jobs[0]);
+	for (size_t k = 1; k < njobs && !silent; k++)
+		pthread_join(th[k], NULL);
+	free(th);
+
+	double t_search = now();
+	double *jac = xcalloc(njobs, sizeof *jac);
+	if (!silent)
+		vtln_jacobians(jobs, njobs, jac);
+	/* free mode: the models' own language-model weights may differ, so
+	 * they are compared at the largest of them */
+	double lmw = 0;
+	for (size_t k = 0; k < njobs && req->free_mode; k++)
+		lmw = fmax(lmw, free_lm_weight(&req->free_opt, jobs[k].set));
+	double *cmp = xcalloc(njobs, sizeof *cmp);
+	for (size_t k = 0; k < njobs; k++)
+		cmp[k] = (req->free_mode ? free_compare_score(&jobs[k].res, &req->free_opt, jobs[k].set, lmw) : jobs[k].res.total) + jac[k];
+	size_t best = 0;
+	for (size_t k = 1; k < njobs && !silent; k++)
+		if (cmp[k] > cmp[best])
+			best = k;
+	char adapt_note[96] = "";
+	double t_adapt0 = now(), first_total = jobs[best].res.total;   /* the candidate lines': the first pass's */
+	bool adapt = req->adapt == ALIGN_ADAPT_DEFAULT ? req->free_mode : req->adapt != 0;
+	if (adapt && !silent && !jobs[best].res.fallback) {
+		if (mllr_supported(jobs[best].set))
+			adapt_winner(&jobs[best], &req->adapt_opt, adapt_note, sizeof adapt_note);
+		else if (req->adapt == 1)
+			warn("--adapt: the model %s has no Gaussians of its own (CMU Sphinx): not adapted",
+			     base_name(req->model_paths[jobs[best].model_index]));
+	}
+	double t_adapt = now();
+	if (mp[jobs[best].model_index].origin)
+		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
+	const struct job *j = &jobs[best];
+	const struct align_result *r = &j->res;
+	if (r->fallback && !req->free_mode)
+		warn("no Viterbi path within the widest beam: phones spread evenly over the speech (check the transcript)");
+	if (!req->quiet && !req->free_mode)
+		report_bad(r, &j->cfg);
+
+	phonemes_init(seq);
+	double half = 0.5 * (j->cfg.window - j->cfg.shift);
+	for (size_t i = 0; i < r->count; i++) {
+		const struct align_seg *g = &r->segs[i];
+		double start = i == 0 ? 0 : (g->first * (double)j->cfg.shift + half) / j->cfg.rate;
+		double end = i + 1 < r->count ? (r->segs[i + 1].first * (double)j->cfg.shift + half) / j->cfg.rate : duration;
+		phonemes_add(seq, start, end, g->name);
+		seq->phones[seq->count - 1].score = g->score;
+		seq->phones[seq->count - 1].has_score = true;
+	}
+	if (req->free_mode)
+		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f contexts=%s beam=%.0f%s",
+		                  grammar.source, free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty,
+		                  req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
+		                  silent ? " silent=yes" : "");
+	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
+	if (adapt_note[0])
+		phonemes_add_meta(seq, "%s", adapt_note);
+	if (njobs > 1 && !silent) {
+		for (size_t k = 0; k < njobs; k++) {
+			char compared[48] = "";   /* free mode: the score at the common weight */
+			if (req->free_mode)
+				snprintf(compared, sizeof compared, " compared=%.1f", cmp[k] - jac[k]);
+			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f%s",
+			                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp,
+			                  k == best ? first_total : jobs[k].res.total, jac[k],
+			                  compared);
+		}
+	}
+
+	if (req->timing)
+		fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio read %.2f ms, features %.2f ms, search %.2f ms"
+		        " (%zu decodings, %.3f ms per second of audio per decoding), adaptation %.2f ms, back-pointers %.1f MB\n",
+		        progname(), duration, 1e3 * (t_text - t0), 1e3 * req->load_seconds,
+		        1e3 * t_audio, 1e3 * (t_feat - t_text - req->load_seconds - t_audio), 1e3 * (t_search - t_feat), njobs,
+		        1e3 * (t_search - t_text - req->load_seconds - t_audio) / (duration > 0 ? duration : 1) / (double)njobs,
+		        1e3 * (t_adapt - t_adapt0), r->peak_bytes / 1e6);
+	free(jac);
+	free(cmp);
+	for (size_t k = 0; k < njobs; k++) {
+		mfcc_features_free(&jobs[k].feat);
+		align_result_free(&jobs[k].res);
+	}
+	free(jobs);
+	for (size_t m = 0; m < req->nmodels; m++)
+		model_phones_free(&mp[m]);
+	free(mp);
+	pron_free(&pron);
+	phone_grammar_free(&grammar);
+	free(energy);
+	audio_free(&audio);
+}
+
+void align_request_free(struct align_request *req)
+{
+	for (size_t i = 0; i < req->nmodels && req->models; i++)
+		hmm_free(&req->models[i]);
+	free(req->models);
+	free(req->model_paths);
+	free(req->default_model);
+	memset(req, 0, sizeof *req);
+}

@@ -1,0 +1,166 @@
+/* export.c - iface-export's dispatch from stream and format to writer (see
+ * export.h). */
+#include "export/export.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "audio/audio.h"
+#include "export/export_keys.h"
+#include "export/glb.h"
+#include "export/vmd.h"
+#include "render/character_load.h"
+#include "streams/keys.h"
+#include "streams/phone_formats.h"
+#include "streams/phonemes.h"
+#include "util/die.h"
+#include "util/output.h"
+#include "util/textin.h"
+
+enum stream { FROM_KEYS, FROM_PHONEMES };
+
+struct format {
+	const char *name;
+	enum stream from;
+	bool binary;
+};
+
+static const struct format formats[] = {
+	{ "json", FROM_KEYS, false },
+	{ "moho", FROM_KEYS, false },
+	{ "vmd", FROM_KEYS, true },
+	{ "glb", FROM_KEYS, true },
+	{ "json", FROM_PHONEMES, false },
+	{ "textgrid", FROM_PHONEMES, false },
+	{ "htk", FROM_PHONEMES, false },
+	{ "lab", FROM_PHONEMES, false },
+	{ "phonemes", FROM_PHONEMES, false },
+};
+
+static const struct format *find_format(const char *name, enum stream from, bool any)
+{
+	for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++)
+		if (!strcmp(formats[i].name, name) && (any || formats[i].from == from))
+			return &formats[i];
+	return NULL;
+}
+
+/* The first line that is not blank decides: bytes up to the first LF. */
+static bool starts_with_keys_header(const char *data, size_t size)
+{
+	size_t i = 0;
+	for (;;) {
+		while (i < size && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r'))
+			i++;
+		if (i < size && data[i] == '\n') {
+			i++;
+			continue;
+		}
+		break;
+	}
+	static const char header[] = "# iface-keys";
+	return size - i >= sizeof header - 1 && !memcmp(data + i, header, sizeof header - 1);
+}
+
+bool export_input_is_keys(const char *path)
+{
+	if (path && strcmp(path, "-")) {
+		FILE *f = fopen(path, "r");
+		if (!f)
+			return false;          /* the stream reader says why */
+		char buf[4096];
+		size_t n = fread(buf, 1, sizeof buf, f);
+		fclose(f);
+		return starts_with_keys_header(buf, n);
+	}
+	/* Standard input: read it whole, then make stdin read that copy (the
+	 * GNU C Library lets a program assign stdin). */
+	char *data = NULL;
+	size_t size = 0, cap = 0;
+	for (;;) {
+		GROW(data, cap, size + 65536);
+		size_t n = fread(data + size, 1, 65536, stdin);
+		size += n;
+		if (n < 65536) {
+			if (ferror(stdin))
+				die_errno("cannot read standard input");
+			break;
+		}
+	}
+	bool keys = starts_with_keys_header(data, size);
+	if (size == 0)
+		die_input("stdin", 0, "empty input: neither a phoneme stream nor a key stream");
+	FILE *copy = fmemopen(data, size, "r");
+	if (!copy)
+		die_errno("cannot buffer standard input");
+	stdin = copy;          /* data stays allocated for the rest of the run */
+	return keys;
+}
+
+static double duration_of(const struct export_options *o, double last_time)
+{
+	if (!o->audio)
+		return last_time;
+	struct audio a;
+	audio_read(&a, o->audio, 0);
+	double d = audio_duration(&a);
+	audio_free(&a);
+	return d;
+}
+
+static void export_keys(const struct export_options *o, FILE *out)
+{
+	struct key_seq keys;
+	keys_read(&keys, o->input);
+	double duration = duration_of(o, keys.keys[keys.count - 1].time);
+	struct character ch;
+	if (o->character)
+		character_load(&ch, o->character);
+	if (!strcmp(o->format, "json"))
+		keys_write_json(out, &keys, duration);
+	else if (!strcmp(o->format, "moho"))
+		keys_write_moho(out, &keys, o->fps);
+	else if (!strcmp(o->format, "vmd"))
+		vmd_write(out, &keys, o->character ? ch.name : "iFACe");
+	else
+		glb_write(out, &ch, &keys, duration);
+	if (o->character)
+		character_free(&ch);
+	keys_free(&keys);
+}
+
+static void export_phonemes(const struct export_options *o, FILE *out)
+{
+	struct phone_seq phones;
+	phonemes_read(&phones, o->input);
+	phone_formats_write(out, &phones, o->format);
+	phonemes_free(&phones);
+}
+
+void export_run(const struct export_options *o)
+{
+	if (!find_format(o->format, FROM_KEYS, true))
+		die_usage("unknown format '%s' (from keys: json moho vmd glb; from phonemes: textgrid json htk lab phonemes)", o->format);
+	if (!strcmp(o->format, "glb") && !o->character)
+		die_usage("--format glb needs the character (-c DIR): the file holds its meshes");
+	bool to_stdout = !o->output || !strcmp(o->output, "-");
+	enum stream from = export_input_is_keys(o->input) ? FROM_KEYS : FROM_PHONEMES;
+	const struct format *f = find_format(o->format, from, false);
+	if (!f) {
+		const char *name = o->input && strcmp(o->input, "-") ? o->input : "stdin";
+		if (from == FROM_KEYS)
+			die_input(name, 1, "--format %s writes phonemes, but this is a key stream (give it iface-align's output)", o->format);
+		die_input(name, 0, "--format %s writes keys, but this is not a key stream ('# iface-keys 1'; give it iface-visemes' or iface-stylize's output)", o->format);
+	}
+	if (f->binary && to_stdout && isatty(STDOUT_FILENO))
+		die_usage("--format %s is binary: not writing it to a terminal (use -o FILE or a pipe)", o->format);
+	struct output out;
+	output_open(&out, o->output);
+	if (from == FROM_KEYS)
+		export_keys(o, out.mem);
+	else
+		export_phonemes(o, out.mem);
+	output_commit(&out);
+}

@@ -1,0 +1,398 @@
+/* glb.c - binary glTF 2.0 writer for a character's morph-target lip sync
+ * (see glb.h; the container is the glTF 2.0 specification's GLB: a 12-byte
+ * header, a JSON chunk padded with blanks, a BIN chunk padded with zeros). */
+#include "export/glb.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "util/binio.h"
+#include "util/cli.h"
+#include "util/die.h"
+#include "util/json.h"
+
+enum { GL_FLOAT = 5126, GL_UNSIGNED_INT = 5125, GL_ARRAY_BUFFER = 34962, GL_ELEMENT_ARRAY_BUFFER = 34963 };
+
+struct view { size_t offset, length; int target; };
+struct accessor {
+	int view;                   /* -1: none (zeros, or sparse values only) */
+	int ctype, ncomp;
+	size_t count;
+	bool minmax;
+	float min[3], max[3];
+	size_t sparse_count;        /* > 0: sparse, with these two views */
+	int sparse_indices, sparse_values;
+};
+
+struct builder {
+	FILE *bin;
+	char *data;
+	size_t size;
+	struct view *views;
+	struct accessor *acc;
+	size_t nviews, nacc, cap_views, cap_acc;
+};
+
+/* Append data (4-byte components: the offsets stay aligned) as a view. */
+static int add_view(struct builder *b, const void *data, size_t bytes, int target)
+{
+	long at = ftell(b->bin);
+	fwrite(data, 1, bytes, b->bin);                /* host order: little-endian checked below */
+	GROW(b->views, b->cap_views, b->nviews + 1);
+	b->views[b->nviews] = (struct view){ (size_t)at, bytes, target };
+	return (int)b->nviews++;
+}
+
+static struct accessor *new_accessor(struct builder *b, int view, size_t count, int ncomp, int ctype)
+{
+	GROW(b->acc, b->cap_acc, b->nacc + 1);
+	struct accessor *a = &b->acc[b->nacc++];
+	*a = (struct accessor){ .view = view, .ctype = ctype, .ncomp = ncomp, .count = count };
+	return a;
+}
+
+static void set_minmax(struct accessor *a, const float *f)
+{
+	a->minmax = true;
+	for (int c = 0; c < a->ncomp; c++) {
+		a->min[c] = INFINITY;
+		a->max[c] = -INFINITY;
+	}
+	for (size_t i = 0; i < a->count; i++)
+		for (int c = 0; c < a->ncomp; c++) {
+			float x = f[i * (size_t)a->ncomp + (size_t)c];
+			if (x < a->min[c]) a->min[c] = x;
+			if (x > a->max[c]) a->max[c] = x;
+		}
+}
+
+/* A buffer view holding data, and one accessor over all of it. */
+static int add_accessor(struct builder *b, const void *data, size_t count, int ncomp, int ctype, int target, bool minmax)
+{
+	int view = add_view(b, data, count * (size_t)ncomp * 4, target);
+	struct accessor *a = new_accessor(b, view, count, ncomp, ctype);
+	if (minmax)
+		set_minmax(a, data);
+	return (int)b->nacc - 1;
+}
+
+/* A morph target's displacements (xyz per vertex): sparse (the indices and
+ * values of the vertices that move) when that is smaller, no data at all
+ * when nothing moves. */
+static int add_target(struct builder *b, const float *delta, size_t nv)
+{
+	size_t moving = 0;
+	for (size_t i = 0; i < nv; i++)
+		moving += delta[3 * i] != 0 || delta[3 * i + 1] != 0 || delta[3 * i + 2] != 0;
+	if (moving * 16 >= nv * 12)
+		return add_accessor(b, delta, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, true);
+	struct accessor *a = new_accessor(b, -1, nv, 3, GL_FLOAT);
+	set_minmax(a, delta);
+	if (moving) {
+		uint32_t *idx = xmalloc(sizeof *idx * moving);
+		float *val = xmalloc(sizeof *val * 3 * moving);
+		for (size_t i = 0, k = 0; i < nv; i++)
+			if (delta[3 * i] != 0 || delta[3 * i + 1] != 0 || delta[3 * i + 2] != 0) {
+				idx[k] = (uint32_t)i;
+				memcpy(val + 3 * k++, delta + 3 * i, 3 * sizeof *val);
+			}
+		int vi = add_view(b, idx, 4 * moving, 0), vv = add_view(b, val, 12 * moving, 0);
+		a = &b->acc[b->nacc - 1];
+		a->sparse_count = moving;
+		a->sparse_indices = vi;
+		a->sparse_values = vv;
+		free(idx);
+		free(val);
+	}
+	return (int)b->nacc - 1;
+}
+
+/* glTF vertices are OBJ corners (position, texcoord, normal) made unique. */
+struct vertex_map {
+	struct obj_corner *keys;
+	uint32_t *index;
+	size_t cap;
+};
+
+static size_t corner_slot(const struct vertex_map *m, struct obj_corner c)
+{
+	uint64_t h = (uint64_t)(uint32_t)c.v * 0x9E3779B97F4A7C15ull ^ (uint64_t)(uint32_t)c.vt * 0xC2B2AE3D27D4EB4Full
+	           ^ (uint64_t)(uint32_t)c.vn * 0x165667B19E3779F9ull;
+	size_t s = (size_t)(h ^ (h >> 29)) & (m->cap - 1);
+	while (m->index[s] != UINT32_MAX &&
+	       (m->keys[s].v != c.v || m->keys[s].vt != c.vt || m->keys[s].vn != c.vn))
+		s = (s + 1) & (m->cap - 1);
+	return s;
+}
+
+static void normalize3(float *n)
+{
+	double len = sqrt((double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2]);
+	if (len > 1e-12) {
+		for (int c = 0; c < 3; c++)
+			n[c] = (float)(n[c] / len);
+	} else {
+		n[0] = n[1] = 0;
+		n[2] = 1;
+	}
+}
+
+/* Area-weighted face normals summed at each OBJ position. */
+static float *smooth_normals(const struct obj_mesh *m)
+{
+	float *n = xcalloc(3 * m->npositions, sizeof *n);
+	for (size_t t = 0; t < m->ntriangles; t++) {
+		const float *p[3];
+		for (int k = 0; k < 3; k++)
+			p[k] = m->positions + 3 * (size_t)m->corners[3 * t + (size_t)k].v;
+		float e1[3], e2[3];
+		for (int c = 0; c < 3; c++) {
+			e1[c] = p[1][c] - p[0][c];
+			e2[c] = p[2][c] - p[0][c];
+		}
+		float f[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0] };
+		for (int k = 0; k < 3; k++)
+			for (int c = 0; c < 3; c++)
+				n[3 * (size_t)m->corners[3 * t + (size_t)k].v + (size_t)c] += f[c];
+	}
+	for (size_t v = 0; v < m->npositions; v++)
+		normalize3(n + 3 * v);
+	return n;
+}
+
+struct samples { float *t, *w; size_t count; };
+
+#define GLB_JUMP 1e-4
+
+static void push_sample(struct samples *s, int ns, double t, const double *w)
+{
+	float ft = (float)t;
+	if (s->count && ft <= s->t[s->count - 1])
+		s->count--;                     /* same time: the later key wins */
+	s->t[s->count] = ft;
+	for (int i = 0; i < ns; i++)
+		s->w[s->count * (size_t)ns + (size_t)i] = (float)w[i];
+	s->count++;
+}
+
+/* The animation's samples (glb.h): times strictly increasing from 0 to the
+ * duration. */
+static void make_samples(const struct key_seq *keys, double duration, struct samples *s)
+{
+	int ns = keys->nshapes;
+	s->t = xmalloc(sizeof *s->t * (keys->count + 2));
+	s->w = xmalloc(sizeof *s->w * (keys->count + 2) * (size_t)ns);
+	s->count = 0;
+	if (keys->keys[0].time > 0)
+		push_sample(s, ns, 0, keys->keys[0].w);
+	for (size_t k = 0; k < keys->count && keys->keys[k].time <= duration; k++) {
+		const struct key *key = &keys->keys[k];
+		/* Keys at one time are a jump: keys_at reaches the first of them
+		 * from the left and shows the last from that time on.  glTF times
+		 * must increase, so the first one goes GLB_JUMP seconds earlier. */
+		if (k + 1 < keys->count && keys->keys[k + 1].time == key->time) {
+			float before = (float)(key->time - GLB_JUMP);
+			if (before > 0 && before > s->t[s->count - 1] && (k == 0 || keys->keys[k - 1].time != key->time))
+				push_sample(s, ns, key->time - GLB_JUMP, key->w);
+			continue;
+		}
+		push_sample(s, ns, key->time, key->w);
+	}
+	if (s->t[s->count - 1] < (float)duration || keys->keys[0].time > duration) {
+		double w[MAX_SHAPES];
+		keys_at(keys, duration, w);
+		push_sample(s, ns, duration, w);
+	}
+}
+
+static void json_floats(FILE *j, const float *v, int n)
+{
+	fputc('[', j);
+	for (int i = 0; i < n; i++) {
+		fputs(i ? "," : "", j);
+		json_float(j, v[i]);
+	}
+	fputc(']', j);
+}
+
+static void write_json(FILE *j, const struct builder *b, const struct character *ch, const struct key_seq *keys,
+                       int pos, int nrm, int uv, const int *target, int idx, int in, int outw, double duration)
+{
+	static const char *const types[] = { NULL, "SCALAR", "VEC2", "VEC3" };
+	fprintf(j, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"iFACe iface-export %s\"},", IFACE_VERSION);
+	fputs("\"scene\":0,\"scenes\":[{\"name\":", j);
+	json_string(j, ch->name);
+	fputs(",\"nodes\":[0]}],\"nodes\":[{\"name\":", j);
+	json_string(j, ch->name);
+	fputs(",\"mesh\":0}],\"materials\":[{\"name\":\"character\",\"pbrMetallicRoughness\":"
+	      "{\"baseColorFactor\":[0.8,0.8,0.8,1],\"metallicFactor\":0,\"roughnessFactor\":1},\"doubleSided\":true}],", j);
+	fputs("\"meshes\":[{\"name\":", j);
+	json_string(j, ch->name);
+	fprintf(j, ",\"primitives\":[{\"attributes\":{\"POSITION\":%d,\"NORMAL\":%d", pos, nrm);
+	if (uv >= 0)
+		fprintf(j, ",\"TEXCOORD_0\":%d", uv);
+	fprintf(j, "},\"indices\":%d,\"material\":0,\"mode\":4,\"targets\":[", idx);
+	for (int s = 0; s < keys->nshapes; s++)
+		fprintf(j, "%s{\"POSITION\":%d}", s ? "," : "", target[s]);
+	fputs("]}],\"weights\":[", j);
+	for (int s = 0; s < keys->nshapes; s++)
+		fputs(s ? ",0" : "0", j);
+	fputs("],\"extras\":{\"targetNames\":[", j);
+	for (int s = 0; s < keys->nshapes; s++) {
+		fputs(s ? "," : "", j);
+		json_string(j, keys->shapes[s]);
+	}
+	fputs("]}}],", j);
+	fprintf(j, "\"animations\":[{\"name\":\"lipsync\",\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"weights\"}}],"
+	           "\"samplers\":[{\"input\":%d,\"output\":%d,\"interpolation\":\"LINEAR\"}],\"extras\":{\"duration\":",
+	        in, outw);
+	json_fixed3(j, duration);
+	fputs("}}],\"accessors\":[", j);
+	for (size_t i = 0; i < b->nacc; i++) {
+		const struct accessor *a = &b->acc[i];
+		fputs(i ? ",{" : "{", j);
+		if (a->view >= 0)
+			fprintf(j, "\"bufferView\":%d,", a->view);
+		fprintf(j, "\"componentType\":%d,\"count\":%zu,\"type\":\"%s\"", a->ctype, a->count, types[a->ncomp]);
+		if (a->sparse_count)
+			fprintf(j, ",\"sparse\":{\"count\":%zu,\"indices\":{\"bufferView\":%d,\"componentType\":%d},"
+			           "\"values\":{\"bufferView\":%d}}",
+			        a->sparse_count, a->sparse_indices, GL_UNSIGNED_INT, a->sparse_values);
+		if (a->minmax) {
+			fputs(",\"min\":", j);
+			json_floats(j, a->min, a->ncomp);
+			fputs(",\"max\":", j);
+			json_floats(j, a->max, a->ncomp);
+		}
+		fputc('}', j);
+	}
+	fputs("],\"bufferViews\":[", j);
+	for (size_t i = 0; i < b->nviews; i++) {
+		const struct view *v = &b->views[i];
+		fprintf(j, "%s{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu", i ? "," : "", v->offset, v->length);
+		if (v->target)
+			fprintf(j, ",\"target\":%d", v->target);
+		fputc('}', j);
+	}
+	fprintf(j, "],\"buffers\":[{\"byteLength\":%zu}]}", b->size);
+}
+
+static void put_chunk(FILE *out, const char *data, size_t size, uint32_t type, char pad)
+{
+	size_t padded = (size + 3) & ~(size_t)3;
+	put_u32le(out, (uint32_t)padded);
+	put_u32le(out, type);
+	fwrite(data, 1, size, out);
+	for (; size < padded; size++)
+		fputc(pad, out);
+}
+
+void glb_write(FILE *out, const struct character *ch, const struct key_seq *keys, double duration)
+{
+	const uint32_t one = 1;
+	if (*(const unsigned char *)&one != 1)
+		die("the glTF writer needs a little-endian host");
+	int ns = keys->nshapes, shape[MAX_SHAPES];
+	for (int s = 0; s < ns; s++) {
+		shape[s] = character_shape_index(ch, keys->shapes[s]);
+		if (shape[s] < 0)
+			die_input(ch->dir, 0, "character '%s' has no shape '%s' (the key stream's shapes must all be in character.conf's 'shapes')",
+			          ch->name, keys->shapes[s]);
+	}
+	const struct obj_mesh *m = &ch->neutral;
+	size_t ncorners = 3 * m->ntriangles;
+
+	/* unique vertices */
+	struct vertex_map map = { 0 };
+	for (map.cap = 16; map.cap < 2 * ncorners; map.cap *= 2)
+		;
+	map.keys = xmalloc(sizeof *map.keys * map.cap);
+	map.index = xmalloc(sizeof *map.index * map.cap);
+	memset(map.index, 0xff, sizeof *map.index * map.cap);
+	uint32_t *indices = xmalloc(sizeof *indices * ncorners);
+	struct obj_corner *verts = xmalloc(sizeof *verts * ncorners);
+	size_t nv = 0;
+	for (size_t i = 0; i < ncorners; i++) {
+		struct obj_corner c = m->corners[i];
+		if (m->ntexcoords == 0)
+			c.vt = -1;
+		size_t s = corner_slot(&map, c);
+		if (map.index[s] == UINT32_MAX) {
+			map.keys[s] = c;
+			map.index[s] = (uint32_t)nv;
+			verts[nv++] = c;
+		}
+		indices[i] = map.index[s];
+	}
+	float *smooth = smooth_normals(m);
+	float *pos = xmalloc(sizeof *pos * 3 * nv), *nrm = xmalloc(sizeof *nrm * 3 * nv);
+	float *uv = m->ntexcoords ? xmalloc(sizeof *uv * 2 * nv) : NULL;
+	for (size_t i = 0; i < nv; i++) {
+		const struct obj_corner *c = &verts[i];
+		memcpy(pos + 3 * i, m->positions + 3 * (size_t)c->v, 3 * sizeof *pos);
+		memcpy(nrm + 3 * i, c->vn >= 0 ? m->normals + 3 * (size_t)c->vn : smooth + 3 * (size_t)c->v, 3 * sizeof *nrm);
+		normalize3(nrm + 3 * i);
+		if (uv) {
+			uv[2 * i] = c->vt >= 0 ? m->texcoords[2 * (size_t)c->vt] : 0;
+			uv[2 * i + 1] = 1 - (c->vt >= 0 ? m->texcoords[2 * (size_t)c->vt + 1] : 0);
+		}
+	}
+
+	struct builder b = { 0 };
+	b.bin = open_memstream(&b.data, &b.size);
+	if (!b.bin)
+		die_errno("cannot allocate the glTF buffer");
+	int a_pos = add_accessor(&b, pos, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, true);
+	int a_nrm = add_accessor(&b, nrm, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, false);
+	int a_uv = uv ? add_accessor(&b, uv, nv, 2, GL_FLOAT, GL_ARRAY_BUFFER, false) : -1;
+	int a_target[MAX_SHAPES];
+	float *delta = xmalloc(sizeof *delta * 3 * nv);
+	for (int s = 0; s < ns; s++) {
+		for (size_t i = 0; i < nv; i++)
+			memcpy(delta + 3 * i, ch->deltas[shape[s]] + 3 * (size_t)verts[i].v, 3 * sizeof *delta);
+		a_target[s] = add_target(&b, delta, nv);
+	}
+	int a_idx = add_accessor(&b, indices, ncorners, 1, GL_UNSIGNED_INT, GL_ELEMENT_ARRAY_BUFFER, false);
+	struct samples smp;
+	make_samples(keys, duration, &smp);
+	int a_in = add_accessor(&b, smp.t, smp.count, 1, GL_FLOAT, 0, true);
+	int a_out = add_accessor(&b, smp.w, smp.count * (size_t)ns, 1, GL_FLOAT, 0, false);
+	if (fflush(b.bin) != 0)
+		die_errno("cannot build the glTF buffer");
+
+	char *json;
+	size_t json_size;
+	FILE *j = open_memstream(&json, &json_size);
+	if (!j)
+		die_errno("cannot allocate the glTF JSON");
+	write_json(j, &b, ch, keys, a_pos, a_nrm, a_uv, a_target, a_idx, a_in, a_out, duration);
+	fclose(j);
+	fclose(b.bin);
+
+	size_t total = 12 + 8 + ((json_size + 3) & ~(size_t)3) + 8 + ((b.size + 3) & ~(size_t)3);
+	if (total > UINT32_MAX)
+		die_usage("the character is too large for one .glb file (%zu bytes)", total);
+	fwrite("glTF", 1, 4, out);
+	put_u32le(out, 2);
+	put_u32le(out, (uint32_t)total);
+	put_chunk(out, json, json_size, 0x4E4F534A, ' ');   /* "JSON" */
+	put_chunk(out, b.data, b.size, 0x004E4942, 0);      /* "BIN\0" */
+
+	free(json);
+	free(b.data);
+	free(b.views);
+	free(b.acc);
+	free(smp.t);
+	free(smp.w);
+	free(delta);
+	free(uv);
+	free(nrm);
+	free(pos);
+	free(smooth);
+	free(verts);
+	free(indices);
+	free(map.keys);
+	free(map.index);
+}

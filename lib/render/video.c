@@ -1,0 +1,427 @@
+/* video.c - frame sinks: Y4M, FFmpeg pipe, image sequences (see video.h). */
+#include "render/video.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "render/imageio.h"
+#include "util/die.h"
+
+enum kind { Y4M_STDOUT, FFMPEG, IMAGES };
+
+struct video {
+	enum kind kind;
+	struct video_options opt;
+	char *path;
+	FILE *stream;                /* Y4M: stdout or the pipe to FFmpeg */
+	unsigned char *yuv;
+	pid_t child;
+	bool single;                 /* IMAGES: one file without a pattern */
+};
+
+/* What to remove if the run does not complete; read by the signal handler,
+ * so fixed-size and updated with signals blocked. */
+static char temp_path[PATH_MAX];     /* file being written (ffmpeg's or a frame's) */
+static char **done_paths;            /* frames already renamed into place */
+static volatile long ndone;
+static volatile pid_t cleanup_child;
+static volatile sig_atomic_t interrupted;
+static bool committed, registered;
+
+static void cleanup(void)
+{
+	if (committed)
+		return;
+	if (cleanup_child > 0) {
+		kill(cleanup_child, SIGKILL);   /* not TERM: it may wait on our pipe */
+		waitpid(cleanup_child, NULL, 0);
+		cleanup_child = 0;
+	}
+	if (temp_path[0])
+		unlink(temp_path);
+	for (long i = 0; i < ndone; i++)
+		unlink(done_paths[i]);
+	ndone = 0;
+	temp_path[0] = '\0';
+}
+
+static void on_signal(int sig)
+{
+	interrupted = 1;
+	cleanup();
+	committed = true;
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+bool video_interrupted(void)
+{
+	return interrupted;
+}
+
+static void block_signals(sigset_t *old)
+{
+	sigset_t s;
+	sigemptyset(&s);
+	sigaddset(&s, SIGINT);
+	sigaddset(&s, SIGTERM);
+	sigaddset(&s, SIGHUP);
+	sigprocmask(SIG_BLOCK, &s, old);
+}
+
+static void set_temp(const char *path)
+{
+	snprintf(temp_path, sizeof temp_path, "%s", path);
+}
+
+static void register_cleanup(void)
+{
+	if (registered)
+		return;
+	registered = true;
+	atexit(cleanup);
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+	signal(SIGPIPE, SIG_IGN);
+}
+
+static const char *extension(const char *path)
+{
+	const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
+	return dot && (!slash || dot > slash) ? dot + 1 : "";
+}
+
+/* The directory of path must take a new file: try one. */
+static void check_writable(const char *path)
+{
+	char probe[PATH_MAX];
+	snprintf(probe, sizeof probe, "%s.tmp.%ld", path, (long)getpid());
+	int fd = open(probe, O_WRONLY | O_CREAT | O_EXCL, 0666);
+	if (fd < 0)
+		die_input(path, 0, "cannot write: %s", strerror(errno));
+	close(fd);
+	unlink(probe);
+}
+
+/* A printf pattern with exactly one integer conversion (%d, %05d, %i)? */
+static bool is_pattern(const char *path, bool *ok)
+{
+	int conversions = 0;
+	*ok = true;
+	for (const char *p = path; *p; p++) {
+		if (*p != '%')
+			continue;
+		if (p[1] == '%') {
+			p++;
+			continue;
+		}
+		p++;
+		while (*p == '0' || *p == '-' || *p == ' ' || *p == '+')
+			p++;
+		while (*p >= '0' && *p <= '9')
+			p++;
+		if (*p != 'd' && *p != 'i')
+			*ok = false;
+		if (!*p)
+			break;
+		conversions++;
+	}
+	if (conversions > 1)
+		*ok = false;
+	return conversions > 0;
+}
+
+static char *frame_name(const struct video *v, long n)
+{
+	char buf[PATH_MAX];
+	if (v->single)
+		return xstrdup(v->path);
+	snprintf(buf, sizeof buf, v->path, (int)n);
+	return xstrdup(buf);
+}
+
+static void write_y4m_header(struct video *v)
+{
+	fprintf(v->stream, "YUV4MPEG2 W%d H%d F%d:1 Ip A1:1 C420jpeg\n", v->opt.width, v->opt.height, v->opt.fps);
+}
+
+static void start_ffmpeg(struct video *v)
+{
+	const char *ext = extension(v->path);
+	const char *format = !strcasecmp(ext, "mkv") ? "matroska" : !strcasecmp(ext, "mov") ? "mov" : "mp4";
+	char tmp[PATH_MAX];
+	snprintf(tmp, sizeof tmp, "%s.tmp.%ld", v->path, (long)getpid());
+	int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+	if (fd < 0)
+		die_input(v->path, 0, "cannot write: %s", strerror(errno));
+	close(fd);
+	set_temp(tmp);
+	char duration[32];
+	snprintf(duration, sizeof duration, "%.6f", v->opt.duration);
+	const char *argv[48];
+	int n = 0;
+	argv[n++] = "ffmpeg";
+	argv[n++] = "-hide_banner";
+	argv[n++] = "-loglevel";
+	argv[n++] = "error";
+	argv[n++] = "-nostdin";
+	argv[n++] = "-y";
+	argv[n++] = "-f";
+	argv[n++] = "yuv4mpegpipe";
+	argv[n++] = "-i";
+	argv[n++] = "pipe:0";
+	char offset[32];
+	snprintf(offset, sizeof offset, "%.6f", v->opt.audio_start);
+	if (v->opt.audio) {
+		argv[n++] = "-ss";
+		argv[n++] = offset;
+		argv[n++] = "-i";
+		argv[n++] = v->opt.audio;
+		argv[n++] = "-map";
+		argv[n++] = "0:v:0";
+		argv[n++] = "-map";
+		argv[n++] = "1:a:0";
+		argv[n++] = "-c:a";
+		argv[n++] = "aac";
+		argv[n++] = "-b:a";
+		argv[n++] = "160k";
+		argv[n++] = "-t";
+		argv[n++] = duration;
+	}
+	argv[n++] = "-c:v";
+	argv[n++] = "libx264";
+	/* the fastest preset: a cartoon compresses well anyway (SSIM 0.9997 at
+	 * CRF 18 against 0.9988 for veryfast, at twice the size), x264 costs
+	 * 40% less CPU, and zerolatency hands each frame on at once (scripts/
+	 * iface uses the same settings) */
+	argv[n++] = "-preset";
+	argv[n++] = "ultrafast";
+	argv[n++] = "-tune";
+	argv[n++] = "zerolatency";
+	argv[n++] = "-crf";
+	argv[n++] = "18";
+	argv[n++] = "-pix_fmt";
+	argv[n++] = "yuv420p";
+	if (!strcmp(format, "mp4") || !strcmp(format, "mov")) {
+		argv[n++] = "-movflags";
+		argv[n++] = "+faststart";
+	}
+	argv[n++] = "-f";
+	argv[n++] = format;
+	argv[n++] = tmp;
+	argv[n] = NULL;
+	int p[2];
+	if (pipe(p) < 0)
+		die_errno("cannot make a pipe to ffmpeg");
+	sigset_t old;
+	block_signals(&old);
+	pid_t pid = fork();
+	if (pid < 0)
+		die_errno("cannot start ffmpeg");
+	if (pid == 0) {
+		sigprocmask(SIG_SETMASK, &old, NULL);
+		signal(SIGINT, SIG_IGN);   /* the renderer stops it */
+		signal(SIGPIPE, SIG_DFL);
+		dup2(p[0], 0);
+		close(p[0]);
+		close(p[1]);
+		execvp("ffmpeg", (char *const *)argv);
+		fprintf(stderr, "%s: cannot run ffmpeg: %s\n", progname(), strerror(errno));
+		_exit(127);
+	}
+	v->child = pid;
+	cleanup_child = pid;
+	sigprocmask(SIG_SETMASK, &old, NULL);
+	close(p[0]);
+	fcntl(p[1], F_SETFD, FD_CLOEXEC);
+	v->stream = fdopen(p[1], "w");
+	if (!v->stream)
+		die_errno("cannot open the pipe to ffmpeg");
+	setvbuf(v->stream, NULL, _IOFBF, 1 << 20);
+}
+
+struct video *video_open(const char *path, const struct video_options *opt)
+{
+	struct video *v = xcalloc(1, sizeof *v);
+	v->opt = *opt;
+	v->path = xstrdup(path);
+	register_cleanup();
+	const char *ext = extension(path);
+	if (!strcmp(path, "-")) {
+		v->kind = Y4M_STDOUT;
+		if (isatty(STDOUT_FILENO))
+			die_usage("standard output is a terminal: use -o FILE.mp4, -o frames/%%05d.png, or a pipe (| mpv -)");
+		v->stream = stdout;
+		setvbuf(stdout, NULL, _IOFBF, 1 << 20);
+	} else if (!strcasecmp(ext, "mp4") || !strcasecmp(ext, "mkv") || !strcasecmp(ext, "mov")) {
+		v->kind = FFMPEG;
+		if ((opt->width | opt->height) & 1)
+			die_usage("%s: H.264 needs an even width and height, not %dx%d", path, opt->width, opt->height);
+	} else if (imageio_can_write(path)) {
+		v->kind = IMAGES;
+		bool ok;
+		bool pattern = is_pattern(path, &ok);
+		if (!ok)
+			die_input(path, 0, "a frame file name takes one %%d (e.g. frames/%%05d.png) and no other %% conversion");
+		if (!pattern && opt->frames > 1)
+			die_input(path, 0, "%ld frames need a file name pattern with %%d, e.g. frames/%%05d.png", opt->frames);
+		v->single = !pattern;
+		char *first = frame_name(v, 0);
+		check_writable(first);
+		free(first);
+		done_paths = xcalloc((size_t)opt->frames + 1, sizeof *done_paths);
+	} else
+		die_input(path, 0, "unknown output type '.%s' (use -, .mp4, .mkv, .mov, or images .png .exr .tif .jpg)", ext);
+	if (v->kind != IMAGES) {
+		size_t cw = (size_t)(opt->width + 1) / 2, chh = (size_t)(opt->height + 1) / 2;
+		v->yuv = xmalloc((size_t)opt->width * opt->height + 2 * cw * chh);
+	}
+	if (v->kind == FFMPEG)
+		start_ffmpeg(v);
+	if (v->kind != IMAGES)
+		write_y4m_header(v);
+	return v;
+}
+
+/* BT.601 limited range, chroma from 2x2 averages (centred, "420jpeg").
+ * Whole 2x2 blocks take the fast branch-free loop; a last odd column or
+ * row averages the pixels it has. */
+static unsigned char chroma_u(int r, int g, int b)
+{
+	return (unsigned char)(((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
+}
+
+static unsigned char chroma_v(int r, int g, int b)
+{
+	return (unsigned char)(((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+}
+
+/* -O3 for this function only, so that GCC vectorises it: 4.3% of
+ * iface-render's CPU time at -O2, 1.5% so (1280x720, the woman) */
+__attribute__((optimize("O3"))) static void rgba_to_yuv420(const unsigned char *rgba, int w, int h, unsigned char *out)
+{
+	int cw = (w + 1) / 2, ch = (h + 1) / 2;
+	unsigned char *Y = out, *U = out + (size_t)w * h, *V = U + (size_t)cw * ch;
+	for (size_t i = 0, n = (size_t)w * h; i < n; i++) {
+		const unsigned char *p = rgba + 4 * i;
+		Y[i] = (unsigned char)(((66 * p[0] + 129 * p[1] + 25 * p[2] + 128) >> 8) + 16);
+	}
+	for (int y = 0; y < ch; y++) {
+		const unsigned char *p0 = rgba + (size_t)(2 * y) * w * 4;
+		const unsigned char *p1 = 2 * y + 1 < h ? p0 + (size_t)w * 4 : p0;
+		unsigned char *u = U + (size_t)y * cw, *v = V + (size_t)y * cw;
+		int rows = 2 * y + 1 < h ? 2 : 1;
+		if (rows == 2)
+			for (int x = 0; x < w / 2; x++) {
+				const unsigned char *a = p0 + 8 * x, *b = p1 + 8 * x;
+				int r = (a[0] + a[4] + b[0] + b[4] + 2) >> 2;
+				int g = (a[1] + a[5] + b[1] + b[5] + 2) >> 2;
+				int bl = (a[2] + a[6] + b[2] + b[6] + 2) >> 2;
+				u[x] = chroma_u(r, g, bl);
+				v[x] = chroma_v(r, g, bl);
+			}
+		else
+			for (int x = 0; x < w / 2; x++) {
+				const unsigned char *a = p0 + 8 * x;
+				int r = (a[0] + a[4] + 1) >> 1, g = (a[1] + a[5] + 1) >> 1, bl = (a[2] + a[6] + 1) >> 1;
+				u[x] = chroma_u(r, g, bl);
+				v[x] = chroma_v(r, g, bl);
+			}
+		if (w & 1) {
+			const unsigned char *a = p0 + 4 * (w - 1), *b = p1 + 4 * (w - 1);
+			int n = rows;
+			int r = (a[0] + (rows == 2 ? b[0] : 0) + n / 2) / n;
+			int g = (a[1] + (rows == 2 ? b[1] : 0) + n / 2) / n;
+			int bl = (a[2] + (rows == 2 ? b[2] : 0) + n / 2) / n;
+			u[cw - 1] = chroma_u(r, g, bl);
+			v[cw - 1] = chroma_v(r, g, bl);
+		}
+	}
+}
+
+static void write_image(struct video *v, long n, const unsigned char *rgba)
+{
+	char *name = frame_name(v, n);
+	char tmp[PATH_MAX];
+	snprintf(tmp, sizeof tmp, "%s.tmp.%ld", name, (long)getpid());
+	sigset_t old;
+	block_signals(&old);
+	set_temp(tmp);
+	sigprocmask(SIG_SETMASK, &old, NULL);
+	char err[512];
+	if (!imageio_write(tmp, name, v->opt.width, v->opt.height, rgba, v->opt.alpha, err, sizeof err))
+		die_input(name, 0, "cannot write: %s", err);
+	block_signals(&old);
+	if (rename(tmp, name) < 0) {
+		int e = errno;
+		sigprocmask(SIG_SETMASK, &old, NULL);
+		errno = e;
+		die_errno("cannot write %s", name);
+	}
+	temp_path[0] = '\0';
+	if (ndone < v->opt.frames + 1)
+		done_paths[ndone++] = name;
+	sigprocmask(SIG_SETMASK, &old, NULL);
+}
+
+void video_frame(struct video *v, long n, const unsigned char *rgba)
+{
+	if (v->kind == IMAGES) {
+		write_image(v, n, rgba);
+		return;
+	}
+	int w = v->opt.width, h = v->opt.height;
+	size_t cw = (size_t)(w + 1) / 2, ch = (size_t)(h + 1) / 2;
+	size_t size = (size_t)w * h + 2 * cw * ch;
+	rgba_to_yuv420(rgba, w, h, v->yuv);
+	/* flushed: the whole frame goes now, not its tail with the next one
+	 * (a player shows it as soon as it is complete) */
+	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size || fflush(v->stream) != 0)
+		die_errno(v->kind == FFMPEG ? "cannot write to ffmpeg" : "cannot write to standard output");
+}
+
+void video_close(struct video *v)
+{
+	if (v->kind == Y4M_STDOUT) {
+		if (fflush(stdout) != 0)
+			die_errno("cannot write to standard output");
+	} else if (v->kind == FFMPEG) {
+		if (fclose(v->stream) != 0)
+			die_errno("cannot write to ffmpeg");
+		int status;
+		while (waitpid(v->child, &status, 0) < 0 && errno == EINTR)
+			;
+		cleanup_child = 0;
+		if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+			die("ffmpeg failed (%s %d) writing %s", WIFEXITED(status) ? "exit status" : "signal",
+			    WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), v->path);
+		sigset_t old;
+		block_signals(&old);
+		if (rename(temp_path, v->path) < 0)
+			die_errno("cannot write %s", v->path);
+		temp_path[0] = '\0';
+		sigprocmask(SIG_SETMASK, &old, NULL);
+	}
+	committed = true;
+	for (long i = 0; i < ndone; i++)
+		free(done_paths[i]);
+	free(done_paths);
+	done_paths = NULL;
+	ndone = 0;
+	free(v->yuv);
+	free(v->path);
+	free(v);
+}

@@ -1,0 +1,60 @@
+/* mapfile.c - whole files mapped or read (see mapfile.h). */
+#include "util/mapfile.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "util/die.h"
+
+bool mapfile_open(struct mapfile *m, const char *path)
+{
+	memset(m, 0, sizeof *m);
+	int fd = open(path, O_RDONLY);
+	if (fd < 0)
+		return false;
+	struct stat st;
+	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+		void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+		if (p != MAP_FAILED) {
+			close(fd);
+			m->data = p;
+			m->size = (size_t)st.st_size;
+			m->mapped = true;
+			return true;
+		}
+	}
+	size_t cap = 1 << 16, n = 0;
+	unsigned char *d = xmalloc(cap);
+	ssize_t got;
+	while ((got = read(fd, d + n, cap - n)) > 0 || (got < 0 && errno == EINTR)) {
+		if (got < 0)
+			continue;
+		n += (size_t)got;
+		if (n == cap)
+			d = xrealloc(d, cap *= 2);
+	}
+	int err = errno;
+	close(fd);
+	if (got < 0) {
+		free(d);
+		errno = err;
+		return false;
+	}
+	m->data = d;
+	m->size = n;
+	return true;
+}
+
+void mapfile_close(struct mapfile *m)
+{
+	if (m->mapped)
+		munmap((void *)m->data, m->size);
+	else
+		free((void *)m->data);
+	memset(m, 0, sizeof *m);
+}
