@@ -191,15 +191,6 @@ static size_t pron_to_list(const struct pron *pron, const size_t *origin, char *
 	return n;
 }
 
-size_t align_request_phones(const struct align_request *req, char ***phones)
-{
-	struct pron pron = { 0 };
-	transcript_pron(req, &pron);
-	size_t n = pron_to_list(&pron, NULL, phones, NULL);
-	pron_free(&pron);
-	return n;
-}
-
 /* A model whose phones are ARPAbet (the CMU Sphinx English model). */
 static bool english_model(const struct hmm_set *set) { return strcmp(set->frontend, "sphinx") == 0; }
 
@@ -437,19 +428,41 @@ static void adapt_winner(struct job *j, const struct mllr_options *opt, char *no
 	snprintf(note, note_size, "adapt=mllr rounds=%d classes=%s frames=%.0f", done, kinds[0] ? kinds : "-", frames);
 }
 
-void align_request_run(struct align_request *req, struct phone_seq *seq)
+/* One run's working state, from the transcript to the chosen alignment:
+ * what the steps below hand on to each other. */
+struct align_work {
+	struct pron pron;                 /* the transcript (not in free mode) */
+	struct phone_grammar grammar;     /* free mode */
+	struct model_phones *mp;          /* per model */
+	struct job *jobs;                 /* model x warp */
+	size_t njobs;
+	struct audio audio;               /* at the last model's rate, scaled to 16 bits */
+	float *energy;                    /* per frame, at that rate */
+	double duration;                  /* of the audio, seconds */
+	bool silent;                      /* free mode and nothing louder than -60 dBFS */
+	double *jac, *cmp;                /* per job: VTLN log-Jacobian, compared score */
+	size_t best;
+	double first_total;               /* the winner's first-pass log-likelihood */
+	char adapt_note[96];
+	/* CPU times (seconds): start, after the text, audio reading, after
+	 * the features, after the search, around the adaptation */
+	double t0, t_text, t_audio, t_feat, t_search, t_adapt0, t_adapt;
+};
+
+/* Prepare, 1: the transcript's phones (or free mode's grammar), the
+ * models, each model's phone list checked against it, the warning when
+ * Japanese goes through the English model. */
+static void prepare_phones(struct align_request *req, struct align_work *w)
 {
-	double t0 = now();
-	struct pron pron = { 0 };
-	struct phone_grammar grammar = { 0 };
+	w->t0 = now();
 	if (req->free_mode)
-		free_grammar(req, &grammar);
+		free_grammar(req, &w->grammar);
 	else
-		transcript_pron(req, &pron);
-	double t_text = now();
+		transcript_pron(req, &w->pron);
+	w->t_text = now();
 	align_request_load_models(req);
-	struct model_phones *mp = xcalloc(req->nmodels, sizeof *mp);
-	bool mapped = false, silent = false;
+	w->mp = xcalloc(req->nmodels, sizeof *w->mp);
+	bool mapped = false;
 	for (size_t m = 0; m < req->nmodels; m++) {
 		if (req->free_mode) {
 			free_check_model(&req->models[m]);
@@ -457,8 +470,8 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 		}
 		bool map = req->lang == ALIGN_LANG_JA && english_model(&req->models[m]);
 		mapped |= map;
-		model_phones_for(&pron, map, &mp[m]);
-		align_check_phones(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
+		model_phones_for(&w->pron, map, &w->mp[m]);
+		align_check_phones(&req->models[m], (const char *const *)w->mp[m].phones, w->mp[m].n);
 	}
 	if (mapped) {
 		const char *env = getenv("IFACE_DATADIR");
@@ -470,171 +483,227 @@ void align_request_run(struct align_request *req, struct phone_seq *seq)
 			warn("aligning Japanese with the English model (%s) through the Japanese-to-English phone map:"
 			     " less accurate than a Japanese model", ALIGN_SPHINX_EN);
 	}
+}
 
-	size_t njobs = req->nmodels * (size_t)req->nwarps;
-	double t_audio = 0;
-	struct job *jobs = xcalloc(njobs, sizeof *jobs);
-	struct audio audio = { 0 };
-	float *samples = NULL, *energy = NULL;
+/* Prepare, 2: the audio read at rate (16-bit scale), its frame energies,
+ * and the checks that it can be aligned against model m's phones. */
+static void read_audio_at(struct align_request *req, struct align_work *w, const struct mfcc_config *base, size_t m)
+{
+	audio_free(&w->audio);
+	free(w->energy);
+	double ta = now();
+	audio_read(&w->audio, req->audio_path, base->rate);
+	w->t_audio += now() - ta;
+	w->duration = audio_duration(&w->audio);
+	float *samples = w->audio.samples;
+	for (size_t i = 0; i < w->audio.count; i++)
+		samples[i] *= 32768.0f;  /* Julius works on 16-bit samples */
+	size_t T = w->audio.count < (size_t)base->window ? 0 : (w->audio.count - (size_t)base->window) / (size_t)base->shift + 1;
+	if (T == 0)
+		die_input(req->audio_path, 0, "the audio is empty or shorter than one %.0f ms frame",
+		          1000.0 * base->window / base->rate);
+	w->energy = xmalloc(sizeof(float) * T);
+	mfcc_frame_energy(base, samples, w->audio.count, w->energy);
+	float peak = w->energy[0];
+	for (size_t t = 0; t < T; t++)
+		if (w->energy[t] > peak) peak = w->energy[t];
+	/* loudest frame's RMS below -60 dBFS: nothing to align */
+	double rms_db = 10 * log10(exp(peak) / base->window) - 20 * log10(32768.0);
+	if (rms_db < -60 && req->free_mode)
+		w->silent = true;
+	else if (rms_db < -60)
+		die_input(req->audio_path, 0, "the audio is silent (loudest frame %.0f dBFS): nothing to align", rms_db);
+	long need = req->free_mode ? 0 : align_min_frames(&req->models[m], (const char *const *)w->mp[m].phones, w->mp[m].n);
+	if ((long)T < need)
+		die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
+		          w->duration, ((double)(need - 1) * base->shift + base->window) / base->rate);
+}
+
+/* Prepare, 3: one job per model and warp, with its features (the audio
+ * read again only when a model's rate differs from the previous one's). */
+static void prepare_jobs(struct align_request *req, struct align_work *w)
+{
+	w->njobs = req->nmodels * (size_t)req->nwarps;
+	w->jobs = xcalloc(w->njobs, sizeof *w->jobs);
 	int rate = 0;
-	double duration = 0;
 	for (size_t m = 0, k = 0; m < req->nmodels; m++) {
 		struct mfcc_config base;
 		mfcc_config_for_model(&base, &req->models[m]);
 		if (base.rate != rate) {
-			audio_free(&audio);
-			free(energy);
-			double ta = now();
-			audio_read(&audio, req->audio_path, base.rate);
-			t_audio += now() - ta;
+			read_audio_at(req, w, &base, m);
 			rate = base.rate;
-			duration = audio_duration(&audio);
-			samples = audio.samples;
-			for (size_t i = 0; i < audio.count; i++)
-				samples[i] *= 32768.0f;  /* Julius works on 16-bit samples */
-			size_t T = audio.count < (size_t)base.window ? 0 : (audio.count - (size_t)base.window) / (size_t)base.shift + 1;
-			if (T == 0)
-				die_input(req->audio_path, 0, "the audio is empty or shorter than one %.0f ms frame",
-				          1000.0 * base.window / base.rate);
-			energy = xmalloc(sizeof(float) * T);
-			mfcc_frame_energy(&base, samples, audio.count, energy);
-			float peak = energy[0];
-			for (size_t t = 0; t < T; t++)
-				if (energy[t] > peak) peak = energy[t];
-			/* loudest frame's RMS below -60 dBFS: nothing to align */
-			double rms_db = 10 * log10(exp(peak) / base.window) - 20 * log10(32768.0);
-			if (rms_db < -60 && req->free_mode)
-				silent = true;
-			else if (rms_db < -60)
-				die_input(req->audio_path, 0, "the audio is silent (loudest frame %.0f dBFS): nothing to align", rms_db);
-			long need = req->free_mode ? 0 : align_min_frames(&req->models[m], (const char *const *)mp[m].phones, mp[m].n);
-			if ((long)T < need)
-				die_input(req->audio_path, 0, "the audio (%.3f s) is too short for the transcript's phones (at least %.3f s)",
-				          duration, ((double)(need - 1) * base.shift + base.window) / base.rate);
 		}
 		/* all warps of the model in one pass (one spectrum per frame) */
 		struct mfcc_features *feat = xcalloc((size_t)req->nwarps, sizeof *feat);
-		mfcc_compute_warps(&base, req->warps, req->nwarps, samples, audio.count, feat);
-		for (int w = 0; w < req->nwarps; w++, k++) {
-			struct job *j = &jobs[k];
+		mfcc_compute_warps(&base, req->warps, req->nwarps, w->audio.samples, w->audio.count, feat);
+		for (int v = 0; v < req->nwarps; v++, k++) {
+			struct job *j = &w->jobs[k];
 			j->set = &req->models[m];
 			j->model_index = m;
-			j->warp = req->warps[w];
+			j->warp = req->warps[v];
 			j->cfg = base;
-			j->cfg.warp = req->warps[w];
-			j->feat = feat[w];
-			j->phones = (const char *const *)mp[m].phones;
-			j->nphones = mp[m].n;
-			j->energy = energy;
+			j->cfg.warp = req->warps[v];
+			j->feat = feat[v];
+			j->phones = (const char *const *)w->mp[m].phones;
+			j->nphones = w->mp[m].n;
+			j->energy = w->energy;
 			j->opt.beam = req->beam;
 			j->opt.duration = req->duration;
-			j->grammar = req->free_mode ? &grammar : NULL;
+			j->grammar = req->free_mode ? &w->grammar : NULL;
 			j->free_opt = req->free_opt;
 			if (req->beam > 0)
 				j->free_opt.beam = req->beam;
 		}
 		free(feat);
 	}
-	double t_feat = now();
-	pthread_t *th = xcalloc(njobs, sizeof *th);
-	for (size_t k = 1; k < njobs && !silent; k++)
-		if (pthread_create(&th[k], NULL, run_job, &jobs[k]) != 0)
+	w->t_feat = now();
+}
+
+/* Run: every job, the first on this thread and the others on their own. */
+static void run_jobs(struct align_work *w)
+{
+	pthread_t *th = xcalloc(w->njobs, sizeof *th);
+	for (size_t k = 1; k < w->njobs && !w->silent; k++)
+		if (pthread_create(&th[k], NULL, run_job, &w->jobs[k]) != 0)
 			die("cannot start a decoding thread");
-	if (silent)
-		silent_result(&jobs[0].res, jobs[0].feat.nframes);
+	if (w->silent)
+		silent_result(&w->jobs[0].res, w->jobs[0].feat.nframes);
 	else
-		run_job(&jobs[0]);
-	for (size_t k = 1; k < njobs && !silent; k++)
+		run_job(&w->jobs[0]);
+	for (size_t k = 1; k < w->njobs && !w->silent; k++)
 		pthread_join(th[k], NULL);
 	free(th);
+	w->t_search = now();
+}
 
-	double t_search = now();
-	double *jac = xcalloc(njobs, sizeof *jac);
-	if (!silent)
-		vtln_jacobians(jobs, njobs, jac);
+/* Choose: the best comparable score (log-likelihood plus the VTLN
+ * Jacobian; free mode's at a common language-model weight), adapted if
+ * asked, its phones named in the transcript's phone set. */
+static void choose_winner(struct align_request *req, struct align_work *w)
+{
+	size_t njobs = w->njobs;
+	struct job *jobs = w->jobs;
+	w->jac = xcalloc(njobs, sizeof *w->jac);
+	if (!w->silent)
+		vtln_jacobians(jobs, njobs, w->jac);
 	/* free mode: the models' own language-model weights may differ, so
 	 * they are compared at the largest of them */
 	double lmw = 0;
 	for (size_t k = 0; k < njobs && req->free_mode; k++)
 		lmw = fmax(lmw, free_lm_weight(&req->free_opt, jobs[k].set));
-	double *cmp = xcalloc(njobs, sizeof *cmp);
+	w->cmp = xcalloc(njobs, sizeof *w->cmp);
 	for (size_t k = 0; k < njobs; k++)
-		cmp[k] = (req->free_mode ? free_compare_score(&jobs[k].res, &req->free_opt, jobs[k].set, lmw) : jobs[k].res.total) + jac[k];
+		w->cmp[k] = (req->free_mode ? free_compare_score(&jobs[k].res, &req->free_opt, jobs[k].set, lmw) : jobs[k].res.total) + w->jac[k];
 	size_t best = 0;
-	for (size_t k = 1; k < njobs && !silent; k++)
-		if (cmp[k] > cmp[best])
+	for (size_t k = 1; k < njobs && !w->silent; k++)
+		if (w->cmp[k] > w->cmp[best])
 			best = k;
-	char adapt_note[96] = "";
-	double t_adapt0 = now(), first_total = jobs[best].res.total;   /* the candidate lines': the first pass's */
+	w->best = best;
+	w->t_adapt0 = now();
+	w->first_total = jobs[best].res.total;   /* the candidate lines': the first pass's */
 	bool adapt = req->adapt == ALIGN_ADAPT_DEFAULT ? req->free_mode : req->adapt != 0;
-	if (adapt && !silent && !jobs[best].res.fallback) {
+	if (adapt && !w->silent && !jobs[best].res.fallback) {
 		if (mllr_supported(jobs[best].set))
-			adapt_winner(&jobs[best], &req->adapt_opt, adapt_note, sizeof adapt_note);
+			adapt_winner(&jobs[best], &req->adapt_opt, w->adapt_note, sizeof w->adapt_note);
 		else if (req->adapt == 1)
 			warn("--adapt: the model %s has no Gaussians of its own (CMU Sphinx): not adapted",
 			     base_name(req->model_paths[jobs[best].model_index]));
 	}
-	double t_adapt = now();
-	if (mp[jobs[best].model_index].origin)
-		relabel_japanese(&jobs[best].res, &mp[jobs[best].model_index], &pron);
-	const struct job *j = &jobs[best];
-	const struct align_result *r = &j->res;
-	if (r->fallback && !req->free_mode)
-		warn("no Viterbi path within the widest beam: phones spread evenly over the speech (check the transcript)");
-	if (!req->quiet && !req->free_mode)
-		report_bad(r, &j->cfg);
+	w->t_adapt = now();
+	if (w->mp[jobs[best].model_index].origin)
+		relabel_japanese(&jobs[best].res, &w->mp[jobs[best].model_index], &w->pron);
+}
 
+/* Report, 1: the winner as a phone sequence with its meta lines (the
+ * decoder's settings in free mode, the winner, adaptation, candidates). */
+static void report_sequence(const struct align_request *req, const struct align_work *w, struct phone_seq *seq)
+{
+	const struct job *j = &w->jobs[w->best];
+	const struct align_result *r = &j->res;
 	phonemes_init(seq);
 	double half = 0.5 * (j->cfg.window - j->cfg.shift);
 	for (size_t i = 0; i < r->count; i++) {
 		const struct align_seg *g = &r->segs[i];
 		double start = i == 0 ? 0 : (g->first * (double)j->cfg.shift + half) / j->cfg.rate;
-		double end = i + 1 < r->count ? (r->segs[i + 1].first * (double)j->cfg.shift + half) / j->cfg.rate : duration;
+		double end = i + 1 < r->count ? (r->segs[i + 1].first * (double)j->cfg.shift + half) / j->cfg.rate : w->duration;
 		phonemes_add(seq, start, end, g->name);
 		seq->phones[seq->count - 1].score = g->score;
 		seq->phones[seq->count - 1].has_score = true;
 	}
 	if (req->free_mode)
 		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f contexts=%s beam=%.0f%s",
-		                  grammar.source, free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty,
+		                  w->grammar.source, free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty,
 		                  req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
-		                  silent ? " silent=yes" : "");
+		                  w->silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
-	if (adapt_note[0])
-		phonemes_add_meta(seq, "%s", adapt_note);
-	if (njobs > 1 && !silent) {
-		for (size_t k = 0; k < njobs; k++) {
+	if (w->adapt_note[0])
+		phonemes_add_meta(seq, "%s", w->adapt_note);
+	if (w->njobs > 1 && !w->silent) {
+		for (size_t k = 0; k < w->njobs; k++) {
 			char compared[48] = "";   /* free mode: the score at the common weight */
 			if (req->free_mode)
-				snprintf(compared, sizeof compared, " compared=%.1f", cmp[k] - jac[k]);
+				snprintf(compared, sizeof compared, " compared=%.1f", w->cmp[k] - w->jac[k]);
 			phonemes_add_meta(seq, "candidate=%s warp=%.2f loglik=%.1f jacobian=%.1f%s",
-			                  base_name(req->model_paths[jobs[k].model_index]), jobs[k].warp,
-			                  k == best ? first_total : jobs[k].res.total, jac[k],
+			                  base_name(req->model_paths[w->jobs[k].model_index]), w->jobs[k].warp,
+			                  k == w->best ? w->first_total : w->jobs[k].res.total, w->jac[k],
 			                  compared);
 		}
 	}
+}
 
-	if (req->timing)
-		fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio read %.2f ms, features %.2f ms, search %.2f ms"
-		        " (%zu decodings, %.3f ms per second of audio per decoding), adaptation %.2f ms, back-pointers %.1f MB\n",
-		        progname(), duration, 1e3 * (t_text - t0), 1e3 * req->load_seconds,
-		        1e3 * t_audio, 1e3 * (t_feat - t_text - req->load_seconds - t_audio), 1e3 * (t_search - t_feat), njobs,
-		        1e3 * (t_search - t_text - req->load_seconds - t_audio) / (duration > 0 ? duration : 1) / (double)njobs,
-		        1e3 * (t_adapt - t_adapt0), r->peak_bytes / 1e6);
-	free(jac);
-	free(cmp);
-	for (size_t k = 0; k < njobs; k++) {
-		mfcc_features_free(&jobs[k].feat);
-		align_result_free(&jobs[k].res);
+/* Report, 2: the warnings on stderr (fallback, badly scoring phones) and
+ * with --timing the CPU time of each step. */
+static void report_warnings(const struct align_request *req, const struct align_work *w)
+{
+	const struct job *j = &w->jobs[w->best];
+	if (j->res.fallback && !req->free_mode)
+		warn("no Viterbi path within the widest beam: phones spread evenly over the speech (check the transcript)");
+	if (!req->quiet && !req->free_mode)
+		report_bad(&j->res, &j->cfg);
+}
+
+static void report_timing(const struct align_request *req, const struct align_work *w)
+{
+	if (!req->timing)
+		return;
+	double duration = w->duration;
+	fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio read %.2f ms, features %.2f ms, search %.2f ms"
+	        " (%zu decodings, %.3f ms per second of audio per decoding), adaptation %.2f ms, back-pointers %.1f MB\n",
+	        progname(), duration, 1e3 * (w->t_text - w->t0), 1e3 * req->load_seconds,
+	        1e3 * w->t_audio, 1e3 * (w->t_feat - w->t_text - req->load_seconds - w->t_audio), 1e3 * (w->t_search - w->t_feat), w->njobs,
+	        1e3 * (w->t_search - w->t_text - req->load_seconds - w->t_audio) / (duration > 0 ? duration : 1) / (double)w->njobs,
+	        1e3 * (w->t_adapt - w->t_adapt0), w->jobs[w->best].res.peak_bytes / 1e6);
+}
+
+static void align_work_free(const struct align_request *req, struct align_work *w)
+{
+	free(w->jac);
+	free(w->cmp);
+	for (size_t k = 0; k < w->njobs; k++) {
+		mfcc_features_free(&w->jobs[k].feat);
+		align_result_free(&w->jobs[k].res);
 	}
-	free(jobs);
+	free(w->jobs);
 	for (size_t m = 0; m < req->nmodels; m++)
-		model_phones_free(&mp[m]);
-	free(mp);
-	pron_free(&pron);
-	phone_grammar_free(&grammar);
-	free(energy);
-	audio_free(&audio);
+		model_phones_free(&w->mp[m]);
+	free(w->mp);
+	pron_free(&w->pron);
+	phone_grammar_free(&w->grammar);
+	free(w->energy);
+	audio_free(&w->audio);
+}
+
+void align_request_run(struct align_request *req, struct phone_seq *seq)
+{
+	struct align_work w = { 0 };
+	prepare_phones(req, &w);
+	prepare_jobs(req, &w);
+	run_jobs(&w);
+	choose_winner(req, &w);
+	report_warnings(req, &w);
+	report_sequence(req, &w, seq);
+	report_timing(req, &w);
+	align_work_free(req, &w);
 }
 
 void align_request_free(struct align_request *req)

@@ -86,10 +86,6 @@ void align_request_load_models(struct align_request *req);
 void align_request_info(const struct align_request *req, FILE *out);
 /* "ja" or "en"; dies naming option otherwise. */
 void align_request_lang(struct align_request *req, const char *option, const char *lang);
-/* The transcript as a phone list ("|" = optional pause) in the phone set
- * of its language: pointers into *storage, which the caller frees with
- * free(). */
-size_t align_request_phones(const struct align_request *req, char ***phones);
 /* Everything: read the audio, align with every model x warp, fill seq
  * with the winner (meta: model=, warp=, loglik=). */
 void align_request_run(struct align_request *req, struct phone_seq *seq);
