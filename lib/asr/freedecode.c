@@ -476,15 +476,55 @@ static const float *lm_row(struct lm_cache *c, const struct phone_grammar *g, in
 	return c->mem + (size_t)*r * (size_t)g->n;
 }
 
-/* A pseudo-state's log-likelihood, once a frame: the mean of the best
- * PSEUDO_BEST of its states' (Julius' "-iwcd1 best N"). */
-static float pseudo_loglik(struct hmm_scorer *sc, const struct net *n, int p, long t, long *stamp, float *cache)
+/* One decoding's search (after Julius' FSBeam, the work area of its
+ * first pass): the network, the two token sets of the frame before and
+ * the frame being made, the nodes holding tokens, the entry points that
+ * exits reach, the unit-level back-pointer records, and the caches of the
+ * state and language-model scores.  A frame is made in three phases:
+ * search_exits (the exits of frame t-1 within the beam into the entry
+ * points of their successors), search_propagate (the tokens within each
+ * node, and into the nodes just entered) and search_prune (the beam, and
+ * the list of nodes that still hold tokens); search_backtrace writes the
+ * best path at the end. */
+struct search {
+	const struct hmm_set *set;
+	const struct phone_grammar *g;
+	const struct free_options *opt;
+	double beam, lmw;
+	struct net net;
+	struct hmm_scorer sc;
+	long t;                          /* the frame being made */
+	int *state_id;                   /* global state -> the model's state */
+	int *state_set;                  /* global state -> its pseudo-state set, -1: its own */
+	long *pstamp;                    /* per pseudo-state set: frame its cache is for */
+	float *pcache;
+	struct token *cur, *nxt;         /* frame t-1's tokens, frame t's */
+	double best, best_prev;          /* the best token of frame t, of t-1 */
+	int *active, nactive;            /* nodes holding tokens */
+	int *todo, ntodo, nold;          /* nodes to visit at t; the first nold hold tokens */
+	long *stamp;                     /* per node: frame it was put on todo */
+	int *exmade;                     /* per node: its exit's record at t, -1: none yet */
+	struct record *exr;              /* per node: its best exit at t-1 */
+	double *ep_score;                /* per entry group: the best entry at t */
+	int *ep_from, *ep_list, nepl;    /* and the node it came from; the groups reached */
+	double *ubest;                   /* per unit and right context: the best exit (bigram) */
+	int *unode, *ulist, nul;         /* and its node; the units that exited */
+	bool *utouched;
+	struct lm_cache lmc;
+	struct record *recs;             /* back-pointer records */
+	size_t nrec, rcap;
+};
+
+/* A pseudo-state set's log-likelihood at frame t, once a frame: the mean
+ * of the best PSEUDO_BEST of its states' (Julius' "-iwcd1 best N"). */
+static float pseudo_loglik(struct search *s, int p)
 {
-	if (stamp[p] != t) {
+	const struct net *n = &s->net;
+	if (s->pstamp[p] != s->t) {
 		float top[PSEUDO_BEST];   /* descending */
 		int k = 0;
 		for (int i = n->pset_start[p]; i < n->pset_start[p + 1]; i++) {
-			float l = hmm_scorer_state(sc, n->pset_mem[i]);
+			float l = hmm_scorer_state(&s->sc, n->pset_mem[i]);
 			int j;
 			if (k < PSEUDO_BEST)
 				j = k++;
@@ -499,296 +539,374 @@ static float pseudo_loglik(struct hmm_scorer *sc, const struct net *n, int p, lo
 		float sum = 0;
 		for (int j = 0; j < k; j++)
 			sum += top[j];
-		stamp[p] = t;
-		cache[p] = sum / (float)k;
+		s->pstamp[p] = s->t;
+		s->pcache[p] = sum / (float)k;
 	}
-	return cache[p];
+	return s->pcache[p];
 }
 
-void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const float *frames, size_t T,
-                 const struct free_options *opt, struct align_result *out)
+/* Global state v's log-likelihood at the current frame: its model state's
+ * (cached per frame by the scorer), or its pseudo-state set's. */
+static inline float state_loglik(struct search *s, int v)
 {
-	memset(out, 0, sizeof *out);
-	double beam = free_beam(opt, set), lmw = free_lm_weight(opt, set);
-	struct net net;
-	net_build(&net, set, g, opt->pseudo_contexts);
-	const struct node *nodes = net.nodes;
-	const struct hmmloc *loc = net.loc;
-	int nn = net.nnode, S = net.S;
-	int *state_id = xmalloc(sizeof(int) * (size_t)(S > 0 ? S : 1));
-	int *state_set = xmalloc(sizeof(int) * (size_t)(S > 0 ? S : 1));
-	for (int k = 0; k < nn; k++)
-		for (int s = 0; s < nodes[k].nem; s++) {
-			int ph = s >= nodes[k].split, ls = s - (ph ? nodes[k].split : 0);
-			state_id[nodes[k].base + s] = set->models[nodes[k].hmm[ph]].state[ls];
-			state_set[nodes[k].base + s] = ph == nodes[k].nph - 1 ? nodes[k].pset[ls] : -1;
+	return s->state_set[v] < 0 ? hmm_scorer_state(&s->sc, s->state_id[v]) : pseudo_loglik(s, s->state_set[v]);
+}
+
+static void search_init(struct search *s, const struct hmm_set *set, const struct phone_grammar *g,
+                        const struct free_options *opt)
+{
+	memset(s, 0, sizeof *s);
+	s->set = set;
+	s->g = g;
+	s->opt = opt;
+	s->beam = free_beam(opt, set);
+	s->lmw = free_lm_weight(opt, set);
+	net_build(&s->net, set, g, opt->pseudo_contexts);
+	const struct net *n = &s->net;
+	int nn = n->nnode, S = n->S;
+	s->state_id = xmalloc(sizeof(int) * (size_t)(S > 0 ? S : 1));
+	s->state_set = xmalloc(sizeof(int) * (size_t)(S > 0 ? S : 1));
+	for (int k = 0; k < nn; k++) {
+		const struct node *nd = &n->nodes[k];
+		for (int v = 0; v < nd->nem; v++) {
+			int ph = v >= nd->split, ls = v - (ph ? nd->split : 0);
+			s->state_id[nd->base + v] = set->models[nd->hmm[ph]].state[ls];
+			s->state_set[nd->base + v] = ph == nd->nph - 1 ? nd->pset[ls] : -1;
 		}
-	long *pstamp = xmalloc(sizeof(long) * (size_t)(net.npset + 1));
-	float *pcache = xmalloc(sizeof(float) * (size_t)(net.npset + 1));
-	for (int i = 0; i < net.npset; i++)
-		pstamp[i] = -1;
-#define STATE_LOGLIK(v, t) (state_set[v] < 0 ? hmm_scorer_state(&sc, state_id[v]) : pseudo_loglik(&sc, &net, state_set[v], (long)(t), pstamp, pcache))
-	size_t ngr = (size_t)net.ngroup + 1;
-	double *ep_score = xmalloc(sizeof(double) * ngr);
-	int *ep_from = xmalloc(sizeof(int) * ngr), *ep_list = xmalloc(sizeof(int) * ngr);
+	}
+	s->pstamp = xmalloc(sizeof(long) * (size_t)(n->npset + 1));
+	s->pcache = xmalloc(sizeof(float) * (size_t)(n->npset + 1));
+	for (int i = 0; i < n->npset; i++)
+		s->pstamp[i] = -1;
+	size_t ngr = (size_t)n->ngroup + 1;
+	s->ep_score = xmalloc(sizeof(double) * ngr);
+	s->ep_from = xmalloc(sizeof(int) * ngr);
+	s->ep_list = xmalloc(sizeof(int) * ngr);
 	for (size_t e = 0; e < ngr; e++)
-		ep_score[e] = -INFINITY;
-	int *active = xmalloc(sizeof(int) * (size_t)(nn + 1)), *todo = xmalloc(sizeof(int) * (size_t)(nn + 1));
-	long *stamp = xmalloc(sizeof(long) * (size_t)(nn + 1));
-	int *exmade = xmalloc(sizeof(int) * (size_t)(nn + 1));
-	struct record *exr = xmalloc(sizeof(struct record) * (size_t)(nn + 1));
+		s->ep_score[e] = -INFINITY;
+	s->active = xmalloc(sizeof(int) * (size_t)(nn + 1));
+	s->todo = xmalloc(sizeof(int) * (size_t)(nn + 1));
+	s->stamp = xmalloc(sizeof(long) * (size_t)(nn + 1));
+	s->exmade = xmalloc(sizeof(int) * (size_t)(nn + 1));
+	s->exr = xmalloc(sizeof(struct record) * (size_t)(nn + 1));
 	for (int k = 0; k < nn; k++)
-		stamp[k] = -1;
-	int nactive = 0;
-	double *ubest = xmalloc(sizeof(double) * (size_t)g->n * PH_MAX);
-	int *unode = xmalloc(sizeof(int) * (size_t)g->n * PH_MAX), *ulist = xmalloc(sizeof(int) * (size_t)g->n);
-	bool *utouched = xcalloc((size_t)g->n, sizeof *utouched);
+		s->stamp[k] = -1;
+	s->ubest = xmalloc(sizeof(double) * (size_t)g->n * PH_MAX);
+	s->unode = xmalloc(sizeof(int) * (size_t)g->n * PH_MAX);
+	s->ulist = xmalloc(sizeof(int) * (size_t)g->n);
+	s->utouched = xcalloc((size_t)g->n, sizeof *s->utouched);
 	for (size_t k = 0; k < (size_t)g->n * PH_MAX; k++)
-		ubest[k] = -INFINITY;
+		s->ubest[k] = -INFINITY;
+	lm_cache_init(&s->lmc, g);
+	s->cur = tokens_alloc(S);
+	s->nxt = tokens_alloc(S);
+	hmm_scorer_init(&s->sc, set);
+}
 
-	struct lm_cache lmc;
-	lm_cache_init(&lmc, g);
-	struct token *cur = tokens_alloc(S), *nxt = tokens_alloc(S);
-	struct record *recs = NULL;
-	size_t nrec = 0, rcap = 0;
-	struct hmm_scorer sc;
-	hmm_scorer_init(&sc, set);
+static void search_free(struct search *s)
+{
+	free(s->recs);
+	free(s->state_id);
+	free(s->state_set);
+	free(s->pstamp);
+	free(s->pcache);
+	free(s->ep_score);
+	free(s->ep_from);
+	free(s->ep_list);
+	free(s->active);
+	free(s->todo);
+	free(s->stamp);
+	free(s->exmade);
+	free(s->exr);
+	free(s->lmc.row);
+	free(s->lmc.mem);
+	free(s->ubest);
+	free(s->unode);
+	free(s->ulist);
+	free(s->utouched);
+	net_free(&s->net);
+	free(s->cur);
+	free(s->nxt);
+	hmm_scorer_free(&s->sc);
+}
 
-	/* frame 0: silB's entry states */
-	int g0 = net.ep_group[(size_t)net.sil * (size_t)g->n + (size_t)g->silb];
-	double best = -INFINITY;
-	hmm_scorer_frame(&sc, 0, frames);
-	for (int k = g0 < 0 ? 0 : net.group_first[g0]; g0 >= 0 && k < net.group_first[g0] + net.group_count[g0]; k++) {
-		const struct hmmloc *h0 = &loc[nodes[k].hmm[0]];
-		for (int s = 0; s < h0->n; s++)
-			if (h0->entry[s] > -INFINITY) {
-				int v = nodes[k].base + s;
-				double l = STATE_LOGLIK(v, 0);
-				cur[v].score = h0->entry[s] + l;
-				cur[v].ac = l;
-				cur[v].acmid = 0;
-				cur[v].mid = -1;
-				cur[v].rec = -1;
-				if (cur[v].score > best) best = cur[v].score;
+/* Frame 0: silB's entry states. */
+static void search_start(struct search *s, const float *x)
+{
+	const struct net *n = &s->net;
+	int g0 = n->ep_group[(size_t)n->sil * (size_t)s->g->n + (size_t)s->g->silb];
+	s->t = 0;
+	s->best = -INFINITY;
+	hmm_scorer_frame(&s->sc, 0, x);
+	for (int k = g0 < 0 ? 0 : n->group_first[g0]; g0 >= 0 && k < n->group_first[g0] + n->group_count[g0]; k++) {
+		const struct node *nd = &n->nodes[k];
+		const struct hmmloc *h0 = &n->loc[nd->hmm[0]];
+		for (int j = 0; j < h0->n; j++)
+			if (h0->entry[j] > -INFINITY) {
+				int v = nd->base + j;
+				double l = state_loglik(s, v);
+				s->cur[v] = (struct token){ h0->entry[j] + l, l, 0, -1, -1 };
+				if (s->cur[v].score > s->best) s->best = s->cur[v].score;
 			}
-		active[nactive++] = k;
+		s->active[s->nactive++] = k;
 	}
-	for (size_t t = 1; t < T; t++) {
-		hmm_scorer_frame(&sc, (long)t, frames + t * (size_t)set->dim);
-		double best_prev = best;
-		/* exits at frame t-1 within the beam, into the entry points of their successors */
-		int ntodo = 0, nepl = 0, nul = 0, nold = nactive;   /* todo[0..nold-1]: nodes holding tokens */
-		for (int a = 0; a < nactive; a++) {
-			int p = active[a];
-			const struct node *np = &nodes[p];
-			const struct hmmloc *hl = &loc[np->hmm[np->nph - 1]];
-			int off = np->nph == 2 ? np->split : 0;
-			stamp[p] = (long)t;
-			todo[ntodo++] = p;
-			exmade[p] = -1;
-			double e = -INFINITY;
-			int bs = -1;
-			for (int s = 0; s < hl->n; s++) {
-				double x = cur[np->base + off + s].score + hl->exit[s];
-				if (x > e) { e = x; bs = np->base + off + s; }
-			}
-			if (bs < 0 || e < best_prev - beam)
-				continue;
-			exr[p] = (struct record){ p, cur[bs].rec, (long)t - 1, cur[bs].mid, cur[bs].ac, cur[bs].acmid };
-			if (g->trigram) {
-				/* the language model depends on the unit before too: this
-				 * node's exit into each successor it leads to */
-				int u = np->unit, w = cur[bs].rec >= 0 ? nodes[recs[cur[bs].rec].node].unit : -1;
-				const float *lp = lm_row(&lmc, g, w, u);
-				size_t lbase = (size_t)net.last[u] * (size_t)g->n;
-				for (int s = net.succ_start[u]; s < net.succ_start[u + 1]; s++) {
-					int v = net.succ[s];
-					int ep = net.ep_group[lbase + (size_t)v];
-					if (!(np->rmask >> net.first[v] & 1) || ep < 0)
-						continue;
-					double x = e + lmw * lp[v] + opt->penalty;
-					if (x < best_prev - beam)
-						continue;
-					if (ep_score[ep] == -INFINITY)
-						ep_list[nepl++] = ep;
-					if (x > ep_score[ep]) { ep_score[ep] = x; ep_from[ep] = p; }
-				}
-				continue;
-			}
-			/* the unit's best exit for each right context */
-			double *ub = ubest + (size_t)np->unit * PH_MAX;
-			int *un = unode + (size_t)np->unit * PH_MAX;
-			if (!utouched[np->unit]) {
-				utouched[np->unit] = true;
-				ulist[nul++] = np->unit;
-			}
-			for (uint64_t m = np->rmask; m; m &= m - 1) {
-				int r = __builtin_ctzll(m);
-				if (e > ub[r]) { ub[r] = e; un[r] = p; }
-			}
+}
+
+/* An entry into group ep with score x from node p (the best one wins). */
+static void enter_group(struct search *s, int ep, double x, int p)
+{
+	if (s->ep_score[ep] == -INFINITY)
+		s->ep_list[s->nepl++] = ep;
+	if (x > s->ep_score[ep]) {
+		s->ep_score[ep] = x;
+		s->ep_from[ep] = p;
+	}
+}
+
+/* The exits at frame t-1 within the beam, into the entry points of their
+ * successors (with the trigram: each node's own; with the bigram: each
+ * unit's best exit per right context first); the nodes holding tokens and
+ * those entered go on todo. */
+static void search_exits(struct search *s)
+{
+	const struct net *n = &s->net;
+	const struct phone_grammar *g = s->g;
+	double floor_ = s->best_prev - s->beam, pen = s->opt->penalty;
+	s->ntodo = s->nepl = s->nul = 0;
+	s->nold = s->nactive;
+	for (int a = 0; a < s->nactive; a++) {
+		int p = s->active[a];
+		const struct node *np = &n->nodes[p];
+		const struct hmmloc *hl = &n->loc[np->hmm[np->nph - 1]];
+		int off = np->nph == 2 ? np->split : 0;
+		s->stamp[p] = s->t;
+		s->todo[s->ntodo++] = p;
+		s->exmade[p] = -1;
+		double e = -INFINITY;
+		int bs = -1;
+		for (int j = 0; j < hl->n; j++) {
+			double x = s->cur[np->base + off + j].score + hl->exit[j];
+			if (x > e) { e = x; bs = np->base + off + j; }
 		}
-		for (int k = 0; k < nul; k++) {
-			int u = ulist[k];
-			double *ub = ubest + (size_t)u * PH_MAX;
-			const int *un = unode + (size_t)u * PH_MAX;
-			size_t lbase = (size_t)net.last[u] * (size_t)g->n;
-			for (int s = net.succ_start[u]; s < net.succ_start[u + 1]; s++) {
-				int v = net.succ[s], r = net.first[v];
-				int ep = net.ep_group[lbase + (size_t)v];
-				if (ub[r] == -INFINITY || ep < 0)
+		if (bs < 0 || e < floor_)
+			continue;
+		const struct token *tb = &s->cur[bs];
+		s->exr[p] = (struct record){ p, tb->rec, s->t - 1, tb->mid, tb->ac, tb->acmid };
+		if (g->trigram) {
+			/* the language model depends on the unit before too: this
+			 * node's exit into each successor it leads to */
+			int u = np->unit, w = tb->rec >= 0 ? n->nodes[s->recs[tb->rec].node].unit : -1;
+			const float *lp = lm_row(&s->lmc, g, w, u);
+			size_t lbase = (size_t)n->last[u] * (size_t)g->n;
+			for (int k = n->succ_start[u]; k < n->succ_start[u + 1]; k++) {
+				int v = n->succ[k];
+				int ep = n->ep_group[lbase + (size_t)v];
+				if (!(np->rmask >> n->first[v] & 1) || ep < 0)
 					continue;
-				double x = ub[r] + lmw * net.succ_lp[s] + opt->penalty;
-				if (x < best_prev - beam)
-					continue;
-				if (ep_score[ep] == -INFINITY)
-					ep_list[nepl++] = ep;
-				if (x > ep_score[ep]) { ep_score[ep] = x; ep_from[ep] = un[r]; }
+				double x = e + s->lmw * lp[v] + pen;
+				if (x >= floor_)
+					enter_group(s, ep, x, p);
 			}
-			for (int r = 0; r < PH_MAX; r++)
-				ub[r] = -INFINITY;
-			utouched[u] = false;
+			continue;
 		}
-		for (int k = 0; k < nepl; k++) {
-			int ep = ep_list[k];
-			for (int q = net.group_first[ep]; q < net.group_first[ep] + net.group_count[ep]; q++)
-				if (stamp[q] != (long)t) {
-					stamp[q] = (long)t;
-					todo[ntodo++] = q;
-				}
+		/* the unit's best exit for each right context */
+		double *ub = s->ubest + (size_t)np->unit * PH_MAX;
+		int *un = s->unode + (size_t)np->unit * PH_MAX;
+		if (!s->utouched[np->unit]) {
+			s->utouched[np->unit] = true;
+			s->ulist[s->nul++] = np->unit;
 		}
-		best = -INFINITY;
-		for (int k = 0; k < ntodo; k++) {
-			int q = todo[k];
-			const struct node *nq = &nodes[q];
-			const struct hmmloc *h0 = &loc[nq->hmm[0]], *h1 = nq->nph == 2 ? &loc[nq->hmm[1]] : h0;
-			int split = nq->split;
-			const struct token *cs = cur + nq->base;
-			double entry = ep_score[nq->group];
-			int from = entry > -INFINITY ? ep_from[nq->group] : -1;
-			int erec = -1;
-			if (from >= 0) {
-				if (exmade[from] < 0)
-					exmade[from] = add_record(&recs, &nrec, &rcap, exr[from]);
-				erec = exmade[from];
-			}
-			if (k >= nold) {
-				/* a node just entered: only its entry states */
-				for (int j = 0; j < nq->nem; j++) {
-					int v = nq->base + j;
-					double sb = j < split ? entry + h0->entry[j] : -INFINITY;
-					if (sb == -INFINITY || sb < best_prev - beam) {
-						nxt[v].score = -INFINITY;
-						continue;
-					}
-					double l = STATE_LOGLIK(v, t);
-					nxt[v].score = sb + l;
-					nxt[v].ac = exr[from].acoustic + l;
-					nxt[v].rec = erec;
-					nxt[v].mid = -1;
-					nxt[v].acmid = 0;
-					if (nxt[v].score > best) best = nxt[v].score;
-				}
+		for (uint64_t m = np->rmask; m; m &= m - 1) {
+			int r = __builtin_ctzll(m);
+			if (e > ub[r]) { ub[r] = e; un[r] = p; }
+		}
+	}
+	for (int k = 0; k < s->nul; k++) {
+		int u = s->ulist[k];
+		double *ub = s->ubest + (size_t)u * PH_MAX;
+		const int *un = s->unode + (size_t)u * PH_MAX;
+		size_t lbase = (size_t)n->last[u] * (size_t)g->n;
+		for (int i = n->succ_start[u]; i < n->succ_start[u + 1]; i++) {
+			int v = n->succ[i], r = n->first[v];
+			int ep = n->ep_group[lbase + (size_t)v];
+			if (ub[r] == -INFINITY || ep < 0)
 				continue;
-			}
-			for (int j = 0; j < nq->nem; j++) {
-				int v = nq->base + j;
-				double sb = from >= 0 && j < split ? entry + h0->entry[j] : -INFINITY;
-				double acb = from >= 0 ? exr[from].acoustic : 0, amb = 0;
-				int rb = erec, bi = -1;
-				long mb = -1;
-				bool cross = false;
-				if (j < split) {
-					for (int i = 0; i < split; i++)
-						if (cs[i].score + h0->trans[i][j] > sb) { sb = cs[i].score + h0->trans[i][j]; bi = i; }
-				} else {
-					int jj = j - split;
-					for (int i = 0; i < split; i++)
-						if (cs[i].score + h0->exit[i] + h1->entry[jj] > sb) { sb = cs[i].score + h0->exit[i] + h1->entry[jj]; bi = i; cross = true; }
-					for (int i = split; i < nq->nem; i++)
-						if (cs[i].score + h1->trans[i - split][jj] > sb) { sb = cs[i].score + h1->trans[i - split][jj]; bi = i; cross = false; }
-				}
-				if (bi >= 0) {
-					int u = nq->base + bi;
-					acb = cur[u].ac;
-					rb = cur[u].rec;
-					if (cross) { mb = (long)t; amb = cur[u].ac; }
-					else { mb = cur[u].mid; amb = cur[u].acmid; }
-				}
-				if (sb == -INFINITY || sb < best_prev - beam) {
-					nxt[v].score = -INFINITY;
-					continue;
-				}
-				double l = STATE_LOGLIK(v, t);
-				nxt[v].score = sb + l;
-				nxt[v].ac = acb + l;
-				nxt[v].rec = rb;
-				nxt[v].mid = mb;
-				nxt[v].acmid = amb;
-				if (nxt[v].score > best) best = nxt[v].score;
-			}
+			double x = ub[r] + s->lmw * n->succ_lp[i] + pen;
+			if (x >= floor_)
+				enter_group(s, ep, x, un[r]);
 		}
-		for (int k = 0; k < nepl; k++)
-			ep_score[ep_list[k]] = -INFINITY;
-		/* prune; a node without tokens leaves the active list with both
-		 * of its token sets cleared */
-		nactive = 0;
-		for (int k = 0; k < ntodo; k++) {
-			int q = todo[k];
-			const struct node *nq = &nodes[q];
-			bool alive = false;
-			for (int s = 0; s < nq->nem; s++) {
-				int v = nq->base + s;
-				if (nxt[v].score < best - beam)
-					nxt[v].score = -INFINITY;
-				else
-					alive = true;
+		for (int r = 0; r < PH_MAX; r++)
+			ub[r] = -INFINITY;
+		s->utouched[u] = false;
+	}
+	for (int k = 0; k < s->nepl; k++) {
+		int ep = s->ep_list[k];
+		for (int q = n->group_first[ep]; q < n->group_first[ep] + n->group_count[ep]; q++)
+			if (s->stamp[q] != s->t) {
+				s->stamp[q] = s->t;
+				s->todo[s->ntodo++] = q;
 			}
-			if (alive)
-				active[nactive++] = q;
+	}
+}
+
+/* The record of node `from`'s exit at t-1 (made once, when an entry it won
+ * is used), or -1. */
+static int exit_record(struct search *s, int from)
+{
+	if (from < 0)
+		return -1;
+	if (s->exmade[from] < 0)
+		s->exmade[from] = add_record(&s->recs, &s->nrec, &s->rcap, s->exr[from]);
+	return s->exmade[from];
+}
+
+/* Frame t's token in state v: score sb before the state's likelihood, or
+ * none when it is out of the beam. */
+static void put_token(struct search *s, int v, double sb, double ac, int rec, long mid, double acmid)
+{
+	if (sb == -INFINITY || sb < s->best_prev - s->beam) {
+		s->nxt[v].score = -INFINITY;
+		return;
+	}
+	double l = state_loglik(s, v);
+	s->nxt[v] = (struct token){ sb + l, ac + l, acmid, mid, rec };
+	if (s->nxt[v].score > s->best) s->best = s->nxt[v].score;
+}
+
+/* A node just entered: only its entry states. */
+static void propagate_entered(struct search *s, const struct node *nq)
+{
+	const struct hmmloc *h0 = &s->net.loc[nq->hmm[0]];
+	double entry = s->ep_score[nq->group];
+	int from = s->ep_from[nq->group], erec = exit_record(s, from);
+	for (int j = 0; j < nq->nem; j++)
+		put_token(s, nq->base + j, j < nq->split ? entry + h0->entry[j] : -INFINITY, s->exr[from].acoustic, erec, -1, 0);
+}
+
+/* A node holding tokens: its transitions (from its first phone into its
+ * second at the split), and the entry when one reached it. */
+static void propagate_held(struct search *s, const struct node *nq)
+{
+	const struct hmmloc *h0 = &s->net.loc[nq->hmm[0]], *h1 = nq->nph == 2 ? &s->net.loc[nq->hmm[1]] : h0;
+	int split = nq->split;
+	const struct token *cs = s->cur + nq->base;
+	double entry = s->ep_score[nq->group];
+	int from = entry > -INFINITY ? s->ep_from[nq->group] : -1;
+	int erec = exit_record(s, from);
+	for (int j = 0; j < nq->nem; j++) {
+		double sb = from >= 0 && j < split ? entry + h0->entry[j] : -INFINITY;
+		double acb = from >= 0 ? s->exr[from].acoustic : 0, amb = 0;
+		int rb = erec, bi = -1;
+		long mb = -1;
+		bool cross = false;
+		if (j < split) {
+			for (int i = 0; i < split; i++)
+				if (cs[i].score + h0->trans[i][j] > sb) { sb = cs[i].score + h0->trans[i][j]; bi = i; }
+		} else {
+			int jj = j - split;
+			for (int i = 0; i < split; i++)
+				if (cs[i].score + h0->exit[i] + h1->entry[jj] > sb) { sb = cs[i].score + h0->exit[i] + h1->entry[jj]; bi = i; cross = true; }
+			for (int i = split; i < nq->nem; i++)
+				if (cs[i].score + h1->trans[i - split][jj] > sb) { sb = cs[i].score + h1->trans[i - split][jj]; bi = i; cross = false; }
+		}
+		if (bi >= 0) {
+			const struct token *u = &cs[bi];
+			acb = u->ac;
+			rb = u->rec;
+			if (cross) { mb = s->t; amb = u->ac; }
+			else { mb = u->mid; amb = u->acmid; }
+		}
+		put_token(s, nq->base + j, sb, acb, rb, mb, amb);
+	}
+}
+
+/* The tokens of frame t in every node on todo. */
+static void search_propagate(struct search *s)
+{
+	s->best = -INFINITY;
+	for (int k = 0; k < s->ntodo; k++) {
+		const struct node *nq = &s->net.nodes[s->todo[k]];
+		if (k >= s->nold)
+			propagate_entered(s, nq);
+		else
+			propagate_held(s, nq);
+	}
+	for (int k = 0; k < s->nepl; k++)
+		s->ep_score[s->ep_list[k]] = -INFINITY;
+}
+
+/* The beam on frame t's tokens; a node without tokens leaves the active
+ * list with both of its token sets cleared.  Then frame t becomes the
+ * frame before. */
+static void search_prune(struct search *s)
+{
+	s->nactive = 0;
+	for (int k = 0; k < s->ntodo; k++) {
+		int q = s->todo[k];
+		const struct node *nq = &s->net.nodes[q];
+		bool alive = false;
+		for (int j = 0; j < nq->nem; j++) {
+			int v = nq->base + j;
+			if (s->nxt[v].score < s->best - s->beam)
+				s->nxt[v].score = -INFINITY;
 			else
-				for (int s = 0; s < nq->nem; s++)
-					cur[nq->base + s].score = -INFINITY;
+				alive = true;
 		}
-		struct token *tmp = cur; cur = nxt; nxt = tmp;
+		if (alive)
+			s->active[s->nactive++] = q;
+		else
+			for (int j = 0; j < nq->nem; j++)
+				s->cur[nq->base + j].score = -INFINITY;
 	}
-	/* the end: leave silE (else the best token of any unit) */
+	struct token *tmp = s->cur;
+	s->cur = s->nxt;
+	s->nxt = tmp;
+}
+
+/* The end (frame T-1): the best token leaving silE, else the best token
+ * of any unit; the path back through its records, written as phones. */
+static void search_backtrace(struct search *s, size_t T, struct align_result *out)
+{
+	const struct net *n = &s->net;
+	const struct phone_grammar *g = s->g;
 	int bestnode = -1, bs = -1;
 	double fin = -INFINITY;
 	for (int pass = 0; pass < 2 && bestnode < 0; pass++)
-		for (int a = 0; a < nactive; a++) {
-			int p = active[a];
-			const struct node *np = &nodes[p];
+		for (int a = 0; a < s->nactive; a++) {
+			int p = s->active[a];
+			const struct node *np = &n->nodes[p];
 			if (pass == 0 && np->unit != g->sile) continue;
-			const struct hmmloc *hl = &loc[np->hmm[np->nph - 1]];
+			const struct hmmloc *hl = &n->loc[np->hmm[np->nph - 1]];
 			int off = np->nph == 2 ? np->split : 0;
-			for (int s = 0; s < np->nem; s++) {
-				int v = np->base + s;
-				double e = cur[v].score + (pass == 0 ? (s >= off ? hl->exit[s - off] : -INFINITY) : 0);
+			for (int j = 0; j < np->nem; j++) {
+				int v = np->base + j;
+				double e = s->cur[v].score + (pass == 0 ? (j >= off ? hl->exit[j - off] : -INFINITY) : 0);
 				if (e > fin) { fin = e; bs = v; bestnode = p; }
 			}
 		}
 	out->total = fin;
-	out->beam_used = beam;
-	out->fallback = bestnode < 0 || nodes[bestnode].unit != g->sile;
+	out->beam_used = s->beam;
+	out->fallback = bestnode < 0 || n->nodes[bestnode].unit != g->sile;
 	if (bestnode >= 0) {
-		out->acoustic = cur[bs].ac;
-		int last = add_record(&recs, &nrec, &rcap,
-		                      (struct record){ bestnode, cur[bs].rec, (long)T - 1, cur[bs].mid, cur[bs].ac, cur[bs].acmid });
+		const struct token *tb = &s->cur[bs];
+		out->acoustic = tb->ac;
+		int last = add_record(&s->recs, &s->nrec, &s->rcap,
+		                      (struct record){ bestnode, tb->rec, (long)T - 1, tb->mid, tb->ac, tb->acmid });
 		/* reverse the chain, then write the phones in time order */
-		int n = 0;
-		for (int r = last; r >= 0; r = recs[r].prev) n++;
-		int *seq = xmalloc(sizeof(int) * (size_t)n);
-		for (int r = last, k = n; r >= 0; r = recs[r].prev) seq[--k] = r;
+		int nr = 0;
+		for (int r = last; r >= 0; r = s->recs[r].prev) nr++;
+		int *seq = xmalloc(sizeof(int) * (size_t)nr);
+		for (int r = last, k = nr; r >= 0; r = s->recs[r].prev) seq[--k] = r;
 		size_t cap = 0;
 		long first = 0;
 		double ac0 = 0;
-		for (int k = 0; k < n; k++) {
-			const struct record *rc = &recs[seq[k]];
-			const struct node *nd = &nodes[rc->node];
+		for (int k = 0; k < nr; k++) {
+			const struct record *rc = &s->recs[seq[k]];
+			const struct node *nd = &n->nodes[rc->node];
 			const struct pg_unit *u = &g->units[nd->unit];
 			if (k > 0) {
-				int w = k > 1 ? nodes[recs[seq[k - 2]].node].unit : -1;
-				out->lm += lm_row(&lmc, g, w, nodes[recs[seq[k - 1]].node].unit)[nd->unit];
+				int w = k > 1 ? n->nodes[s->recs[seq[k - 2]].node].unit : -1;
+				out->lm += lm_row(&s->lmc, g, w, n->nodes[s->recs[seq[k - 1]].node].unit)[nd->unit];
 			}
 			if (u->nph == 2 && rc->mid > first && rc->mid <= rc->last) {
 				add_seg(out, &cap, u->ph[0], nd->model[0], first, rc->mid - 1, rc->acmid - ac0);
@@ -801,28 +919,24 @@ void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const
 		}
 		free(seq);
 	}
-	out->peak_bytes = rcap * sizeof *recs;
-	free(recs);
-	free(state_id);
-	free(state_set);
-	free(pstamp);
-	free(pcache);
-	free(ep_score);
-	free(ep_from);
-	free(ep_list);
-	free(active);
-	free(todo);
-	free(stamp);
-	free(exmade);
-	free(exr);
-	free(lmc.row);
-	free(lmc.mem);
-	free(ubest);
-	free(unode);
-	free(ulist);
-	free(utouched);
-	net_free(&net);
-	free(cur);
-	free(nxt);
-	hmm_scorer_free(&sc);
+	out->peak_bytes = s->rcap * sizeof *s->recs;
+}
+
+void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const float *frames, size_t T,
+                 const struct free_options *opt, struct align_result *out)
+{
+	memset(out, 0, sizeof *out);
+	struct search s;
+	search_init(&s, set, g, opt);
+	search_start(&s, frames);
+	for (size_t t = 1; t < T; t++) {
+		s.t = (long)t;
+		s.best_prev = s.best;
+		hmm_scorer_frame(&s.sc, s.t, frames + t * (size_t)set->dim);
+		search_exits(&s);
+		search_propagate(&s);
+		search_prune(&s);
+	}
+	search_backtrace(&s, T, out);
+	search_free(&s);
 }
