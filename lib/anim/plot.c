@@ -46,6 +46,15 @@ static void draw_panel(cairo_t *cr, const struct key_seq *keys, const char *titl
 	cairo_move_to(cr, left, y0 + 18);
 	cairo_show_text(cr, title);
 
+	/* pale blue bands over the silences held closed (between hold keys) */
+	cairo_set_source_rgba(cr, 0.55, 0.75, 0.95, 0.3);
+	for (size_t k = 0; k + 1 < keys->count; k++) {
+		double a = fmax(keys->keys[k].time, from), b = fmin(keys->keys[k + 1].time, to);
+		if (keys->keys[k].hold && keys->keys[k + 1].hold && b > a)
+			cairo_rectangle(cr, X(a), top, X(b) - X(a), ph);
+	}
+	cairo_fill(cr);
+
 	/* grey bars at the keys (the paper's grey rectangles) */
 	cairo_set_source_rgba(cr, 0.5, 0.5, 0.5, 0.25);
 	for (size_t k = 0; k < keys->count; k++) {
@@ -86,12 +95,15 @@ static void draw_panel(cairo_t *cr, const struct key_seq *keys, const char *titl
 	cairo_rectangle(cr, left, top, pw, ph);
 	cairo_stroke(cr);
 
-	/* phone labels at the keys */
+	/* phone labels at the keys (a silence's second hold key is not
+	 * labelled again) */
 	cairo_set_font_size(cr, 9);
 	cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
 	for (size_t k = 0; k < keys->count; k++) {
 		double t = keys->keys[k].time;
 		if (t < from || t > to)
+			continue;
+		if (k > 0 && keys->keys[k].hold && keys->keys[k - 1].hold && !strcmp(keys->keys[k].phone, keys->keys[k - 1].phone))
 			continue;
 		cairo_move_to(cr, X(t) + 2, top + 10 + 10 * (k % 2));
 		cairo_show_text(cr, keys->keys[k].phone);

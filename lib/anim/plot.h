@@ -1,7 +1,8 @@
 /* plot.h - pictures of key streams for animators (the paper's Figs. 4-5):
  * one panel per stream, the weight curve of every shape over time (linear
- * between keys, as iface-render plays them), grey bars at the keys, a time
- * axis in seconds and frames.  PNG through cairo.
+ * between keys, as iface-render plays them), grey bars at the keys, pale
+ * blue bands over the silences that hold keys keep closed, a time axis in
+ * seconds and frames.  PNG through cairo.
  */
 #ifndef IFACE_PLOT_H
 #define IFACE_PLOT_H

@@ -38,8 +38,22 @@ bool stylize_power_factors(const struct key_seq *keys, const struct audio *audio
 	return max > 0;
 }
 
+/* V of key k between kept keys a and b (speeds sa into it, sb out of it):
+ * the mean of the two, leaving out a side that reaches a hold key (the
+ * lead or release ramp of a silence is not the mouth's own motion); 0 when
+ * both do. */
+static double cut_v(const struct key_seq *keys, size_t a, size_t b, double sa, double sb)
+{
+	bool use_a = !keys->keys[a].hold, use_b = !keys->keys[b].hold;
+	if (use_a && use_b)
+		return 0.5 * (sa + sb);
+	return use_a ? sa : use_b ? sb : 0;
+}
+
 /* Cut: returns the keep flags.  Kept keys form a linked list; speed[k] is
- * the speed from kept key k to the next kept key. */
+ * the speed from kept key k to the next kept key.  The first and last keys
+ * and the hold keys are never removed, nor counted among the keys that Cut
+ * takes its percentage of. */
 static void cut_keys(const struct key_seq *keys, const struct stylize_params *p, bool *keep)
 {
 	size_t K = keys->count;
@@ -47,7 +61,10 @@ static void cut_keys(const struct key_seq *keys, const struct stylize_params *p,
 		keep[k] = true;
 	if (K < 3 || p->cut <= 0)
 		return;
-	size_t remove = (size_t)llround(p->cut * (double)(K - 2));
+	size_t removable = 0;
+	for (size_t k = 1; k + 1 < K; k++)
+		removable += !keys->keys[k].hold;
+	size_t remove = (size_t)llround(p->cut * (double)removable);
 	size_t *prev = xmalloc(sizeof(size_t) * K), *next = xmalloc(sizeof(size_t) * K);
 	double *speed = xmalloc(sizeof(double) * K);
 	int n = keys->nshapes;
@@ -61,7 +78,9 @@ static void cut_keys(const struct key_seq *keys, const struct stylize_params *p,
 		size_t best = 0;
 		double best_v = -1;
 		for (size_t k = next[0]; k != K - 1; k = next[k]) {
-			double v = 0.5 * (speed[prev[k]] + speed[k]);
+			if (keys->keys[k].hold)
+				continue;
+			double v = cut_v(keys, prev[k], next[k], speed[prev[k]], speed[k]);
 			if (v > best_v) {
 				best_v = v;
 				best = k;
@@ -95,6 +114,11 @@ void stylize(struct key_seq *keys, const struct stylize_params *p)
 		if (!keep[k])
 			continue;
 		struct key key = keys->keys[k];
+		/* a held silence stays as it is: closed */
+		if (key.hold) {
+			keys->keys[out++] = key;
+			continue;
+		}
 		if (P)
 			for (int i = 0; i < n; i++)
 				key.w[i] *= (1 - p->power) + p->power * P[k];

@@ -4,10 +4,13 @@
  *
  *   speed between keys k-1 and k:  s_k = sqrt(dw' G dw / N) / (t_k - t_{k-1})
  *   V_k = (s_k + s_{k+1}) / 2
- *   Cut c:    remove round(c (K-2)) inner keys one by one, largest V first,
+ *   Cut c:    remove round(c (K-2-H)) inner keys one by one, largest V first,
  *             recomputing V of the neighbours after each removal
  *   Power p:  w <- w ((1-p) + p P_k), P_k = RMS over the key's phoneme / max
  *   Decay d:  w'_k = (1-d) w_k + d w'_{k-1}
+ * Hold keys (the H inner keys that hold a silence closed, keys.h) are left
+ * as they are: never cut, no Power, no Decay; a speed into or out of one
+ * is left out of V.
  */
 #ifndef IFACE_STYLIZE_H
 #define IFACE_STYLIZE_H

@@ -1,6 +1,7 @@
 /* visemes.c - viseme tables and the phoneme-to-key conversion (visemes.h). */
 #include "anim/visemes.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +31,10 @@ static void parse_row(struct viseme_table *t, struct textin *in, char **f, int n
 		r->kind = VISEME_NOKEY;
 		return;
 	}
+	if (n == 2 && !strcmp(f[1], "silence")) {
+		r->kind = VISEME_SILENCE;     /* closed: every weight 0 */
+		return;
+	}
 	double v;
 	if (n == 3 && !strcmp(f[1], "previous")) {
 		if (!parse_double(f[2], &v) || v < 0 || v > 100)
@@ -47,7 +52,7 @@ static void parse_row(struct viseme_table *t, struct textin *in, char **f, int n
 		return;
 	}
 	if (n != t->nshapes + 1)
-		die_input(in->name, in->line, "expected %d weights (one per shape), 'nokey', 'previous PCT' or 'long PHONE'", t->nshapes);
+		die_input(in->name, in->line, "expected %d weights (one per shape), 'nokey', 'silence', 'previous PCT' or 'long PHONE'", t->nshapes);
 	r->kind = VISEME_WEIGHTS;
 	for (int i = 0; i < t->nshapes; i++) {
 		if (!parse_double(f[i + 1], &v) || v < 0 || v > 100)
@@ -125,11 +130,40 @@ static void key_previous(struct key_seq *keys, double time, double fraction, con
 	keys_add(keys, time, w, phone);
 }
 
-void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq *phones, struct key_seq *keys)
+static bool is_silence(const struct viseme_table *t, const struct phone *ph)
+{
+	const struct viseme_row *r = viseme_lookup(t, ph->name);
+	return r && r->kind == VISEME_SILENCE;
+}
+
+/* The hold keys of the silence phones[first..last] (a run of silences):
+ * closed a release after the sound before it, opening a lead before the
+ * sound after it; a silence too short for both keeps the lead whole. */
+static void hold_silence(const struct phone_seq *phones, size_t first, size_t last,
+                         const struct visemes_options *o, struct key_seq *keys)
+{
+	double zero[MAX_SHAPES] = { 0 };
+	double t0 = phones->phones[first].start, t1 = phones->phones[last].end;
+	bool sound_before = first > 0, sound_after = last + 1 < phones->count;
+	double opens = sound_after ? fmax(t0, t1 - o->lead) : t1;
+	double closed = sound_before ? fmin(t0 + o->release, opens) : t0;
+	if (sound_after || closed < t1)      /* else the closing key "end" is there */
+		keys_add(keys, closed, zero, phones->phones[first].name)->hold = true;
+	if (sound_after && opens > closed)
+		keys_add(keys, opens, zero, phones->phones[last].name)->hold = true;
+}
+
+void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq *phones,
+                           const struct visemes_options *o, struct key_seq *keys)
 {
 	keys_init(keys, t->nshapes, (char (*)[SHAPE_NAME_MAX])t->shapes);
 	const struct viseme_row *dash = viseme_lookup(t, "-");
 	double long_fraction = dash && dash->kind == VISEME_PREVIOUS ? dash->fraction : 0.8;
+	double zero[MAX_SHAPES] = { 0 };
+	const struct phone *first = &phones->phones[0];
+	if (first->start > 0 && !is_silence(t, first))
+		/* the time before the first phone is a pause, as between labels */
+		keys_add(keys, fmax(0, first->start - o->lead), zero, "sp")->hold = true;
 	for (size_t p = 0; p < phones->count; p++) {
 		const struct phone *ph = &phones->phones[p];
 		const struct viseme_row *r = viseme_lookup(t, ph->name);
@@ -138,6 +172,14 @@ void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq 
 		switch (r->kind) {
 		case VISEME_NOKEY:
 			break;
+		case VISEME_SILENCE: {
+			size_t last = p;
+			while (last + 1 < phones->count && is_silence(t, &phones->phones[last + 1]))
+				last++;
+			hold_silence(phones, p, last, o, keys);
+			p = last;
+			break;
+		}
 		case VISEME_WEIGHTS:
 			keys_add(keys, ph->start, r->w, ph->name);
 			break;
@@ -150,6 +192,8 @@ void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq 
 			break;
 		}
 	}
-	double zero[MAX_SHAPES] = { 0 };
-	keys_add(keys, phones->phones[phones->count - 1].end, zero, "end");
+	/* the closing key: at the end of a closing silence, else a release
+	 * after the last sound */
+	const struct phone *end = &phones->phones[phones->count - 1];
+	keys_add(keys, end->end + (is_silence(t, end) ? 0 : o->release), zero, "end");
 }

@@ -8,6 +8,7 @@
  *   h,q        nokey            the phone makes no key
  *   -          previous 80      80% of the previous key's mouth shape
  *   a:         long a           key as 'a', then as '-' half-way through
+ *   silB,sp    silence          closed, held: two hold keys (keys.h)
  */
 #ifndef IFACE_VISEMES_H
 #define IFACE_VISEMES_H
@@ -15,7 +16,7 @@
 #include "streams/keys.h"
 #include "streams/phonemes.h"
 
-enum viseme_kind { VISEME_WEIGHTS, VISEME_NOKEY, VISEME_PREVIOUS, VISEME_LONG };
+enum viseme_kind { VISEME_WEIGHTS, VISEME_NOKEY, VISEME_PREVIOUS, VISEME_LONG, VISEME_SILENCE };
 
 struct viseme_row {
 	char phone[PHONE_NAME_MAX];
@@ -39,8 +40,26 @@ void viseme_table_read(struct viseme_table *t, const char *path);
 void viseme_table_free(struct viseme_table *t);
 const struct viseme_row *viseme_lookup(const struct viseme_table *t, const char *phone);
 
-/* One key per phone at its start (rules above), and a closing key at the end
- * of the last phone.  An unknown phone dies naming it and its input line. */
-void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq *phones, struct key_seq *keys);
+/* Where a silence's mouth closes and opens (man/iface-visemes.1 argues the
+ * defaults): the mouth starts to open a lead before the first sound after a
+ * silence and is closed a release after the last sound before it. */
+#define VISEMES_DEFAULT_LEAD_MS 40
+#define VISEMES_DEFAULT_RELEASE_MS 80
+
+struct visemes_options {
+	double lead, release;        /* seconds */
+};
+
+/* One key per phone at its start (rules above); for each run of silences,
+ * a hold key a release after its start (at its start when no sound comes
+ * before; none when no sound follows and the run is shorter than the
+ * release) and one a lead before its end (none when no sound follows, or
+ * when the silence is shorter than lead and release: then the one key sits
+ * a lead before its end, or at its start if it is shorter than the lead);
+ * a closing key "end" at the end of the last phone, a release after it if
+ * that phone is a sound.  An unknown phone dies naming it and its input
+ * line. */
+void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq *phones,
+                           const struct visemes_options *o, struct key_seq *keys);
 
 #endif

@@ -37,7 +37,7 @@ void keys_write_json(FILE *out, const struct key_seq *keys, double duration)
 			fputs(": ", out);
 			json_fixed3(out, key->w[i]);
 		}
-		fprintf(out, "}}%s\n", k + 1 < keys->count ? "," : "");
+		fprintf(out, "}%s}%s\n", key->hold ? ", \"hold\": true" : "", k + 1 < keys->count ? "," : "");
 	}
 	fputs("  ]\n}\n", out);
 }
@@ -59,6 +59,8 @@ const char *moho_mouth(const struct key_seq *keys, const struct key *k)
 	static const struct { const char *shape, *mouth; } vowel[] = {
 		{ "A", "AI" }, { "I", "E" }, { "U", "U" }, { "E", "E" }, { "O", "O" },
 	};
+	if (k->hold)
+		return "rest";                 /* a silence held closed */
 	if (phone_in(k->phone, mbp))
 		return "MBP";
 	if (phone_in(k->phone, fv))

@@ -11,11 +11,13 @@
 #include "streams/keys.h"
 
 /* JSON: {"format":"iface-keys","version":1,"shapes":[...],"meta":[...],
- * "duration":D,"keys":[{"time":T,"phone":P,"weights":{"A":w,...}},...]}. */
+ * "duration":D,"keys":[{"time":T,"phone":P,"weights":{"A":w,...}},...]};
+ * a hold key (a silence held closed) has "hold":true after its weights. */
 void keys_write_json(FILE *out, const struct key_seq *keys, double duration);
 
 /* The Preston Blair mouth (AI E O U etc L WQ MBP FV rest, the set of
  * Papagayo, Moho and OpenToonz) shown for key k, first rule that applies:
+ *   a hold key (a silence held closed) -> rest;
  *   phone m my b by p py -> MBP,  f v -> FV,  w -> WQ,  r ry -> L;
  *   every weight below MOHO_REST_BELOW (a closed mouth) -> rest;
  *   a consonant (phone not starting with a vowel letter or "-") whose

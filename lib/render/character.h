@@ -45,6 +45,7 @@ struct character {
 	int *material_of;
 	struct character_look look;
 	double cut, power, decay;    /* percent; NAN where character.conf does not say */
+	double lead, release;        /* ms (iface-visemes); NAN where it does not say */
 	char *viseme_table;          /* full path, or NULL for the default */
 };
 

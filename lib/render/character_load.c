@@ -268,11 +268,13 @@ static const char *resolve_name(const char *dir, char **installed)
 	return *installed ? *installed : dir;
 }
 
-static void load(struct character *ch, const char *name_or_dir, bool with_expressions)
+/* character.conf and the settings read from it; *single_file: dir is a
+ * lone glTF/VRM file.  Returns the resolved path (to be freed with
+ * *installed). */
+static const char *load_settings(struct character *ch, const char *name_or_dir, char **installed, bool *single_file_out)
 {
 	memset(ch, 0, sizeof *ch);
-	char *installed;
-	const char *dir = resolve_name(name_or_dir, &installed);
+	const char *dir = resolve_name(name_or_dir, installed);
 	struct stat st;
 	if (stat(dir, &st) != 0)
 		die_input(dir, 0, "no such character folder%s: %s",
@@ -307,6 +309,23 @@ static void load(struct character *ch, const char *name_or_dir, bool with_expres
 		const char *start = slash ? slash + 1 : base;
 		ch->name = strndup(start, (size_t)(base + len - start));
 	}
+	ch->cut = conf_get_double(&ch->conf, "cut", NAN, 0, 100);
+	ch->power = conf_get_double(&ch->conf, "power", NAN, 0, 100);
+	ch->decay = conf_get_double(&ch->conf, "decay", NAN, 0, 100);
+	ch->lead = conf_get_double(&ch->conf, "lead", NAN, 0, 1000);
+	ch->release = conf_get_double(&ch->conf, "release", NAN, 0, 1000);
+	const char *table = conf_get(&ch->conf, "visemes");
+	if (table)
+		ch->viseme_table = path_join(ch->dir, table);
+	*single_file_out = single_file;
+	return dir;
+}
+
+static void load(struct character *ch, const char *name_or_dir, bool with_expressions)
+{
+	char *installed;
+	bool single_file;
+	const char *dir = load_settings(ch, name_or_dir, &installed, &single_file);
 	const char *neutral = conf_get(&ch->conf, "neutral");
 	char *neutral_path = single_file ? xstrdup(dir) : path_join(dir, neutral ? neutral : "neutral.obj");
 	if (is_gltf_name(neutral_path))
@@ -314,14 +333,15 @@ static void load(struct character *ch, const char *name_or_dir, bool with_expres
 	else
 		load_obj_character(ch, neutral_path, with_expressions);
 	free(neutral_path);
-
-	ch->cut = conf_get_double(&ch->conf, "cut", NAN, 0, 100);
-	ch->power = conf_get_double(&ch->conf, "power", NAN, 0, 100);
-	ch->decay = conf_get_double(&ch->conf, "decay", NAN, 0, 100);
-	const char *table = conf_get(&ch->conf, "visemes");
-	if (table)
-		ch->viseme_table = path_join(ch->dir, table);
 	read_look(ch);
+	free(installed);
+}
+
+void character_load_settings(struct character *ch, const char *dir)
+{
+	char *installed;
+	bool single_file;
+	load_settings(ch, dir, &installed, &single_file);
 	free(installed);
 }
 

@@ -14,6 +14,7 @@
  *   expressions joy=joy.obj anger=... sorrow=... surprise=... blink=...
  *                              other shapes (paper §6.2.1), optional
  *   cut PCT  power PCT  decay PCT   stylize defaults (else stylize.h's, the paper's 10 30 30)
+ *   lead MS  release MS        iface-visemes' silences (else visemes.h's 40 80)
  *   visemes FILE               a viseme table replacing the default one
  *   camera EX EY EZ TX TY TZ FOVY   eye, target (up is +Y), vertical field
  *                              of view in degrees; default: framed to fit
@@ -40,5 +41,8 @@ void character_load(struct character *ch, const char *dir);
 /* The same without the expression and blink shapes (OBJ characters), for
  * programs that only need the mouth, such as iface-stylize's metric G. */
 void character_load_mouth(struct character *ch, const char *dir);
+/* Only character.conf and the settings read from it (name, cut, power,
+ * decay, lead, release, visemes): no meshes, for iface-visemes. */
+void character_load_settings(struct character *ch, const char *dir);
 
 #endif

@@ -107,12 +107,15 @@ void keys_read(struct key_seq *seq, const char *path)
 		}
 		if (is_blank(line))
 			continue;
-		char *f[MAX_SHAPES + 3];
+		char *f[MAX_SHAPES + 4];
 		int want = seq->nshapes + 2;
-		int n = split_fields(line, f, want);
-		if (n != want)
-			die_input(in.name, in.line, "expected %d fields (time, %d weights, phone), got %s%d",
-			          want, seq->nshapes, n > want ? "more than " : "", n > want ? want : n);
+		int n = split_fields(line, f, want + 1);
+		bool hold = n == want + 1 && !strcmp(f[want], KEYS_HOLD_WORD);
+		if (n == want + 1 && !hold)
+			die_input(in.name, in.line, "after the phone, only the word '%s' may follow, not '%.20s'", KEYS_HOLD_WORD, f[want]);
+		if (n != want && !hold)
+			die_input(in.name, in.line, "expected %d fields (time, %d weights, phone) and an optional '%s', got %s%d",
+			          want, seq->nshapes, KEYS_HOLD_WORD, n > want + 1 ? "more than " : "", n > want + 1 ? want + 1 : n);
 		double t, w[MAX_SHAPES];
 		if (!parse_double(f[0], &t))
 			die_input(in.name, in.line, "time '%s' is not a number", f[0]);
@@ -129,7 +132,9 @@ void keys_read(struct key_seq *seq, const char *path)
 		}
 		if (strlen(f[want - 1]) >= PHONE_NAME_MAX)
 			die_input(in.name, in.line, "phone name '%.20s...' is too long", f[want - 1]);
-		keys_add(seq, t, w, f[want - 1])->line = in.line;
+		struct key *k = keys_add(seq, t, w, f[want - 1]);
+		k->line = in.line;
+		k->hold = hold;
 	}
 	if (state == WANT_HEADER)
 		die_input(in.name, 0, "empty input: not a key stream");
@@ -155,7 +160,7 @@ void keys_write(FILE *out, const struct key_seq *seq)
 			double w = key->w[i];
 			fprintf(out, " %.3f", w < 0.0005 ? 0.0 : w);   /* never "-0.000" */
 		}
-		fprintf(out, " %s\n", key->phone);
+		fprintf(out, " %s%s\n", key->phone, key->hold ? " " KEYS_HOLD_WORD : "");
 	}
 }
 

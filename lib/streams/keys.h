@@ -7,13 +7,18 @@
  *   # cut=10 power=30 decay=30        (optional provenance lines)
  *   0.000 0.000 0.000 0.000 0.000 0.000 silB
  *
- * One key per line: time in seconds, one weight in [0,1] per shape, and the
- * phone the key came from.  Times never decrease.  Between keys, weights are
- * interpolated linearly (keys_at).
+ * One key per line: time in seconds, one weight in [0,1] per shape, the
+ * phone the key came from, and the word "hold" on the keys that hold a
+ * silence closed (iface-visemes writes one where the mouth has closed after
+ * the last sound, one where it starts to open before the next; iface-stylize
+ * leaves them as they are).  Times never decrease.  Between keys, weights are
+ * interpolated linearly (keys_at): a reader that ignores "hold" still shows
+ * the held mouth.
  */
 #ifndef IFACE_KEYS_H
 #define IFACE_KEYS_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "streams/phonemes.h"
@@ -23,8 +28,12 @@ struct key {
 	double time;
 	double w[MAX_SHAPES];
 	char phone[PHONE_NAME_MAX];
+	bool hold;              /* a key that holds a silence closed ("hold") */
 	long line;              /* input line (0: made up) */
 };
+
+/* The word after the phone that marks a hold key. */
+#define KEYS_HOLD_WORD "hold"
 
 struct key_seq {
 	int nshapes;

@@ -1,6 +1,7 @@
 /* tests/unit/stylize.c - properties of Cut, Power and Decay (paper §4.2-4.3),
  * and the paper's Fig. 4: Cut removes the key of the fastest mouth (the
- * closed /N/ near frame 33) and recomputes V after each removal. */
+ * closed /N/ near frame 33) and recomputes V after each removal; held
+ * silences (hold keys) stay closed under all three. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,12 +40,50 @@ static void fig4(struct key_seq *k)
 	add(k, 60, -1, "end");
 }
 
+/* A line with held silences, as iface-visemes writes it: a lead-in held
+ * closed (hold keys at 0 and 0.46 s, lead 40 ms), a pause held closed
+ * (release 80 ms, lead 40 ms) and a closing silence.  The ramps at the
+ * silences are the fastest motion of the line; the fast closed N at 0.76 s
+ * is the mouth's own. */
+static void held(struct key_seq *k)
+{
+	keys_init(k, 5, shapes5);
+	double z[MAX_SHAPES] = { 0 };
+	keys_add(k, 0.00, z, "silB")->hold = true;
+	keys_add(k, 0.46, z, "silB")->hold = true;
+	add(k, 15, 0, "a");            /* 0.500 */
+	add(k, 20, 1, "i");
+	add(k, 22, -1, "N");           /* 0.733: fast closed */
+	add(k, 24, 3, "e");
+	add(k, 30, 4, "o");            /* 1.000, then a pause at 1.1 s */
+	keys_add(k, 1.18, z, "sp")->hold = true;
+	keys_add(k, 1.36, z, "sp")->hold = true;
+	add(k, 42, 0, "a");            /* 1.400 */
+	add(k, 48, 2, "u");
+	keys_add(k, 1.78, z, "silE")->hold = true;
+	keys_add(k, 2.20, z, "end");
+}
+
+static bool holds_closed(const struct key_seq *k, size_t want)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < k->count; i++)
+		if (k->keys[i].hold) {
+			n++;
+			for (int s = 0; s < k->nshapes; s++)
+				if (k->keys[i].w[s] != 0)
+					return false;
+		}
+	return n == want;
+}
+
 static bool same_keys(const struct key_seq *a, const struct key_seq *b)
 {
 	if (a->count != b->count)
 		return false;
 	for (size_t i = 0; i < a->count; i++) {
-		if (fabs(a->keys[i].time - b->keys[i].time) > 1e-12 || strcmp(a->keys[i].phone, b->keys[i].phone))
+		if (fabs(a->keys[i].time - b->keys[i].time) > 1e-12 || strcmp(a->keys[i].phone, b->keys[i].phone) ||
+		    a->keys[i].hold != b->keys[i].hold)
 			return false;
 		for (int s = 0; s < a->nshapes; s++)
 			if (fabs(a->keys[i].w[s] - b->keys[i].w[s]) > 1e-12)
@@ -66,7 +105,7 @@ static struct key_seq copy(const struct key_seq *k)
 	struct key_seq c;
 	keys_init(&c, k->nshapes, (char (*)[SHAPE_NAME_MAX])k->shapes);
 	for (size_t i = 0; i < k->count; i++)
-		keys_add(&c, k->keys[i].time, k->keys[i].w, k->keys[i].phone);
+		keys_add(&c, k->keys[i].time, k->keys[i].w, k->keys[i].phone)->hold = k->keys[i].hold;
 	return c;
 }
 
@@ -179,6 +218,54 @@ int main(void)
 				frozen = false;
 	CHECK("decay 100 freezes the first pose", frozen && k.count == base.count);
 	keys_free(&k);
+
+	/* Held silences: no Cut removes a hold key nor counts it, Decay and
+	 * Power leave them closed, the identity stays the identity, and V
+	 * leaves out the ramps at the silences */
+	{
+		struct key_seq h;
+		held(&h);
+		k = copy(&h);
+		stylize(&k, &(struct stylize_params){ .nvertices = 1 });
+		CHECK("held: cut 0 power 0 decay 0 is the identity", same_keys(&k, &h) && holds_closed(&k, 5));
+		keys_free(&k);
+
+		k = copy(&h);
+		stylize(&k, &(struct stylize_params){ .cut = 1, .nvertices = 1 });
+		CHECK("held: cut 100 leaves the first, the last and every hold key",
+		      k.count == 6 && holds_closed(&k, 5) && !strcmp(k.keys[5].phone, "end"));
+		keys_free(&k);
+
+		/* 7 speech keys: cut 15% removes round(1.05) = 1, the fast N, not
+		 * a key beside a silence whose ramp is faster */
+		k = copy(&h);
+		stylize(&k, &(struct stylize_params){ .cut = 0.15, .nvertices = 1 });
+		CHECK("held: cut counts only the speech keys", k.count == h.count - 1);
+		CHECK("held: the ramps into and out of silences are not V: N goes first", !has_phone(&k, "N"));
+		keys_free(&k);
+
+		double amp[16] = { 0.0, 0.3, 0.8, 0.4, 0.2, 0.6, 0.5, 0.01, 0.02, 0.7, 0.5, 0.0, 0.0 };
+		struct audio a = loudness_steps(&h, amp);
+		k = copy(&h);
+		stylize(&k, &(struct stylize_params){ .cut = 0.3, .power = 1, .decay = 0.6, .nvertices = 1, .audio = &a });
+		CHECK("held: cut, power 100 and decay 60 keep every silence closed", holds_closed(&k, 5));
+		{
+			/* and the mouth between two hold keys is closed all along */
+			bool closed = true;
+			double w[MAX_SHAPES];
+			for (double t = 0; t < 2.2; t += 0.001) {
+				keys_at(&k, t, w);
+				bool in_hold = (t <= 0.46) || (t >= 1.18 && t <= 1.36) || t >= 1.78;
+				for (int s = 0; s < 5 && in_hold; s++)
+					if (w[s] > 1e-12)
+						closed = false;
+			}
+			CHECK("held: no shape is carried into a silence", closed);
+		}
+		keys_free(&k);
+		free(a.samples);
+		keys_free(&h);
+	}
 
 	/* The metric G from a character: speed is the RMS vertex speed */
 	{
