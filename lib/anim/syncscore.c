@@ -1,4 +1,4 @@
-/* syncscore.c - vowel-onset sync accuracy and noise mixing (see syncscore.h). */
+/* syncscore.c - vowel-onset sync accuracy (see syncscore.h). */
 #include "anim/syncscore.h"
 
 #include <math.h>
@@ -62,28 +62,3 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 double sync_correct_pct(const struct sync_stats *s) { return s->vowels ? 100.0 * s->correct / s->vowels : 0; }
 double sync_tight_pct(const struct sync_stats *s) { return s->vowels ? 100.0 * s->tight / s->vowels : 0; }
 double sync_mae_ms(const struct sync_stats *s) { return s->matched ? s->sum_abs_ms / s->matched : 0; }
-
-void sync_mix_noise(struct audio *speech, const struct audio *noise, double snr_db, double offset_seconds)
-{
-	if (noise->count == 0 || speech->count == 0)
-		return;
-	size_t off = (size_t)(offset_seconds * noise->rate) % noise->count;
-	double ps = 0, pn = 0;
-	for (size_t k = 0; k < speech->count; k++) {
-		double n = noise->samples[(off + k) % noise->count];
-		ps += (double)speech->samples[k] * speech->samples[k];
-		pn += n * n;
-	}
-	if (pn <= 0)
-		return;
-	double gain = sqrt(ps / pn / pow(10.0, snr_db / 10.0));
-	float peak = 0;
-	for (size_t k = 0; k < speech->count; k++) {
-		speech->samples[k] += (float)(gain * noise->samples[(off + k) % noise->count]);
-		if (fabsf(speech->samples[k]) > peak) peak = fabsf(speech->samples[k]);
-	}
-	/* no clipping in the 16-bit file: scale the mix down (the SNR stays) */
-	if (peak > 0.999f)
-		for (size_t k = 0; k < speech->count; k++)
-			speech->samples[k] *= 0.999f / peak;
-}

@@ -1,7 +1,7 @@
-/* syncscore.h - the lip-sync accuracy metric of DESIGN.md "Measuring"
- * (paper §3.1) and the noisy test material it is measured on, shared by
- * the aligner's and the denoiser's benchmarks (tools: iface-syncscore,
- * iface-mixnoise).
+/* syncscore.h - the lip-sync accuracy metric of doc/design.md
+ * "Measuring" (paper §3.1), shared by the aligner's and the denoiser's
+ * benchmarks (tool: iface-syncscore; their noisy test material is
+ * audio/mixnoise.h's).
  *
  * Metric: for each vowel of the reference, onset error = estimated onset
  * minus reference onset; correct when the error lies in [-125 ms, +45 ms]
@@ -11,11 +11,6 @@
  * vowel sequences (so one inserted or missing vowel does not shift all the
  * others); reference vowels without a match count as errors of +-infinity
  * (incorrect, left out of the MAE).
- *
- * Mixing: noise is added at a signal-to-noise ratio over the whole file,
- * SNR = 10 log10(P_speech / P_noise) with P the mean square of the
- * samples; the noise is read from an offset and looped; a mix that would
- * clip is scaled down as a whole.
  */
 #ifndef IFACE_SYNCSCORE_H
 #define IFACE_SYNCSCORE_H
@@ -24,7 +19,6 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "audio/audio.h"
 #include "streams/phonemes.h"
 
 #define SYNC_LEAD_MS 125.0
@@ -47,9 +41,5 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 double sync_correct_pct(const struct sync_stats *s);
 double sync_tight_pct(const struct sync_stats *s);
 double sync_mae_ms(const struct sync_stats *s);
-
-/* speech += noise scaled to snr_db (noise looped from offset seconds; it
- * must have speech's rate). */
-void sync_mix_noise(struct audio *speech, const struct audio *noise, double snr_db, double offset_seconds);
 
 #endif

@@ -167,21 +167,27 @@ void audio_resample(struct audio *a, int rate)
 	a->rate = rate;
 }
 
-void audio_write_wav(const struct audio *a, const char *path)
+/* a as a WAV of libsndfile's subformat (SF_FORMAT_PCM_16, _FLOAT), atomically */
+static void write_wav(const struct audio *a, const char *path, int subformat)
 {
 	struct memfile mem = { 0 };
-	SF_INFO info = { .samplerate = a->rate, .channels = 1, .format = SF_FORMAT_WAV | SF_FORMAT_PCM_16 };
+	SF_INFO info = { .samplerate = a->rate, .channels = 1, .format = SF_FORMAT_WAV | subformat };
 	SNDFILE *sf = sf_open_virtual(&mem_io, SFM_WRITE, &info, &mem);
 	if (!sf)
 		die("cannot create a WAV stream: %s", sf_strerror(NULL));
-	/* clip rather than wrap: libsndfile scales floats in [-1,1] */
-	sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
+	/* integer samples: clip rather than wrap (libsndfile scales floats in [-1,1]) */
+	if (subformat != SF_FORMAT_FLOAT)
+		sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
 	if (a->count && sf_writef_float(sf, a->samples, (sf_count_t)a->count) != (sf_count_t)a->count)
 		die("cannot build the WAV stream: %s", sf_strerror(sf));
 	sf_close(sf);
 	write_file_atomic(path, mem.data, mem.size);
 	free(mem.data);
 }
+
+void audio_write_wav(const struct audio *a, const char *path) { write_wav(a, path, SF_FORMAT_PCM_16); }
+
+void audio_write_wav_float(const struct audio *a, const char *path) { write_wav(a, path, SF_FORMAT_FLOAT); }
 
 void audio_free(struct audio *a)
 {

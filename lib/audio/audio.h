@@ -1,7 +1,8 @@
 /* audio.h - audio in and out.  Input: any file libsndfile reads (WAV, FLAC,
  * OGG, AIFF, ...), any rate and channel count, from a path or a pipe;
  * channels are averaged to mono and the rate converted with libsoxr.
- * Output: a complete 16-bit PCM WAV, written only once it is whole.
+ * Output: a complete 16-bit PCM (or 32-bit float) WAV, written only once
+ * it is whole.
  */
 #ifndef IFACE_AUDIO_H
 #define IFACE_AUDIO_H
@@ -24,6 +25,9 @@ void audio_read(struct audio *a, const char *path, int rate);
 void audio_resample(struct audio *a, int rate);
 /* Write a as 16-bit PCM WAV to path ("-" is standard output), atomically. */
 void audio_write_wav(const struct audio *a, const char *path);
+/* The same as 32-bit float samples, never clipped: for a mix louder than
+ * full scale that must keep its level. */
+void audio_write_wav_float(const struct audio *a, const char *path);
 void audio_free(struct audio *a);
 
 /* Root-mean-square amplitude of samples [from, to) (clamped to the audio). */
