@@ -2,7 +2,8 @@
 #   make               build every program in cmd/ into bin/
 #   make check         run the whole test suite (tests/run)
 #   make SAN=1 check   the same with ASan+UBSan (objects and programs in build/san/)
-#   make bench         run the benchmarks (scripts/bench)
+#   make bench         run the benchmarks (scripts/bench; scripts/bench-lib.sh)
+#   make bench-tools   build only the benchmarks' C helpers (scripts/*.c)
 #   make characters    regenerate characters/woman and characters/man
 #   make install PREFIX=/usr/local
 #
@@ -64,8 +65,18 @@ CHARACTERS := woman man
 SCRIPT_NAMES := iface iface-booth
 SCRIPT_PROGS := $(SCRIPT_NAMES:%=$(BIN)/%)
 IMAGEIO_PLUGIN := $(BUILD)/iface-imageio.so
+# The benchmarks' C helpers (scripts/*.c: segmental SNR, the denoiser's
+# ceilings, its noise-tracking error, espeak-ng's phoneme timing), built
+# with the programs' flags into $(BUILD)/bench, where scripts/bench-lib.sh
+# finds them; not installed.  make check builds them too, so that they
+# compile warning-free with the library they measure.
+# espeak-ref needs libespeak-ng-dev (scripts/setup installs it; without it
+# bench-align skips the part that uses it).
+ESPEAKLIBS  := $(shell pkg-config --libs espeak-ng 2>/dev/null)
+BENCH_SRC   := $(filter-out $(if $(ESPEAKLIBS),,scripts/espeak-ref.c),$(wildcard scripts/*.c))
+BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 
-.PHONY: all check bench install models characters contact-sheets clean gmm bigram
+.PHONY: all check bench bench-tools install models characters contact-sheets clean gmm bigram
 # keep the programs' object files: make would delete them as intermediates,
 # and every build would then recompile cmd/*.c
 .SECONDARY:
@@ -110,6 +121,15 @@ characters: $(MKCHAR)
 contact-sheets: all
 	for c in $(CHARACTERS); do IFACE_BIN=$(BIN) scripts/contact-sheet characters/$$c || exit 1; done
 
+bench-tools: $(BENCH_TOOLS)
+
+$(BUILD)/bench/%.o: scripts/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(BUILD)/bench/%: $(BUILD)/bench/%.o $(BUILD)/libiface.a
+	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LDLIBS_ALL) $(ESPEAKLIBS)
+
 $(BUILD)/tests/%.o: tests/unit/%.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c -o $@ $<
@@ -125,12 +145,12 @@ $(BIN)/%: $(BUILD)/cmd/%.o $(BUILD)/libiface.a
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libiface.a
 	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LDLIBS_ALL)
 
-check: all
+check: all bench-tools
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	IFACE_BIN=$(BIN) IFACE_UNITS=$(BUILD)/tests tests/run
 
-bench: all
-	IFACE_BIN=$(BIN) scripts/bench
+bench: all bench-tools
+	IFACE_BIN=$(BIN) IFACE_BUILD=$(BUILD) scripts/bench
 
 # The clean-speech prior of iface-denoise, from the read speech of Debian's
 # pocketsphinx-testdata (scripts/setup installs it) and the spoken stamp
@@ -223,4 +243,4 @@ models:
 clean:
 	rm -rf build bin
 
--include $(BUILD)/plugins/imageio-oiio.d $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d) $(GEN_OBJ:.o=.d)
+-include $(BUILD)/plugins/imageio-oiio.d $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d) $(GEN_OBJ:.o=.d) $(BENCH_TOOLS:=.d)

@@ -1,5 +1,5 @@
 /* scripts/espeak-ref.c - speech with known phoneme timing, for
- * scripts/bench-align (built by it against libiface.a and libespeak-ng):
+ * scripts/bench-align (built by make bench-tools against libiface.a and libespeak-ng):
  *   espeak-ref TEXT OUT.wav OUT.phonemes
  * espeak-ng's Japanese voice speaks TEXT; libespeak-ng reports where each
  * of its phonemes starts in the output (espeakEVENT_PHONEME, ms), which

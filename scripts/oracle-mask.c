@@ -1,5 +1,5 @@
 /* scripts/oracle-mask.c - the ceilings of iface-denoise, for
- * scripts/bench-denoise (built by it against libiface.a): a mix of known
+ * scripts/bench-denoise (built by make bench-tools against libiface.a): a mix of known
  * clean speech and noise filtered by a gain that a real suppressor cannot
  * have, on the particle filter's own grid (pfdenoise.h: 24 mel bands, 10 ms
  * frames, the same STFT, interpolation to bins and overlap-add).

@@ -1,5 +1,5 @@
 /* scripts/segsnr.c - segmental SNR of a processed signal against its clean
- * reference, for scripts/bench-denoise (built by it against libiface.a).
+ * reference, for scripts/bench-denoise (built by make bench-tools against libiface.a).
  *   segsnr CLEAN.wav TEST.wav  ->  "SEGSNR_DB"
  * 30 ms frames every 15 ms at 16 kHz; frames whose clean energy is 40 dB
  * under the loudest are left out; each frame's SNR clamped to [-10, 35] dB

@@ -1,6 +1,6 @@
 /* scripts/tracking-error.c - how far the particle filter's noise estimate is
  * from the true noise, and how much of that the speech causes: for
- * scripts/bench-denoise --tracking (built by it against libiface.a).
+ * scripts/bench-denoise --tracking (built by make bench-tools against libiface.a).
  *   tracking-error MIX.est ALONE.est NOISE.wav CLEAN.wav [...4 more...]
  * MIX.est: iface-denoise --estimates of the mix of CLEAN and NOISE;
  * ALONE.est: the same for NOISE alone (what the tracker does without the
