@@ -14,6 +14,12 @@
 # from plugins/imageio-oiio.cpp, that lib/render/imageio.c dlopen()s when a run
 # first reads or writes an image; it installs into PREFIX/lib/iface.
 
+# iFACe's version: the one place it is written.  cli.c has it compiled in
+# (--version of every program, the generator of the exported glTF) and the
+# shell programs of scripts/ get it where they say @VERSION@ when they are
+# copied into $(BIN).
+VERSION := 0.1.0
+
 PREFIX  ?= /usr/local
 DESTDIR ?=
 CC      ?= cc
@@ -82,9 +88,12 @@ BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 .SECONDARY:
 all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR) $(IMAGEIO_PLUGIN)
 
-$(SCRIPT_PROGS): $(BIN)/%: scripts/%
+$(SCRIPT_PROGS): $(BIN)/%: scripts/% Makefile
 	@mkdir -p $(@D)
-	install -m 755 $< $@
+	sed 's/@VERSION@/$(VERSION)/g' $< >$@.tmp && chmod 755 $@.tmp && mv $@.tmp $@
+
+$(BUILD)/lib/util/cli.o: ALL_CFLAGS += -DIFACE_VERSION='"$(VERSION)"'
+$(BUILD)/lib/util/cli.o: Makefile
 
 $(BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)

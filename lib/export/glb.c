@@ -221,7 +221,7 @@ static void write_json(FILE *j, const struct builder *b, const struct character 
                        int pos, int nrm, int uv, const int *target, int idx, int in, int outw, double duration)
 {
 	static const char *const types[] = { NULL, "SCALAR", "VEC2", "VEC3" };
-	fprintf(j, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"iFACe iface-export %s\"},", IFACE_VERSION);
+	fprintf(j, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"iFACe iface-export %s\"},", cli_version_number());
 	fputs("\"scene\":0,\"scenes\":[{\"name\":", j);
 	json_string(j, ch->name);
 	fputs(",\"nodes\":[0]}],\"nodes\":[{\"name\":", j);

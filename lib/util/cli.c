@@ -22,6 +22,11 @@ void cli_help(const char *usage)
 	exit(0);
 }
 
+#ifndef IFACE_VERSION
+#error "IFACE_VERSION comes from the Makefile's VERSION (-DIFACE_VERSION=...)"
+#endif
+const char *cli_version_number(void) { return IFACE_VERSION; }
+
 void cli_version(void)
 {
 	printf("%s (iFACe) %s\n", progname(), IFACE_VERSION);

@@ -10,7 +10,13 @@
 
 #include <getopt.h>
 
-#define IFACE_VERSION "0.1.0"
+/* The version of iFACe: the Makefile's VERSION (the one place it
+ * is written), compiled into cli.c alone. */
+const char *cli_version_number(void);
+/* A macro's value as a string literal, for --help texts that name a
+ * default: "(default " CLI_STR(RENDER_DEFAULT_FPS) ")". */
+#define CLI_STR(x) CLI_STR_(x)
+#define CLI_STR_(x) #x
 
 /* Call first: sets the program name for messages. */
 void cli_start(int argc, char **argv);
