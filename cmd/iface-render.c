@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "audio/audio.h"
 #include "render/character_load.h"
@@ -35,8 +34,8 @@ static const char usage[] =
 "                       .mov): H.264 through ffmpeg, with --audio muxed in;\n"
 "                       frames/%05d.png (.exr .tif .jpg): one image per\n"
 "                       frame; NAME.png: a single frame\n"
-"      --fps N          frames per second (default 30)\n"
-"      --size WxH       picture size (default 1280x720, each side 8 to 8192)\n"
+"      --fps N          frames per second (default " CLI_STR(RENDER_DEFAULT_FPS) ")\n"
+"      --size WxH       picture size (default " CLI_STR(RENDER_DEFAULT_WIDTH) "x" CLI_STR(RENDER_DEFAULT_HEIGHT) ", each side 8 to 8192)\n"
 "      --audio AUDIO    the sound: the video is exactly as long as it, and\n"
 "                       .mp4 output carries it\n"
 "      --start S        first time to render, seconds (default 0)\n"
@@ -47,7 +46,7 @@ static const char usage[] =
 "      --no-blink       do not blink (default: blink if the character can)\n"
 "      --transparent    transparent background (PNG, TIFF, EXR alpha)\n"
 "      --samples N      multisampling: 1 (off, twice as fast: previews), 2 or 4\n"
-"                       (default 4)\n"
+"                       (default " CLI_STR(RENDER_DEFAULT_SAMPLES) ")\n"
 "      --threads N      renderers drawing frames at once, each an OpenGL\n"
 "                       context in a thread (default 2 with 2 or more CPUs,\n"
 "                       else 1; one per 48 frames)\n"
@@ -109,10 +108,10 @@ int main(int argc, char **argv)
 	};
 	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL;
 	const char *expressions[MAX_SHAPES];
-	int nexpr = 0, fps = 30, threads = sysconf(_SC_NPROCESSORS_ONLN) >= 2 ? 2 : 1;
+	int nexpr = 0, fps = RENDER_DEFAULT_FPS, threads = render_job_default_threads();
 	double start = 0, end = -1;
 	bool blink = true, quiet = false, verbose = false;
-	struct render_options ro = { 1280, 720, 4, false };
+	struct render_options ro = { RENDER_DEFAULT_WIDTH, RENDER_DEFAULT_HEIGHT, RENDER_DEFAULT_SAMPLES, false };
 	cli_start(argc, argv);
 	for (int c; (c = getopt_long(argc, argv, "c:o:qvh", options, NULL)) != -1;) {
 		switch (c) {

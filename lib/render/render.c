@@ -351,7 +351,7 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	r->outline = program("outline.vert", "outline.frag", NULL, NULL, 0);
 	upload(r);
 
-	int samples = opt->samples ? opt->samples : 4;
+	int samples = opt->samples ? opt->samples : RENDER_DEFAULT_SAMPLES;
 	GLint max_samples;
 	glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
 	if (samples > max_samples)

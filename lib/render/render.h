@@ -19,9 +19,16 @@
 
 struct renderer;
 
+/* iface-render's defaults, the one place they are set: the paper's
+ * picture, 1280x720 at 30 frames a second, with 4x multisampling. */
+#define RENDER_DEFAULT_WIDTH   1280
+#define RENDER_DEFAULT_HEIGHT  720
+#define RENDER_DEFAULT_SAMPLES 4
+#define RENDER_DEFAULT_FPS     30
+
 struct render_options {
 	int width, height;
-	int samples;           /* multisampling: 1, 2 or 4 (0: 4) */
+	int samples;           /* multisampling: 1, 2 or 4 (0: RENDER_DEFAULT_SAMPLES) */
 	bool transparent;      /* background alpha 0 */
 };
 

@@ -4,6 +4,7 @@
 #include <pthread.h>
 #include <stdbool.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include "util/die.h"
 
@@ -103,6 +104,11 @@ static void *worker_main(void *arg)
 		r = j->r[wk->slot] = render_open(j->ch, j->m, &j->opt);
 	work(j, r);
 	return NULL;
+}
+
+int render_job_default_threads(void)
+{
+	return sysconf(_SC_NPROCESSORS_ONLN) >= 2 ? 2 : 1;
 }
 
 void render_job_run(struct render_job *j, int nthreads, long first, long last, render_weights_fn *weights,

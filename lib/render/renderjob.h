@@ -40,6 +40,9 @@ void render_job_prestart(struct render_job *j, int nthreads, const float *rest);
  * frames at most, as a renderer's start-up costs some 6 frames). */
 void render_job_run(struct render_job *j, int nthreads, long first, long last, render_weights_fn *weights,
                     render_deliver_fn *deliver, void *ctx);
+/* iface-render's default number of renderers: 2 on a machine with 2 or
+ * more CPUs (one draws while the other's picture is rasterised), else 1. */
+int render_job_default_threads(void);
 /* render_redrawn over all the job's renderers. */
 double render_job_redrawn(const struct render_job *j);
 void render_job_close(struct render_job *j);
