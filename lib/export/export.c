@@ -10,6 +10,7 @@
 #include "audio/audio.h"
 #include "export/export_keys.h"
 #include "export/glb.h"
+#include "export/rhubarb.h"
 #include "export/vmd.h"
 #include "render/character_load.h"
 #include "streams/keys.h"
@@ -25,19 +26,27 @@ struct format {
 	const char *name;
 	enum stream from;
 	bool binary;
+	double fps;              /* the default of --fps, where it matters */
 };
 
 static const struct format formats[] = {
-	{ "json", FROM_KEYS, false },
-	{ "moho", FROM_KEYS, false },
-	{ "vmd", FROM_KEYS, true },
-	{ "glb", FROM_KEYS, true },
-	{ "json", FROM_PHONEMES, false },
-	{ "textgrid", FROM_PHONEMES, false },
-	{ "htk", FROM_PHONEMES, false },
-	{ "lab", FROM_PHONEMES, false },
-	{ "phonemes", FROM_PHONEMES, false },
+	{ "json", FROM_KEYS, false, 0 },
+	{ "moho", FROM_KEYS, false, 24 },           /* Moho's default */
+	{ "rhubarb-tsv", FROM_KEYS, false, 24 },    /* --min-frames: Rhubarb's --datFrameRate default */
+	{ "rhubarb-json", FROM_KEYS, false, 24 },
+	{ "rhubarb-xml", FROM_KEYS, false, 24 },
+	{ "vmd", FROM_KEYS, true, 0 },
+	{ "glb", FROM_KEYS, true, 0 },
+	{ "json", FROM_PHONEMES, false, 0 },
+	{ "textgrid", FROM_PHONEMES, false, 0 },
+	{ "htk", FROM_PHONEMES, false, 0 },
+	{ "lab", FROM_PHONEMES, false, 0 },
+	{ "phonemes", FROM_PHONEMES, false, 0 },
 };
+
+static const char format_list[] =
+	"from keys: json moho rhubarb-tsv rhubarb-json rhubarb-xml vmd glb; "
+	"from phonemes: textgrid json htk lab phonemes";
 
 static const struct format *find_format(const char *name, enum stream from, bool any)
 {
@@ -110,7 +119,18 @@ static double duration_of(const struct export_options *o, double last_time)
 	return d;
 }
 
-static void export_keys(const struct export_options *o, FILE *out)
+/* The absolute path of the audio for Rhubarb's metadata.soundFile. */
+static char *absolute_audio(const char *audio)
+{
+	if (!audio)
+		return NULL;
+	char *p = realpath(audio, NULL);
+	if (!p)
+		die_input(audio, 0, "cannot find the audio file");
+	return p;
+}
+
+static void export_keys(const struct export_options *o, double fps, FILE *out)
 {
 	struct key_seq keys;
 	keys_read(&keys, o->input);
@@ -121,7 +141,16 @@ static void export_keys(const struct export_options *o, FILE *out)
 	if (!strcmp(o->format, "json"))
 		keys_write_json(out, &keys, duration);
 	else if (!strcmp(o->format, "moho"))
-		keys_write_moho(out, &keys, o->fps);
+		keys_write_moho(out, &keys, fps);
+	else if (!strncmp(o->format, "rhubarb-", 8)) {
+		struct rhubarb_options r = {
+			.extended = o->extended_shapes ? o->extended_shapes : RHUBARB_EXTENDED_DEFAULT,
+			.min_frames = o->min_frames, .fps = fps, .duration = duration,
+			.sound_file = absolute_audio(o->audio),
+		};
+		rhubarb_write(out, &keys, &r, o->format + 8);
+		free((char *)r.sound_file);
+	}
 	else if (!strcmp(o->format, "vmd"))
 		vmd_write(out, &keys, o->character ? ch.name : "iFACe");
 	else
@@ -142,7 +171,14 @@ static void export_phonemes(const struct export_options *o, FILE *out)
 void export_run(const struct export_options *o)
 {
 	if (!find_format(o->format, FROM_KEYS, true))
-		die_usage("unknown format '%s' (from keys: json moho vmd glb; from phonemes: textgrid json htk lab phonemes)", o->format);
+		die_usage("unknown format '%s' (%s)", o->format, format_list);
+	bool rhubarb = !strncmp(o->format, "rhubarb-", 8);
+	if (o->extended_shapes && !rhubarb)
+		die_usage("--extended-shapes is for the rhubarb-* formats");
+	if (o->extended_shapes)
+		rhubarb_check_extended(o->extended_shapes, "--extended-shapes");
+	if (o->min_frames && !rhubarb)
+		die_usage("--min-frames is for the rhubarb-* formats");
 	if (!strcmp(o->format, "glb") && !o->character)
 		die_usage("--format glb needs the character (-c DIR): the file holds its meshes");
 	bool to_stdout = !o->output || !strcmp(o->output, "-");
@@ -154,12 +190,17 @@ void export_run(const struct export_options *o)
 			die_input(name, 1, "--format %s writes phonemes, but this is a key stream (give it iface-align's output)", o->format);
 		die_input(name, 0, "--format %s writes keys, but this is not a key stream ('# iface-keys 1'; give it iface-visemes' or iface-stylize's output)", o->format);
 	}
+	double fps = o->fps > 0 ? o->fps : f->fps;
+	if (o->fps > 0 && !f->fps)
+		die_usage("--fps does not apply to --format %s (its times are seconds)", o->format);
+	if (o->min_frames && fps > 100)
+		die_usage("--min-frames at %g fps: cues are in centiseconds, so at most 100 fps", fps);
 	if (f->binary && to_stdout && isatty(STDOUT_FILENO))
 		die_usage("--format %s is binary: not writing it to a terminal (use -o FILE or a pipe)", o->format);
 	struct output out;
 	output_open(&out, o->output);
 	if (from == FROM_KEYS)
-		export_keys(o, out.mem);
+		export_keys(o, fps, out.mem);
 	else
 		export_phonemes(o, out.mem);
 	output_commit(&out);

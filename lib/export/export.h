@@ -3,6 +3,7 @@
  * The formats and their writers:
  *
  *   from keys      json (export_keys.h), moho (export_keys.h),
+ *                  rhubarb-tsv rhubarb-json rhubarb-xml (rhubarb.h),
  *                  vmd (vmd.h), glb (glb.h, needs a character)
  *   from phonemes  textgrid, json, htk, lab, phonemes (phone_formats.h)
  *
@@ -20,7 +21,9 @@ struct export_options {
 	const char *output;      /* path, "-" for standard output */
 	const char *character;   /* character folder, or NULL */
 	const char *audio;       /* audio whose duration the animation lasts, or NULL */
-	double fps;              /* frames per second of the moho switch data */
+	double fps;              /* frames per second; 0: the format's default */
+	const char *extended_shapes;  /* rhubarb-*: extended mouths, NULL: Rhubarb's default */
+	int min_frames;          /* rhubarb-*: shortest cue in frames of fps, 0: none */
 };
 
 /* True when the stream at path begins with "# iface-keys".  Standard input

@@ -2,10 +2,10 @@
  * export_keys.h). */
 #include "export/export_keys.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "export/mouth.h"
 #include "util/die.h"
 #include "util/json.h"
 
@@ -42,67 +42,31 @@ void keys_write_json(FILE *out, const struct key_seq *keys, double duration)
 	fputs("  ]\n}\n", out);
 }
 
-static bool phone_in(const char *phone, const char *const *list)
+/* The Preston Blair name of a key's mouth (the table in export_keys.h). */
+static const char *moho_mouth(const struct key_seq *keys, const struct key *k, void *ctx)
 {
-	for (; *list; list++)
-		if (!strcmp(phone, *list))
-			return true;
-	return false;
-}
-
-const char *moho_mouth(const struct key_seq *keys, const struct key *k)
-{
-	static const char *const mbp[] = { "m", "my", "b", "by", "p", "py", NULL };
-	static const char *const fv[] = { "f", "v", NULL };
-	static const char *const wq[] = { "w", NULL };
-	static const char *const l[] = { "r", "ry", NULL };
+	static const char *const names[] = {
+		[MOUTH_LIPS_CLOSED] = "MBP", [MOUTH_LIP_TEETH] = "FV", [MOUTH_ROUNDED] = "WQ",
+		[MOUTH_TONGUE] = "L", [MOUTH_REST] = "rest", [MOUTH_CONSONANT] = "etc",
+	};
 	static const struct { const char *shape, *mouth; } vowel[] = {
 		{ "A", "AI" }, { "I", "E" }, { "U", "U" }, { "E", "E" }, { "O", "O" },
 	};
-	if (k->hold)
-		return "rest";                 /* a silence held closed */
-	if (phone_in(k->phone, mbp))
-		return "MBP";
-	if (phone_in(k->phone, fv))
-		return "FV";
-	if (phone_in(k->phone, wq))
-		return "WQ";
-	if (phone_in(k->phone, l))
-		return "L";
-	int best = -1;
-	for (int i = 0; i < keys->nshapes; i++)
-		if (k->w[i] >= MOHO_REST_BELOW && (best < 0 || k->w[i] > k->w[best]))
-			best = i;
-	if (best < 0)
-		return "rest";
-	if (k->w[best] < MOHO_ETC_BELOW && !strchr("aiueoAIUEO-", k->phone[0]))
-		return "etc";
+	struct mouth_choice c = mouth_of_key(keys, k);
+	if (c.mouth != MOUTH_SHAPE)
+		return names[c.mouth];
 	for (size_t v = 0; v < sizeof vowel / sizeof vowel[0]; v++)
-		if (!strcmp(keys->shapes[best], vowel[v].shape))
+		if (!strcmp(keys->shapes[c.shape], vowel[v].shape))
 			return vowel[v].mouth;
-	return keys->shapes[best];
+	return keys->shapes[c.shape];
 }
-
-struct switch_key { long frame; const char *mouth; };
 
 void keys_write_moho(FILE *out, const struct key_seq *keys, double fps)
 {
-	struct switch_key *sw = xmalloc(sizeof *sw * (keys->count + 1));
-	size_t n = 0;
-	for (size_t k = 0; k < keys->count; k++) {
-		struct switch_key s = { lround(keys->keys[k].time * fps) + 1, moho_mouth(keys, &keys->keys[k]) };
-		if (n && sw[n - 1].frame == s.frame)
-			n--;                       /* same frame: the later key wins */
-		if (n && !strcmp(sw[n - 1].mouth, s.mouth))
-			continue;                  /* no change of mouth */
-		if (!n && s.frame > 1)
-			sw[n++] = (struct switch_key){ 1, "rest" };
-		if (n && !strcmp(sw[n - 1].mouth, s.mouth))
-			continue;
-		sw[n++] = s;
-	}
+	size_t n;
+	struct mouth_switch *sw = mouth_track(keys, fps, 0, "rest", moho_mouth, NULL, &n);
 	fputs("MohoSwitch1\n", out);
 	for (size_t i = 0; i < n; i++)
-		fprintf(out, "%ld %s\n", sw[i].frame, sw[i].mouth);
+		fprintf(out, "%ld %s\n", sw[i].tick + 1, sw[i].name);
 	free(sw);
 }

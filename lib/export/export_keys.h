@@ -15,19 +15,12 @@
  * a hold key (a silence held closed) has "hold":true after its weights. */
 void keys_write_json(FILE *out, const struct key_seq *keys, double duration);
 
-/* The Preston Blair mouth (AI E O U etc L WQ MBP FV rest, the set of
- * Papagayo, Moho and OpenToonz) shown for key k, first rule that applies:
- *   a hold key (a silence held closed) -> rest;
- *   phone m my b by p py -> MBP,  f v -> FV,  w -> WQ,  r ry -> L;
- *   every weight below MOHO_REST_BELOW (a closed mouth) -> rest;
- *   a consonant (phone not starting with a vowel letter or "-") whose
- *   largest weight is below MOHO_ETC_BELOW -> etc;
- *   otherwise the shape of the largest weight: A -> AI, I -> E, U -> U,
- *   E -> E, O -> O (a shape of another name keeps its own name). */
-#define MOHO_REST_BELOW 0.15
-#define MOHO_ETC_BELOW 0.5
-const char *moho_mouth(const struct key_seq *keys, const struct key *k);
-
+/* The Preston Blair mouths (AI E O U etc L WQ MBP FV rest, the set of
+ * Papagayo, Moho and OpenToonz) by mouth.h's classes (a hold key is rest):
+ * lips closed -> MBP,
+ * lip on teeth -> FV, rounded -> WQ, tongue -> L, rest -> rest, consonant
+ * -> etc; shape A -> AI, I -> E, U -> U, E -> E, O -> O (a shape of
+ * another name keeps its own name). */
 /* "MohoSwitch1", then "FRAME MOUTH" at each change of mouth; frames count
  * from 1 at fps frames per second (a key at t seconds is frame
  * round(t * fps) + 1; of keys on the same frame the last one wins). */
