@@ -8,9 +8,12 @@
 #include <unistd.h>
 
 #include "audio/audio.h"
+#include "export/aekeys.h"
 #include "export/export_keys.h"
 #include "export/glb.h"
+#include "export/motion3.h"
 #include "export/rhubarb.h"
+#include "export/spine.h"
 #include "export/vmd.h"
 #include "render/character_load.h"
 #include "streams/keys.h"
@@ -35,6 +38,9 @@ static const struct format formats[] = {
 	{ "rhubarb-tsv", FROM_KEYS, false, 24 },    /* --min-frames: Rhubarb's --datFrameRate default */
 	{ "rhubarb-json", FROM_KEYS, false, 24 },
 	{ "rhubarb-xml", FROM_KEYS, false, 24 },
+	{ "motion3", FROM_KEYS, false, MOTION3_FPS },  /* Meta.Fps */
+	{ "spine", FROM_KEYS, false, 30 },           /* --min-frames: Spine's default fps */
+	{ "aftereffects", FROM_KEYS, false, AEKEYS_FPS },
 	{ "vmd", FROM_KEYS, true, 0 },
 	{ "glb", FROM_KEYS, true, 0 },
 	{ "json", FROM_PHONEMES, false, 0 },
@@ -45,7 +51,7 @@ static const struct format formats[] = {
 };
 
 static const char format_list[] =
-	"from keys: json moho rhubarb-tsv rhubarb-json rhubarb-xml vmd glb; "
+	"from keys: json moho rhubarb-tsv rhubarb-json rhubarb-xml motion3 spine aftereffects vmd glb; "
 	"from phonemes: textgrid json htk lab phonemes";
 
 static const struct format *find_format(const char *name, enum stream from, bool any)
@@ -150,6 +156,17 @@ static void export_keys(const struct export_options *o, double fps, FILE *out)
 		};
 		rhubarb_write(out, &keys, &r, o->format + 8);
 		free((char *)r.sound_file);
+	} else if (!strcmp(o->format, "motion3"))
+		motion3_write(out, &keys, &o->params, duration, fps);
+	else if (!strcmp(o->format, "aftereffects"))
+		aekeys_write(out, &keys, &o->params, duration, fps);
+	else if (!strcmp(o->format, "spine")) {
+		struct spine_options sp = {
+			.skeleton = o->skeleton, .slot = o->slot, .animation = o->animation,
+			.extended = o->extended_shapes, .min_frames = o->min_frames, .fps = fps,
+			.params = &o->params, .duration = duration,
+		};
+		spine_write(out, &keys, &sp);
 	}
 	else if (!strcmp(o->format, "vmd"))
 		vmd_write(out, &keys, o->character ? ch.name : "iFACe");
@@ -172,13 +189,22 @@ void export_run(const struct export_options *o)
 {
 	if (!find_format(o->format, FROM_KEYS, true))
 		die_usage("unknown format '%s' (%s)", o->format, format_list);
-	bool rhubarb = !strncmp(o->format, "rhubarb-", 8);
-	if (o->extended_shapes && !rhubarb)
-		die_usage("--extended-shapes is for the rhubarb-* formats");
+	bool cues = !strncmp(o->format, "rhubarb-", 8) || !strcmp(o->format, "spine");
+	bool spine = !strcmp(o->format, "spine");
+	if (o->extended_shapes && !cues)
+		die_usage("--extended-shapes is for the rhubarb-* formats and spine");
 	if (o->extended_shapes)
 		rhubarb_check_extended(o->extended_shapes, "--extended-shapes");
-	if (o->min_frames && !rhubarb)
-		die_usage("--min-frames is for the rhubarb-* formats");
+	if (o->min_frames && !cues)
+		die_usage("--min-frames is for the rhubarb-* formats and spine");
+	if (o->params.count && strcmp(o->format, "motion3") && strcmp(o->format, "aftereffects") && !spine)
+		die_usage("--param is for --format motion3, spine and aftereffects");
+	if ((o->slot || o->animation) && !spine)
+		die_usage("--slot and --animation are for --format spine");
+	if (spine && !o->skeleton)
+		die_usage("--format spine needs the skeleton (--skeleton SKELETON.json): the animation is added to it");
+	if (o->skeleton && !spine)
+		die_usage("--skeleton is for --format spine");
 	if (!strcmp(o->format, "glb") && !o->character)
 		die_usage("--format glb needs the character (-c DIR): the file holds its meshes");
 	bool to_stdout = !o->output || !strcmp(o->output, "-");

@@ -4,6 +4,8 @@
  *
  *   from keys      json (export_keys.h), moho (export_keys.h),
  *                  rhubarb-tsv rhubarb-json rhubarb-xml (rhubarb.h),
+ *                  motion3 (motion3.h, Live2D Cubism), spine (spine.h,
+ *                  needs a skeleton), aftereffects (aekeys.h),
  *                  vmd (vmd.h), glb (glb.h, needs a character)
  *   from phonemes  textgrid, json, htk, lab, phonemes (phone_formats.h)
  *
@@ -15,6 +17,8 @@
 
 #include <stdbool.h>
 
+#include "export/params.h"
+
 struct export_options {
 	const char *format;      /* one of the names above */
 	const char *input;       /* path, "-" for standard input */
@@ -23,7 +27,11 @@ struct export_options {
 	const char *audio;       /* audio whose duration the animation lasts, or NULL */
 	double fps;              /* frames per second; 0: the format's default */
 	const char *extended_shapes;  /* rhubarb-*: extended mouths, NULL: Rhubarb's default */
-	int min_frames;          /* rhubarb-*: shortest cue in frames of fps, 0: none */
+	int min_frames;          /* rhubarb-*, spine: shortest cue in frames of fps, 0: none */
+	struct param_map params; /* motion3, spine, aftereffects: --param SHAPE=NAME */
+	const char *skeleton;    /* spine: the skeleton's JSON */
+	const char *slot;        /* spine: the mouth slot, NULL: guess */
+	const char *animation;   /* spine: the animation's name, NULL: the default */
 };
 
 /* True when the stream at path begins with "# iface-keys".  Standard input

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "export/curve.h"
 #include "util/binio.h"
 #include "util/cli.h"
 #include "util/die.h"
@@ -166,45 +167,20 @@ struct samples { float *t, *w; size_t count; };
 
 #define GLB_JUMP 1e-4
 
-static void push_sample(struct samples *s, int ns, double t, const double *w)
-{
-	float ft = (float)t;
-	if (s->count && ft <= s->t[s->count - 1])
-		s->count--;                     /* same time: the later key wins */
-	s->t[s->count] = ft;
-	for (int i = 0; i < ns; i++)
-		s->w[s->count * (size_t)ns + (size_t)i] = (float)w[i];
-	s->count++;
-}
-
-/* The animation's samples (glb.h): times strictly increasing from 0 to the
- * duration. */
+/* The animation's samples (glb.h, curve.h) as glTF's float32. */
 static void make_samples(const struct key_seq *keys, double duration, struct samples *s)
 {
-	int ns = keys->nshapes;
-	s->t = xmalloc(sizeof *s->t * (keys->count + 2));
-	s->w = xmalloc(sizeof *s->w * (keys->count + 2) * (size_t)ns);
-	s->count = 0;
-	if (keys->keys[0].time > 0)
-		push_sample(s, ns, 0, keys->keys[0].w);
-	for (size_t k = 0; k < keys->count && keys->keys[k].time <= duration; k++) {
-		const struct key *key = &keys->keys[k];
-		/* Keys at one time are a jump: keys_at reaches the first of them
-		 * from the left and shows the last from that time on.  glTF times
-		 * must increase, so the first one goes GLB_JUMP seconds earlier. */
-		if (k + 1 < keys->count && keys->keys[k + 1].time == key->time) {
-			float before = (float)(key->time - GLB_JUMP);
-			if (before > 0 && before > s->t[s->count - 1] && (k == 0 || keys->keys[k - 1].time != key->time))
-				push_sample(s, ns, key->time - GLB_JUMP, key->w);
-			continue;
-		}
-		push_sample(s, ns, key->time, key->w);
-	}
-	if (s->t[s->count - 1] < (float)duration || keys->keys[0].time > duration) {
-		double w[MAX_SHAPES];
-		keys_at(keys, duration, w);
-		push_sample(s, ns, duration, w);
-	}
+	struct curve c;
+	curve_from_keys(&c, keys, duration, GLB_JUMP);
+	size_t nw = c.count * (size_t)c.nshapes;
+	s->t = xmalloc(sizeof *s->t * c.count);
+	s->w = xmalloc(sizeof *s->w * (nw ? nw : 1));
+	s->count = c.count;
+	for (size_t i = 0; i < c.count; i++)
+		s->t[i] = (float)c.t[i];
+	for (size_t i = 0; i < nw; i++)
+		s->w[i] = (float)c.w[i];
+	curve_free(&c);
 }
 
 static void json_floats(FILE *j, const float *v, int n)

@@ -53,7 +53,7 @@ static void check_shapes(const struct key_seq *keys)
 	for (int i = 0; i < keys->nshapes; i++) {
 		const char *s = keys->shapes[i];
 		if (strlen(s) != 1 || !strchr("AIUEO", s[0]))
-			die_input(keys->source ? keys->source : "stdin", 0,
+			die_input(keys->source, 0,
 			          "shape '%s' has no Rhubarb mouth (Rhubarb's mouths come from the vowel shapes A I U E O)", s);
 	}
 }
@@ -61,7 +61,7 @@ static void check_shapes(const struct key_seq *keys)
 struct cue { long start_cs; const char *name; };
 
 /* The cues, in centiseconds, ending at end_cs (see rhubarb.h). */
-static struct cue *make_cues(const struct key_seq *keys, const struct rhubarb_options *o, long end_cs, size_t *count)
+static struct cue *cues_cs(const struct key_seq *keys, const struct rhubarb_options *o, long end_cs, size_t *count)
 {
 	double rate = o->min_frames > 0 ? o->fps : 100;
 	struct cue *cues = xmalloc(sizeof *cues * (keys->count + 2));
@@ -94,6 +94,23 @@ static struct cue *make_cues(const struct key_seq *keys, const struct rhubarb_op
 	return cues;
 }
 
+static long end_of(double duration)
+{
+	long end_cs = (long)floor(duration * 100 + 1e-6);
+	return end_cs < 0 ? 0 : end_cs;
+}
+
+struct rhubarb_cue *rhubarb_cues(const struct key_seq *keys, const struct rhubarb_options *o, size_t *n)
+{
+	check_shapes(keys);
+	struct cue *c = cues_cs(keys, o, end_of(o->duration), n);
+	struct rhubarb_cue *out = xmalloc(sizeof *out * *n);
+	for (size_t i = 0; i < *n; i++)
+		out[i] = (struct rhubarb_cue){ c[i].start_cs / 100.0, c[i].name };
+	free(c);
+	return out;
+}
+
 static void xml_text(FILE *out, const char *s)
 {
 	for (; *s; s++)
@@ -110,11 +127,9 @@ static void xml_text(FILE *out, const char *s)
 void rhubarb_write(FILE *out, const struct key_seq *keys, const struct rhubarb_options *o, const char *format)
 {
 	check_shapes(keys);
-	long end_cs = (long)floor(o->duration * 100 + 1e-6);
-	if (end_cs < 0)
-		end_cs = 0;
+	long end_cs = end_of(o->duration);
 	size_t n;
-	struct cue *c = make_cues(keys, o, end_cs, &n);
+	struct cue *c = cues_cs(keys, o, end_cs, &n);
 	const char *sound = o->sound_file ? o->sound_file : "";
 	if (!strcmp(format, "tsv")) {
 		for (size_t i = 0; i < n; i++)

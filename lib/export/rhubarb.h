@@ -44,6 +44,11 @@ struct rhubarb_options {
  * other than G, H, X. */
 void rhubarb_check_extended(const char *extended, const char *option);
 
+/* The cues themselves (for formats that switch drawings by Rhubarb's
+ * mouths, such as Spine's): start in seconds, the mouth's letter. */
+struct rhubarb_cue { double start; const char *name; };
+struct rhubarb_cue *rhubarb_cues(const struct key_seq *keys, const struct rhubarb_options *o, size_t *n);
+
 /* format: "tsv" (one "START<TAB>MOUTH" line per cue, then the end with the
  * closed mouth), "json" or "xml" (metadata soundFile and duration, and
  * mouthCues with start, end and value), byte for byte as Rhubarb writes

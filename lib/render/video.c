@@ -16,13 +16,13 @@
 #include "render/imageio.h"
 #include "util/die.h"
 
-enum kind { Y4M_STDOUT, FFMPEG, IMAGES };
+enum kind { Y4M_STDOUT, Y4M_FILE, FFMPEG, IMAGES };
 
 struct video {
 	enum kind kind;
 	struct video_options opt;
 	char *path;
-	FILE *stream;                /* Y4M: stdout or the pipe to FFmpeg */
+	FILE *stream;                /* Y4M: stdout, the temporary file or the pipe to FFmpeg */
 	unsigned char *yuv;
 	pid_t child;
 	bool single;                 /* IMAGES: one file without a pattern */
@@ -158,6 +158,23 @@ static void write_y4m_header(struct video *v)
 	fprintf(v->stream, "YUV4MPEG2 W%d H%d F%d:1 Ip A1:1 C420jpeg\n", v->opt.width, v->opt.height, v->opt.fps);
 }
 
+/* A .y4m file: the stream into a temporary name beside it, renamed by
+ * video_close. */
+static void open_y4m_file(struct video *v)
+{
+	char tmp[PATH_MAX];
+	snprintf(tmp, sizeof tmp, "%s.tmp.%ld", v->path, (long)getpid());
+	sigset_t old;
+	block_signals(&old);
+	int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+	if (fd >= 0)
+		set_temp(tmp);
+	sigprocmask(SIG_SETMASK, &old, NULL);
+	if (fd < 0 || !(v->stream = fdopen(fd, "w")))
+		die_input(v->path, 0, "cannot write: %s", strerror(errno));
+	setvbuf(v->stream, NULL, _IOFBF, 1 << 20);
+}
+
 static void start_ffmpeg(struct video *v)
 {
 	const char *ext = extension(v->path);
@@ -266,6 +283,8 @@ struct video *video_open(const char *path, const struct video_options *opt)
 			die_usage("standard output is a terminal: use -o FILE.mp4, -o frames/%%05d.png, or a pipe (| mpv -)");
 		v->stream = stdout;
 		setvbuf(stdout, NULL, _IOFBF, 1 << 20);
+	} else if (!strcasecmp(ext, "y4m")) {
+		v->kind = Y4M_FILE;
 	} else if (!strcasecmp(ext, "mp4") || !strcasecmp(ext, "mkv") || !strcasecmp(ext, "mov")) {
 		v->kind = FFMPEG;
 		if ((opt->width | opt->height) & 1)
@@ -284,13 +303,15 @@ struct video *video_open(const char *path, const struct video_options *opt)
 		free(first);
 		done_paths = xcalloc((size_t)opt->frames + 1, sizeof *done_paths);
 	} else
-		die_input(path, 0, "unknown output type '.%s' (use -, .mp4, .mkv, .mov, or images .png .exr .tif .jpg)", ext);
+		die_input(path, 0, "unknown output type '.%s' (use -, .y4m, .mp4, .mkv, .mov, or images .png .exr .tif .jpg)", ext);
 	if (v->kind != IMAGES) {
 		size_t cw = (size_t)(opt->width + 1) / 2, chh = (size_t)(opt->height + 1) / 2;
 		v->yuv = xmalloc((size_t)opt->width * opt->height + 2 * cw * chh);
 	}
 	if (v->kind == FFMPEG)
 		start_ffmpeg(v);
+	else if (v->kind == Y4M_FILE)
+		open_y4m_file(v);
 	if (v->kind != IMAGES)
 		write_y4m_header(v);
 	return v;
@@ -389,8 +410,22 @@ void video_frame(struct video *v, long n, const unsigned char *rgba)
 	rgba_to_yuv420(rgba, w, h, v->yuv);
 	/* flushed: the whole frame goes now, not its tail with the next one
 	 * (a player shows it as soon as it is complete) */
-	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size || fflush(v->stream) != 0)
+	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size || fflush(v->stream) != 0) {
+		if (v->kind == Y4M_FILE)
+			die_errno("cannot write %s", v->path);
 		die_errno(v->kind == FFMPEG ? "cannot write to ffmpeg" : "cannot write to standard output");
+	}
+}
+
+/* The temporary file (ffmpeg's output, a .y4m) to its name. */
+static void rename_into_place(struct video *v)
+{
+	sigset_t old;
+	block_signals(&old);
+	if (rename(temp_path, v->path) < 0)
+		die_errno("cannot write %s", v->path);
+	temp_path[0] = '\0';
+	sigprocmask(SIG_SETMASK, &old, NULL);
 }
 
 void video_close(struct video *v)
@@ -398,6 +433,10 @@ void video_close(struct video *v)
 	if (v->kind == Y4M_STDOUT) {
 		if (fflush(stdout) != 0)
 			die_errno("cannot write to standard output");
+	} else if (v->kind == Y4M_FILE) {
+		if (fclose(v->stream) != 0)
+			die_errno("cannot write %s", v->path);
+		rename_into_place(v);
 	} else if (v->kind == FFMPEG) {
 		if (fclose(v->stream) != 0)
 			die_errno("cannot write to ffmpeg");
@@ -408,12 +447,7 @@ void video_close(struct video *v)
 		if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
 			die("ffmpeg failed (%s %d) writing %s", WIFEXITED(status) ? "exit status" : "signal",
 			    WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), v->path);
-		sigset_t old;
-		block_signals(&old);
-		if (rename(temp_path, v->path) < 0)
-			die_errno("cannot write %s", v->path);
-		temp_path[0] = '\0';
-		sigprocmask(SIG_SETMASK, &old, NULL);
+		rename_into_place(v);
 	}
 	committed = true;
 	for (long i = 0; i < ndone; i++)

@@ -1,5 +1,6 @@
 /* video.h - where rendered frames go, all or nothing:
  *   "-"                  a Y4M stream (4:2:0, BT.601) on standard output
+ *   NAME.y4m             the same stream in a file
  *   NAME.mp4 .mkv .mov   the FFmpeg command-line tool through a pipe (H.264,
  *                        and the audio file as AAC, cut to its length)
  *   DIR/%05d.png         one image per frame through OpenImageIO (.png .exr

@@ -1,0 +1,26 @@
+/* params.h - "--param SHAPE=NAME": the name that another tool gives a key
+ * stream shape's weight (a Live2D parameter id, an After Effects slider,
+ * a Spine slot), shared by the exports that key weights one by one. */
+#ifndef IFACE_PARAMS_H
+#define IFACE_PARAMS_H
+
+#include <stddef.h>
+
+#include "streams/keys.h"
+
+struct param_map {
+	const char *shape[MAX_SHAPES];
+	const char *name[MAX_SHAPES];
+	size_t count;
+};
+
+/* Add "SHAPE=NAME" (the text stays the caller's: the two halves point into
+ * a copy); dies (exit 2) on a malformed one, a repeated shape or too many. */
+void param_map_add(struct param_map *m, const char *spec);
+/* The name given to shape, or NULL. */
+const char *param_map_name(const struct param_map *m, const char *shape);
+/* Dies (exit 2) when a mapped shape is not in the key stream (a typo would
+ * otherwise go unnoticed); format names the format in the message. */
+void param_map_check(const struct param_map *m, const struct key_seq *keys, const char *format);
+
+#endif
