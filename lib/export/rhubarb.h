@@ -8,7 +8,7 @@
  * "o"), F (puckered: "u", w), and the extended G (f v), H (l, tongue up)
  * and X (idle, pauses).  A mouth that the chosen extended set leaves out
  * falls back to its basic mouth as in Rhubarb: G -> A, H -> C, X -> A.
- * From mouth.h's classes: lips closed -> A, lip on teeth -> G, rounded ->
+ * From mouth.h's classes (a hold key is rest): lips closed -> A, lip on teeth -> G, rounded ->
  * F, tongue -> H, rest -> X, consonant -> B; shape A -> D (C when its weight
  * is below MOUTH_WEAK_BELOW: a mouth half open), I -> B, U -> F, E -> C,
  * O -> E.  Other shapes have no Rhubarb mouth (an error).

@@ -24,6 +24,7 @@ check() {  # NAME KEYS EXTENDED MIN_FRAMES FPS SOUND [options...]
 	check min2-at-30 "$e" GHX 2 30 "" --min-frames 2 --fps 30
 	check min3-at-24 "$k" GHX 3 24 "" --min-frames 3
 	check min1-at-100 "$e" H 1 100 "" --min-frames 1 --fps 100 --extended-shapes H
+	check held "$TESTS/export/held.keys" GHX 0 24 ""
 	# a bundled line through the whole front end, when espeak-ng is there
 	if command -v espeak-ng >/dev/null; then
 		espeak-ng -v ja -s 140 -w "$TMP/line.wav" "こんにちは" 2>/dev/null
