@@ -34,7 +34,6 @@ static char temp_path[PATH_MAX];     /* file being written (ffmpeg's or a frame'
 static char **done_paths;            /* frames already renamed into place */
 static volatile long ndone;
 static volatile pid_t cleanup_child;
-static volatile sig_atomic_t interrupted;
 static bool committed, registered;
 
 static void cleanup(void)
@@ -56,16 +55,10 @@ static void cleanup(void)
 
 static void on_signal(int sig)
 {
-	interrupted = 1;
 	cleanup();
 	committed = true;
 	signal(sig, SIG_DFL);
 	raise(sig);
-}
-
-bool video_interrupted(void)
-{
-	return interrupted;
 }
 
 static void block_signals(sigset_t *old)

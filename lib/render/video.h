@@ -34,8 +34,5 @@ struct video *video_open(const char *path, const struct video_options *opt);
 void video_frame(struct video *v, long n, const unsigned char *rgba);
 /* Finish: close the stream, wait for FFmpeg, rename into place. */
 void video_close(struct video *v);
-/* True once SIGINT/SIGTERM/SIGHUP arrived (the caller then exits; the
- * handler has already removed the files). */
-bool video_interrupted(void);
 
 #endif

@@ -10,10 +10,6 @@
 #include "util/die.h"
 #include "util/textin.h"
 
-static enum phone_format last_format;
-
-enum phone_format phonemes_last_format(void) { return last_format; }
-
 void phonemes_init(struct phone_seq *seq) { memset(seq, 0, sizeof *seq); }
 
 void phonemes_add(struct phone_seq *seq, double start, double end, const char *name)
@@ -168,14 +164,7 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		die_input(in.name, in.line > 0 ? in.line : 0, "empty phoneme stream (no phones)");
 
 	/* HTK label files count time in 100 ns units. */
-	double scale = 1.0;
-	if (native)
-		last_format = PHONES_NATIVE;
-	else if (all_integers && raw[nraw - 1].end >= 10000) {
-		last_format = PHONES_HTK;
-		scale = 1e-7;
-	} else
-		last_format = tabs ? PHONES_AUDACITY : PHONES_LAB;
+	double scale = !native && all_integers && raw[nraw - 1].end >= 10000 ? 1e-7 : 1.0;
 
 	double prev_end = 0;
 	for (size_t i = 0; i < nraw; i++) {

@@ -47,12 +47,9 @@ struct phone_seq {
 	char *source;             /* name of the input, for messages */
 };
 
-enum phone_format { PHONES_NATIVE, PHONES_LAB, PHONES_AUDACITY, PHONES_HTK };
-
 /* Read a phoneme stream in any accepted format; dies with file:line on
  * malformed input (empty, decreasing or overlapping times, bad numbers). */
 void phonemes_read(struct phone_seq *seq, const char *path);
-enum phone_format phonemes_last_format(void);
 /* Write "# iface-phonemes 1", the meta lines, and one line per phone, each
  * word line before the first phone that starts at or after the word. */
 void phonemes_write(FILE *out, const struct phone_seq *seq);
