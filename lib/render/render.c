@@ -318,7 +318,7 @@ static void draw(struct renderer *r, const float *w, const int *rect, enum damag
 void render_make_current(struct renderer *r)
 {
 	if (!OSMesaMakeCurrent(r->ctx, r->pixels, GL_UNSIGNED_BYTE, r->w, r->h))
-		die_usage("cannot make an OSMesa context of %dx%d current", r->w, r->h);
+		die("cannot make an OSMesa context of %dx%d current", r->w, r->h);
 	OSMesaPixelStore(OSMESA_Y_UP, 0);   /* rows from the top, as images want */
 }
 
@@ -337,7 +337,7 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	};
 	r->ctx = OSMesaCreateContextAttribs(attribs, NULL);
 	if (!r->ctx)
-		die_usage("cannot create an OpenGL 3.3 core context through OSMesa (is Mesa's llvmpipe installed?)");
+		die("cannot create an OpenGL 3.3 core context through OSMesa (is Mesa's llvmpipe installed?)");
 	r->pixels = xmalloc((size_t)r->w * r->h * 4);
 	render_make_current(r);
 
@@ -367,7 +367,7 @@ struct renderer *render_open(const struct character *ch, const struct model *m, 
 	glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->colour_rb);
 	glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->depth_rb);
 	if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-		die_usage("cannot make a %dx%d framebuffer with %d samples", r->w, r->h, samples);
+		die("cannot make a %dx%d framebuffer with %d samples", r->w, r->h, samples);
 
 	camera_matrix(ch, m, (double)r->w / r->h, r->view_projection);
 	double l[3];

@@ -32,8 +32,10 @@ struct render_options {
 	bool transparent;      /* background alpha 0 */
 };
 
-/* Create the context and upload the model; dies (exit 2) with one line when
- * there is no OpenGL 3.3 core context or a shader does not compile.
+/* Create the context and upload the model; dies with one line: exit 1 (a
+ * system failure) when OSMesa gives no OpenGL 3.3 core context or
+ * framebuffer, exit 2 when a shader does not compile or the model is too
+ * big for this OpenGL.
  * Textures that cannot be read are a warning (the material colour is used). */
 struct renderer *render_open(const struct character *ch, const struct model *m,
                              const struct render_options *opt);

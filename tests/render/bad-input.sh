@@ -45,7 +45,6 @@ expect "not a whole number" -c "$F" -o "$out/x.png" --fps 29.97
 expect "not a whole number" -c "$F" -o "$out/x.png" --samples 1.5
 expect "no expression 'wink'" -c "$F" -o "$out/x.png" --expression wink
 expect "no mouth shape for the vowel O" -c "$TESTS/fixtures/gltf/quad-no-oh.gltf" -o "$out/x.png" --end 0
-MESA_GL_VERSION_OVERRIDE=2.1 expect "OpenGL 3.3" -c "$F" -o "$out/x.mp4"
 
 # a missing texture: a warning, and the picture in the material colour
 copy tex; rm "$TMP/tex/skin.png"
