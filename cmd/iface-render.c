@@ -14,6 +14,7 @@
 #include "render/video.h"
 #include "streams/keys.h"
 #include "util/cli.h"
+#include "util/clock.h"
 #include "util/die.h"
 #include "util/progress.h"
 
@@ -78,7 +79,7 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 	struct run *run = ctx;
 	video_frame(run->video, n, rgba);
 	if (run->progress.done == 0) {
-		run->first_wall = now_seconds() - run->since_keys.start;
+		run->first_wall = wall_seconds() - run->since_keys.start;
 		run->first_cpu = progress_cpu_seconds(&run->since_keys);
 	}
 	progress_step(&run->progress);
@@ -145,13 +146,13 @@ int main(int argc, char **argv)
 
 	/* the character and the first renderer (its shaders compiled) before
 	 * the key stream: in a pipeline this overlaps the stages before us */
-	double t0 = now_seconds();
+	double t0 = wall_seconds();
 	struct character ch;
 	character_load(&ch, char_dir);
-	double t_char = now_seconds();
+	double t_char = wall_seconds();
 	struct model m;
 	model_build(&m, &ch);
-	double t_model = now_seconds();
+	double t_model = wall_seconds();
 	struct render_job *job = render_job_open(&ch, &m, &ro);
 	if (cli_input_pending(in_path)) {
 		/* we would only be waiting: open the other renderers and draw the
@@ -167,7 +168,7 @@ int main(int argc, char **argv)
 		timeline_weights(&rest, rest.first, w);
 		render_job_prestart(job, threads, w);
 	}
-	double t_renderer = now_seconds();
+	double t_renderer = wall_seconds();
 	struct key_seq keys;
 	keys_read(&keys, in_path);
 	struct progress since_keys;

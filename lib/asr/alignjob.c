@@ -6,13 +6,13 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "asr/acmodel.h"
 #include "audio/audio.h"
 #include "text/cmudict.h"
 #include "util/cli.h"
+#include "util/clock.h"
 #include "util/datadir.h"
 #include "util/die.h"
 #include "text/g2p.h"
@@ -59,18 +59,11 @@ void align_request_warps(struct align_request *req, const char *option, const ch
 	req->nwarps = (int)cli_number_list(option, list, 0.5, 2.0, req->warps, ALIGN_MAX_WARPS);
 }
 
-static double now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
 void align_request_load_models(struct align_request *req)
 {
 	if (req->loaded)
 		return;
-	double t0 = now();
+	double t0 = cpu_seconds();
 	if (req->nmodels == 0 && req->lang == ALIGN_LANG_EN) {
 		align_request_model(req, ALIGN_SPHINX_EN);
 	} else if (req->nmodels == 0) {
@@ -85,7 +78,7 @@ void align_request_load_models(struct align_request *req)
 	for (size_t i = 0; i < req->nmodels; i++)
 		acmodel_load(&req->models[i], req->model_paths[i], req->hmmlist);
 	req->loaded = true;
-	req->load_seconds = now() - t0;
+	req->load_seconds = cpu_seconds() - t0;
 }
 
 void align_request_info(const struct align_request *req, FILE *out)
@@ -454,12 +447,12 @@ struct align_work {
  * Japanese goes through the English model. */
 static void prepare_phones(struct align_request *req, struct align_work *w)
 {
-	w->t0 = now();
+	w->t0 = cpu_seconds();
 	if (req->free_mode)
 		free_grammar(req, &w->grammar);
 	else
 		transcript_pron(req, &w->pron);
-	w->t_text = now();
+	w->t_text = cpu_seconds();
 	align_request_load_models(req);
 	w->mp = xcalloc(req->nmodels, sizeof *w->mp);
 	bool mapped = false;
@@ -491,9 +484,9 @@ static void read_audio_at(struct align_request *req, struct align_work *w, const
 {
 	audio_free(&w->audio);
 	free(w->energy);
-	double ta = now();
+	double ta = cpu_seconds();
 	audio_read(&w->audio, req->audio_path, base->rate);
-	w->t_audio += now() - ta;
+	w->t_audio += cpu_seconds() - ta;
 	w->duration = audio_duration(&w->audio);
 	float *samples = w->audio.samples;
 	for (size_t i = 0; i < w->audio.count; i++)
@@ -556,7 +549,7 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 		}
 		free(feat);
 	}
-	w->t_feat = now();
+	w->t_feat = cpu_seconds();
 }
 
 /* Run: every job, the first on this thread and the others on their own. */
@@ -573,7 +566,7 @@ static void run_jobs(struct align_work *w)
 	for (size_t k = 1; k < w->njobs && !w->silent; k++)
 		pthread_join(th[k], NULL);
 	free(th);
-	w->t_search = now();
+	w->t_search = cpu_seconds();
 }
 
 /* Choose: the best comparable score (log-likelihood plus the VTLN
@@ -599,7 +592,7 @@ static void choose_winner(struct align_request *req, struct align_work *w)
 		if (w->cmp[k] > w->cmp[best])
 			best = k;
 	w->best = best;
-	w->t_adapt0 = now();
+	w->t_adapt0 = cpu_seconds();
 	w->first_total = jobs[best].res.total;   /* the candidate lines': the first pass's */
 	bool adapt = req->adapt == ALIGN_ADAPT_DEFAULT ? req->free_mode : req->adapt != 0;
 	if (adapt && !w->silent && !jobs[best].res.fallback) {
@@ -609,7 +602,7 @@ static void choose_winner(struct align_request *req, struct align_work *w)
 			warn("--adapt: the model %s has no Gaussians of its own (CMU Sphinx): not adapted",
 			     base_name(req->model_paths[jobs[best].model_index]));
 	}
-	w->t_adapt = now();
+	w->t_adapt = cpu_seconds();
 	if (w->mp[jobs[best].model_index].origin)
 		relabel_japanese(&jobs[best].res, &w->mp[jobs[best].model_index], &w->pron);
 }

@@ -14,9 +14,9 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "util/clock.h"
 #include "util/die.h"
 #include "util/utf8.h"
 #include "text/yomi.h"
@@ -30,8 +30,7 @@ struct cmudict {
 
 struct cmudict *cmudict_load(const char *path)
 {
-	struct timespec t0, t1;
-	clock_gettime(CLOCK_MONOTONIC, &t0);
+	double t0 = wall_seconds();
 	if (!path || !*path)
 		path = getenv("IFACE_CMUDICT");
 	if (!path || !*path)
@@ -52,8 +51,7 @@ struct cmudict *cmudict_load(const char *path)
 	if (d->data == MAP_FAILED)
 		die_errno("cannot map %s", path);
 	close(fd);
-	clock_gettime(CLOCK_MONOTONIC, &t1);
-	d->load_seconds = (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9;
+	d->load_seconds = wall_seconds() - t0;
 	return d;
 }
 

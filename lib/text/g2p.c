@@ -17,9 +17,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <time.h>
 
 #include "text/kana.h"
+#include "util/clock.h"
 #include "util/die.h"
 #include "util/utf8.h"
 #include "text/yomi.h"
@@ -33,13 +33,6 @@ static struct {
 	double startup;
 } mc;
 
-static double now(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
-}
-
 double g2p_mecab_startup_seconds(void) { return mc.startup; }
 
 /* The IPADIC in UTF-8: $IFACE_MECAB_DICDIR, else Debian's ipadic-utf8, else
@@ -49,7 +42,7 @@ static void mecab_start(void)
 	static const char debian_dic[] = "/var/lib/mecab/dic/ipadic-utf8";
 	if (mc.tagger)
 		return;
-	double t0 = now();
+	double t0 = wall_seconds();
 	const char *dir = getenv("IFACE_MECAB_DICDIR");
 	char arg[4200] = "";
 	if (!dir || !*dir) {
@@ -72,7 +65,7 @@ static void mecab_start(void)
 	mc.lattice = mecab_model_new_lattice(mc.model);
 	if (!mc.tagger || !mc.lattice)
 		die("cannot start MeCab: %s", mecab_strerror(NULL));
-	mc.startup = now() - t0;
+	mc.startup = wall_seconds() - t0;
 }
 
 /* ---- characters and runs ------------------------------------------------- */

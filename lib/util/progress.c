@@ -2,37 +2,22 @@
 #include "util/progress.h"
 
 #include <stdio.h>
-#include <sys/resource.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "util/clock.h"
 #include "util/die.h"
-
-double now_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-static double cpu_now(void)
-{
-	struct rusage ru;
-	getrusage(RUSAGE_SELF, &ru);
-	return (double)ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + (double)ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
-}
 
 double progress_cpu_seconds(const struct progress *p)
 {
-	return cpu_now() - p->cpu_start;
+	return cpu_seconds() - p->cpu_start;
 }
 
 void progress_start(struct progress *p, long total, bool show)
 {
-	p->cpu_start = cpu_now();
+	p->cpu_start = cpu_seconds();
 	p->total = total;
 	p->done = 0;
-	p->start = p->last_print = now_seconds();
+	p->start = p->last_print = wall_seconds();
 	p->show = show && isatty(STDERR_FILENO);
 }
 
@@ -41,7 +26,7 @@ void progress_step(struct progress *p)
 	p->done++;
 	if (!p->show)
 		return;
-	double t = now_seconds();
+	double t = wall_seconds();
 	if (t - p->last_print < 0.25 && p->done < p->total)
 		return;
 	p->last_print = t;
@@ -56,5 +41,5 @@ double progress_end(struct progress *p)
 {
 	if (p->show)
 		fprintf(stderr, "\r\033[K");
-	return now_seconds() - p->start;
+	return wall_seconds() - p->start;
 }

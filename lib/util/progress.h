@@ -17,8 +17,6 @@ void progress_start(struct progress *p, long total, bool show);
 void progress_step(struct progress *p);
 /* Clear the line; returns the seconds since progress_start. */
 double progress_end(struct progress *p);
-/* Seconds on a monotonic clock. */
-double now_seconds(void);
 /* CPU seconds (user + system, all threads) used since progress_start. */
 double progress_cpu_seconds(const struct progress *p);
 

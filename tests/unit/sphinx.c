@@ -12,12 +12,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "check.h"
 #include "asr/hmm.h"
 #include "asr/sphinxfe.h"
 #include "asr/sphinxmodel.h"
+#include "util/clock.h"
 
 #define MODEL "/usr/share/pocketsphinx/model/en-us/en-us"
 
@@ -128,12 +128,10 @@ int main(void)
 		return 0;
 	}
 	fclose(f);
-	struct timespec a, b;
-	clock_gettime(CLOCK_MONOTONIC, &a);
+	double t0 = wall_seconds();
 	struct sphinx_model m;
 	sphinx_model_load(&m, MODEL);
-	clock_gettime(CLOCK_MONOTONIC, &b);
-	printf("# en-us loaded in %.1f ms\n", (b.tv_sec - a.tv_sec) * 1e3 + (b.tv_nsec - a.tv_nsec) / 1e6);
+	printf("# en-us loaded in %.1f ms\n", (wall_seconds() - t0) * 1e3);
 	CHECK("mdef: 42 base phones, 137053 triphones", m.n_ciphone == 42 && sphinx_n_triphone(&m) == 137053);
 	CHECK("mdef: 5126 tied states (126 context-independent), 3 emitting states a phone",
 	      m.n_sen == 5126 && m.n_ci_sen == 126 && m.n_emit_state == 3);
