@@ -8,6 +8,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "util/cpu.h"
 #include "util/die.h"
 
 #define LOG_2PI 1.8378770664093453
@@ -302,7 +303,7 @@ void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float
 	memcpy(out + 4, &acc1, sizeof acc1);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef CPU_X86_SIMD
 #define HMM_AVX2 1
 /* Two blocks at once: two independent 8-wide chains (no FMA: the target
  * has none, so nothing is contracted and every lane rounds as above). */
@@ -331,7 +332,7 @@ static void blocks2_avx2(const struct hmm_set *set, size_t ba, size_t bb, const 
 	memcpy(outb, &b, sizeof b);
 }
 static bool have_avx2;
-__attribute__((constructor)) static void hmm_cpu_init(void) { have_avx2 = __builtin_cpu_supports("avx2"); }
+__attribute__((constructor)) static void hmm_cpu_init(void) { have_avx2 = cpu_has_avx2(); }
 #endif
 
 /* The blocks bs[0..n) into cache (block b at cache + b*HMM_BLOCK). */
@@ -436,7 +437,7 @@ static float log_sum_avx2(const float *v, int n)
 	return mx + logf(s);
 }
 static bool have_fma;
-__attribute__((constructor)) static void hmm_fma_init(void) { have_fma = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+__attribute__((constructor)) static void hmm_fma_init(void) { have_fma = cpu_has_avx2_fma(); }
 #endif
 
 float hmm_log_sum(const float *v, int n)

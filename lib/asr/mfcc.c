@@ -8,6 +8,7 @@
 
 #include "audio/fft.h"
 #include "audio/melbank.h"
+#include "util/cpu.h"
 #include "util/die.h"
 
 void mfcc_config_for_model(struct mfcc_config *cfg, const struct hmm_set *set)
@@ -127,7 +128,7 @@ void mfcc_frame_energy(const struct mfcc_config *cfg, const float *samples, size
 	}
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef CPU_X86_SIMD
 #include <immintrin.h>
 __attribute__((target("avx2")))
 static int magnitudes_avx(const float (*spec)[2], int nbins, float *mag)
@@ -222,8 +223,8 @@ static void deltas(float *v, size_t T, int stride, int src, int dst, int len, in
 static void magnitudes(const float (*spec)[2], int nbins, bool power, float *mag)
 {
 	int k = 0;
-#if defined(__x86_64__) && defined(__GNUC__)
-	if (!power && __builtin_cpu_supports("avx2"))
+#ifdef CPU_X86_SIMD
+	if (!power && cpu_has_avx2())
 		k = magnitudes_avx(spec, nbins, mag);
 #endif
 	for (; k < nbins; k++) {

@@ -9,6 +9,7 @@
 #include "audio/melbank.h"
 #include "audio/stft.h"
 #include "denoise/minstat.h"
+#include "util/cpu.h"
 #include "util/die.h"
 
 enum { PF_BURN_IN = 100 };
@@ -299,7 +300,7 @@ static double particle_step_base(struct pf *f, const float *y, const float *np, 
 	return particle_step_body(f, y, np, nn, xo);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef CPU_X86_SIMD
 __attribute__((target("avx2")))
 static double particle_step_avx2(struct pf *f, const float *y, const float *np, float *nn, float *xo)
 {
@@ -311,8 +312,8 @@ static double (*particle_step)(struct pf *, const float *, const float *, float 
 
 __attribute__((constructor)) static void pf_cpu_init(void)
 {
-#if defined(__x86_64__) && defined(__GNUC__)
-	if (__builtin_cpu_supports("avx2"))
+#ifdef CPU_X86_SIMD
+	if (cpu_has_avx2())
 		particle_step = particle_step_avx2;
 #endif
 }
