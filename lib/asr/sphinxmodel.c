@@ -5,27 +5,28 @@
 #include "asr/sphinxmodel.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "asr/hmm.h"
+#include "util/binread.h"
 #include "util/die.h"
+#include "util/mapfile.h"
 #include "util/path.h"
 #include "util/textin.h"
 
 /* ---- whole files and little binary readers ---------------------------- */
 
+/* One file of the model, whole in memory (util/mapfile), read through
+ * util/binread; the 32-bit words are summed as Sphinx's bio.c does. */
 struct buf {
+	struct binread r;   /* position, end, the file's byte order */
 	char *path;
-	const unsigned char *data;
-	size_t size, pos;
 	bool swap;          /* file is other-endian */
 	bool chksum;        /* s3 header said chksum0 */
 	uint32_t sum;
@@ -51,42 +52,32 @@ static void *owned(struct sphinx_model *m, size_t size)
 	return p;
 }
 
-/* Map path read-only (the model keeps it: arrays point into it), or read
- * it when it cannot be mapped. */
+static _Noreturn void truncated_file(const struct binread *r, const char *why)
+{
+	(void)why;
+	die_input(r->path, 0, "truncated file (%zu bytes)", r->size);
+}
+
+static _Noreturn void truncated(const struct buf *b) { truncated_file(&b->r, NULL); }
+
+/* The file's byte order: the host's, or the other one (swap). */
+static void set_swap(struct buf *b, bool swap)
+{
+	b->swap = swap;
+	b->r.big_endian = binread_host_big_endian() != swap;
+}
+
+/* Path whole in memory (the model keeps it: arrays point into it). */
 static void buf_open(struct buf *b, struct sphinx_model *m, const char *path)
 {
 	memset(b, 0, sizeof *b);
 	b->path = xstrdup(path);
-	int fd = open(path, O_RDONLY);
-	if (fd < 0)
+	struct mapfile f;
+	if (!mapfile_open(&f, path))
 		die_input(path, 0, "cannot open: %s", strerror(errno));
-	struct stat st;
-	if (fstat(fd, &st) < 0)
-		die_input(path, 0, "cannot read: %s", strerror(errno));
-	if (S_ISREG(st.st_mode) && st.st_size > 0) {
-		void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-		if (p != MAP_FAILED) {
-			close(fd);
-			keep(m, p, (size_t)st.st_size, true);
-			b->data = p;
-			b->size = (size_t)st.st_size;
-			return;
-		}
-	}
-	size_t cap = 1 << 16, n = 0;
-	unsigned char *d = xmalloc(cap);
-	ssize_t got;
-	while ((got = read(fd, d + n, cap - n)) > 0) {
-		n += (size_t)got;
-		if (n == cap)
-			d = xrealloc(d, cap *= 2);
-	}
-	if (got < 0)
-		die_input(path, 0, "cannot read: %s", strerror(errno));
-	close(fd);
-	keep(m, d, n, false);
-	b->data = d;
-	b->size = n;
+	keep(m, (void *)f.data, f.size, f.mapped);
+	binread_init(&b->r, f.data, f.size, b->path, binread_host_big_endian());
+	b->r.fail = truncated_file;
 }
 
 static void buf_close(struct buf *b)
@@ -95,27 +86,16 @@ static void buf_close(struct buf *b)
 	memset(b, 0, sizeof *b);
 }
 
-static _Noreturn void truncated(const struct buf *b)
-{
-	die_input(b->path, 0, "truncated file (%zu bytes)", b->size);
-}
-
 static uint32_t swap32(uint32_t v)
 {
 	return (v >> 24) | ((v >> 8) & 0xff00) | ((v << 8) & 0xff0000) | (v << 24);
 }
 
-/* One 32-bit word, byte-swapped if need be, added to the checksum the way
+/* One 32-bit word in the file's byte order, added to the checksum the way
  * bio.c does (rotate by 20, add). */
 static uint32_t get32(struct buf *b)
 {
-	if (b->size - b->pos < 4)
-		truncated(b);
-	uint32_t v;
-	memcpy(&v, b->data + b->pos, 4);
-	b->pos += 4;
-	if (b->swap)
-		v = swap32(v);
+	uint32_t v = binread_u32(&b->r);
 	b->sum = (b->sum << 20 | b->sum >> 12) + v;
 	return v;
 }
@@ -127,9 +107,9 @@ static int32_t geti(struct buf *b) { return (int32_t)get32(b); }
  * swapped copy that the model owns. */
 static const void *get_words(struct buf *b, struct sphinx_model *m, size_t n)
 {
-	if ((b->size - b->pos) / 4 < n)
+	if (binread_left(&b->r) / 4 < n)
 		truncated(b);
-	const unsigned char *p = b->data + b->pos;
+	const unsigned char *p = binread_bytes(&b->r, n * 4);
 	const uint32_t *w;
 	if (!b->swap && ((uintptr_t)p & 3) == 0) {
 		w = (const uint32_t *)p;
@@ -145,7 +125,6 @@ static const void *get_words(struct buf *b, struct sphinx_model *m, size_t n)
 	for (size_t i = 0; i < n; i++)
 		sum = (sum << 20 | sum >> 12) + w[i];
 	b->sum = sum;
-	b->pos += n * 4;
 	return w;
 }
 
@@ -163,8 +142,8 @@ static int getcount(struct buf *b, const char *what, long lo, long hi)
  * byte-order magic 0x11223344. */
 static void s3_header(struct buf *b)
 {
-	const char *d = (const char *)b->data;
-	size_t n = b->size, p = 0;
+	const char *d = (const char *)b->r.data;
+	size_t n = b->r.size, p = 0;
 	bool s3 = n >= 3 && !memcmp(d, "s3\n", 3);
 	const char *end = s3 ? "endhdr" : "*end_comment*";
 	for (;;) {
@@ -186,16 +165,16 @@ static void s3_header(struct buf *b)
 		if (p > 65536)
 			die_input(b->path, 0, "not a Sphinx binary file (header too long)");
 	}
-	b->pos = p;
+	b->r.pos = p;
 	if (n - p < 4)
 		truncated(b);
 	uint32_t magic;
-	memcpy(&magic, b->data + p, 4);
-	b->pos += 4;
+	memcpy(&magic, b->r.data + p, 4);
+	b->r.pos += 4;
 	if (magic == 0x11223344)
-		b->swap = false;
+		set_swap(b, false);
 	else if (swap32(magic) == 0x11223344)
-		b->swap = true;
+		set_swap(b, true);
 	else
 		die_input(b->path, 0, "bad byte-order magic %08x", magic);
 	b->sum = 0;
@@ -209,8 +188,8 @@ static void s3_end(struct buf *b)
 		if (mine != theirs)
 			die_input(b->path, 0, "checksum mismatch (file says %08x, data gives %08x)", theirs, mine);
 	}
-	if (b->pos != b->size)
-		die_input(b->path, 0, "%zu bytes of unexpected data at the end", b->size - b->pos);
+	if (b->r.pos != b->r.size)
+		die_input(b->path, 0, "%zu bytes of unexpected data at the end", b->r.size - b->r.pos);
 }
 
 /* ---- mdef ------------------------------------------------------------- */
@@ -277,19 +256,19 @@ static void check_phones(struct sphinx_model *m, const char *path)
 
 static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 {
-	b->pos = 0;
+	b->r.pos = 0;
 	uint32_t magic = get32(b);
 	if (magic == 0x424d4446)
-		b->swap = true;
+		set_swap(b, true);
 	else if (magic != 0x46444d42)
 		die_input(b->path, 0, "not a model definition");
 	int version = geti(b);
 	if (version < 0 || version > 1)
 		die_input(b->path, 0, "unsupported binary mdef version %d", version);
 	int hdrlen = getcount(b, "header length", 0, 1 << 20);
-	if (b->size - b->pos < (size_t)hdrlen)
+	if (b->r.size - b->r.pos < (size_t)hdrlen)
 		truncated(b);
-	b->pos += (size_t)hdrlen;
+	b->r.pos += (size_t)hdrlen;
 	m->n_ciphone = geti(b);
 	m->n_phone = geti(b);
 	m->n_emit_state = geti(b);
@@ -305,43 +284,43 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 		die_input(b->path, 0, "unsupported context size %d (only triphones)", n_ctx);
 	if (m->n_cd_tree < 4 || m->n_cd_tree > 100000000)
 		die_input(b->path, 0, "bad context tree size %d", m->n_cd_tree);
-	size_t names = b->pos;
+	size_t names = b->r.pos;
 	m->ciname = xcalloc((size_t)m->n_ciphone, sizeof(char *));
 	for (int i = 0; i < m->n_ciphone; i++) {
-		const unsigned char *s = b->data + b->pos;
-		const unsigned char *z = memchr(s, 0, b->size - b->pos);
+		const unsigned char *s = b->r.data + b->r.pos;
+		const unsigned char *z = memchr(s, 0, b->r.size - b->r.pos);
 		if (!z)
 			truncated(b);
 		if (z == s)
 			die_input(b->path, 0, "empty phone name");
 		m->ciname[i] = xstrdup((const char *)s);
-		b->pos += (size_t)(z - s) + 1;
+		b->r.pos += (size_t)(z - s) + 1;
 	}
-	b->pos = names + ((b->pos - names + 3) & ~(size_t)3);
+	b->r.pos = names + ((b->r.pos - names + 3) & ~(size_t)3);
 
 	/* context tree: nodes of int16 ctx, int16 n_down, int32 pid/down */
 	size_t tree = (size_t)m->n_cd_tree * 8;
-	if (b->size - b->pos < tree)
+	if (b->r.size - b->r.pos < tree)
 		truncated(b);
 	if (b->swap) {
 		unsigned char *c = owned(m, tree);
 		for (size_t i = 0; i < tree; i += 8) {
-			const unsigned char *s = b->data + b->pos + i;
+			const unsigned char *s = b->r.data + b->r.pos + i;
 			c[i] = s[1], c[i + 1] = s[0], c[i + 2] = s[3], c[i + 3] = s[2];
 			c[i + 4] = s[7], c[i + 5] = s[6], c[i + 6] = s[5], c[i + 7] = s[4];
 		}
 		m->cd_tree = c;
 	} else {
-		m->cd_tree = b->data + b->pos;
+		m->cd_tree = b->r.data + b->r.pos;
 	}
-	b->pos += tree;
+	b->r.pos += tree;
 
 	size_t recs = (size_t)m->n_phone * PHONE_REC;
-	if (b->size - b->pos < recs)
+	if (b->r.size - b->r.pos < recs)
 		truncated(b);
 	if (b->swap) {
 		unsigned char *c = owned(m, recs);
-		memcpy(c, b->data + b->pos, recs);
+		memcpy(c, b->r.data + b->r.pos, recs);
 		for (size_t i = 0; i < recs; i += PHONE_REC)
 			for (int k = 0; k < 8; k += 4) {
 				uint32_t v;
@@ -351,17 +330,17 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 			}
 		m->phone_rec = c;
 	} else {
-		m->phone_rec = b->data + b->pos;
+		m->phone_rec = b->r.data + b->r.pos;
 	}
-	b->pos += recs;
+	b->r.pos += recs;
 
 	int sseq_size = geti(b);
 	if (sseq_size != m->n_sseq * m->n_emit_state)
 		die_input(b->path, 0, "senone sequence size %d is not %d x %d", sseq_size, m->n_sseq, m->n_emit_state);
 	size_t bytes = (size_t)sseq_size * 2;
-	if (b->size - b->pos < bytes)
+	if (b->r.size - b->r.pos < bytes)
 		truncated(b);
-	const unsigned char *sp = b->data + b->pos;
+	const unsigned char *sp = b->r.data + b->r.pos;
 	if (b->swap || ((uintptr_t)sp & 1)) {
 		uint16_t *c = owned(m, bytes);
 		memcpy(c, sp, bytes);
@@ -372,9 +351,9 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 	} else {
 		m->sseq = (const uint16_t *)sp;
 	}
-	b->pos += bytes;
-	if (b->size - b->pos > 3)
-		die_input(b->path, 0, "%zu bytes of unexpected data at the end", b->size - b->pos);
+	b->r.pos += bytes;
+	if (b->r.size - b->r.pos > 3)
+		die_input(b->path, 0, "%zu bytes of unexpected data at the end", b->r.size - b->r.pos);
 	check_phones(m, b->path);
 }
 
@@ -726,11 +705,11 @@ static void read_sendump(struct sphinx_model *m, const char *path)
 {
 	struct buf b;
 	buf_open(&b, m, path);
-	if (b.size < 4)
+	if (b.r.size < 4)
 		truncated(&b);
 	uint32_t first;
-	memcpy(&first, b.data, 4);
-	b.swap = !(first >= 1 && first <= 999);
+	memcpy(&first, b.r.data, 4);
+	set_swap(&b, !(first >= 1 && first <= 999));
 	if (b.swap && !(swap32(first) >= 1 && swap32(first) <= 999))
 		die_input(path, 0, "not a sendump file");
 	int n_stream = m->n_stream, n_density = m->n_density, n_sen = m->n_sen, n_clust = 0, n_bits = 8;
@@ -741,15 +720,15 @@ static void read_sendump(struct sphinx_model *m, const char *path)
 				die_input(path, 0, "not a sendump file");
 			break;
 		}
-		if (b.size - b.pos < (size_t)len)
+		if (b.r.size - b.r.pos < (size_t)len)
 			truncated(&b);
 		/* strings end in NUL, except a padding one ("!!!") that aligns
 		 * the data to 4 bytes */
 		char s[128];
 		size_t sl = (size_t)len < sizeof s - 1 ? (size_t)len : sizeof s - 1;
-		memcpy(s, b.data + b.pos, sl);
+		memcpy(s, b.r.data + b.r.pos, sl);
 		s[sl] = '\0';
-		b.pos += (size_t)len;
+		b.r.pos += (size_t)len;
 		static const char *const keys[] = { "feature_count ", "mixture_count ", "model_count ", "cluster_count ",
 		                                    "cluster_bits " };
 		int *vals[] = { &n_stream, &n_density, &n_sen, &n_clust, &n_bits };
@@ -772,21 +751,21 @@ static void read_sendump(struct sphinx_model *m, const char *path)
 		n_clust = 16;
 	unsigned char cb[16];
 	if (n_clust) {
-		if (b.size - b.pos < (size_t)n_clust)
+		if (b.r.size - b.r.pos < (size_t)n_clust)
 			truncated(&b);
-		memcpy(cb, b.data + b.pos, (size_t)n_clust);
-		b.pos += (size_t)n_clust;
+		memcpy(cb, b.r.data + b.r.pos, (size_t)n_clust);
+		b.r.pos += (size_t)n_clust;
 	}
 	size_t step = n_bits == 4 ? ((size_t)cols + 1) / 2 : (size_t)cols;
 	size_t need = (size_t)n_stream * (size_t)rows * step;
-	if (b.size - b.pos < need)
+	if (b.r.size - b.r.pos < need)
 		truncated(&b);
-	if (b.size - b.pos > need)
-		die_input(path, 0, "%zu bytes of unexpected data at the end", b.size - b.pos - need);
+	if (b.r.size - b.r.pos > need)
+		die_input(path, 0, "%zu bytes of unexpected data at the end", b.r.size - b.r.pos - need);
 	const double unit = 1024.0 * log(1.0001);
 	for (int v = 0; v < 256; v++)
 		m->qtable[v] = (float)(-v * unit);
-	const unsigned char *q = b.data + b.pos;
+	const unsigned char *q = b.r.data + b.r.pos;
 	if (n_bits == 4) {
 		unsigned char *c = owned(m, (size_t)n_stream * (size_t)rows * (size_t)cols);
 		for (size_t r = 0; r < (size_t)n_stream * (size_t)rows; r++)
@@ -924,9 +903,9 @@ void sphinx_model_load(struct sphinx_model *m, const char *dir)
 	char *path = path_join(dir, "mdef");
 	struct buf b;
 	buf_open(&b, m, path);
-	if (b.size >= 4 && (!memcmp(b.data, "BMDF", 4) || !memcmp(b.data, "FDMB", 4)))
+	if (b.r.size >= 4 && (!memcmp(b.r.data, "BMDF", 4) || !memcmp(b.r.data, "FDMB", 4)))
 		read_bin_mdef(m, &b);
-	else if (b.size > 0 && !memchr(b.data, 0, b.size < 4096 ? b.size : 4096))
+	else if (b.r.size > 0 && !memchr(b.r.data, 0, b.r.size < 4096 ? b.r.size : 4096))
 		read_text_mdef(m, path);
 	else
 		die_input(path, 0, "not a model definition (neither binary \"BMDF\" nor text version 0.3)");
@@ -989,10 +968,8 @@ void sphinx_model_free(struct sphinx_model *m)
 	free(m->filler);
 	free(m->sen2cb);
 	for (int i = 0; i < m->nregion; i++) {
-		if (m->region[i].mapped)
-			munmap(m->region[i].addr, m->region[i].size);
-		else
-			free(m->region[i].addr);
+		struct mapfile f = { m->region[i].addr, m->region[i].size, m->region[i].mapped };
+		mapfile_close(&f);   /* a file's (mapped or read) or a copy of our own: freed alike */
 	}
 	free(m->dir);
 	memset(m, 0, sizeof *m);

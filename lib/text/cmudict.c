@@ -7,21 +7,19 @@
 #include "text/cmudict.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "util/clock.h"
 #include "util/die.h"
+#include "util/mapfile.h"
 #include "util/utf8.h"
 #include "text/yomi.h"
 
 struct cmudict {
+	struct mapfile file;    /* the dictionary, mapped: a lookup touches a few pages */
 	const char *data;
 	size_t size;
 	double load_seconds;
@@ -35,22 +33,15 @@ struct cmudict *cmudict_load(const char *path)
 		path = getenv("IFACE_CMUDICT");
 	if (!path || !*path)
 		path = CMUDICT_DEFAULT;
-	int fd = open(path, O_RDONLY);
-	struct stat st;
-	if (fd < 0)
+	struct cmudict *d = xcalloc(1, sizeof *d);
+	if (!mapfile_open_sparse(&d->file, path))
 		die_input(path, 0, "cannot open the CMU pronouncing dictionary: %s%s", strerror(errno),
 		          errno == ENOENT ? " (Debian: apt-get install pocketsphinx-en-us)" : "");
-	if (fstat(fd, &st) < 0)
-		die_errno("%s", path);
-	if (!S_ISREG(st.st_mode) || st.st_size == 0)
+	if (d->file.size == 0)
 		die_input(path, 0, "not a pronouncing dictionary (empty or not a file)");
-	struct cmudict *d = xcalloc(1, sizeof *d);
-	d->size = (size_t)st.st_size;
+	d->data = (const char *)d->file.data;
+	d->size = d->file.size;
 	d->sorted = -1;
-	d->data = mmap(NULL, d->size, PROT_READ, MAP_PRIVATE, fd, 0);
-	if (d->data == MAP_FAILED)
-		die_errno("cannot map %s", path);
-	close(fd);
 	d->load_seconds = wall_seconds() - t0;
 	return d;
 }
@@ -59,7 +50,7 @@ void cmudict_free(struct cmudict *d)
 {
 	if (!d)
 		return;
-	munmap((void *)d->data, d->size);
+	mapfile_close(&d->file);
 	free(d);
 }
 

@@ -11,7 +11,7 @@
 
 #include "util/die.h"
 
-bool mapfile_open(struct mapfile *m, const char *path)
+static bool open_file(struct mapfile *m, const char *path, int map_flags)
 {
 	memset(m, 0, sizeof *m);
 	int fd = open(path, O_RDONLY);
@@ -19,7 +19,7 @@ bool mapfile_open(struct mapfile *m, const char *path)
 		return false;
 	struct stat st;
 	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-		void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+		void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | map_flags, fd, 0);
 		if (p != MAP_FAILED) {
 			close(fd);
 			m->data = p;
@@ -49,6 +49,10 @@ bool mapfile_open(struct mapfile *m, const char *path)
 	m->size = n;
 	return true;
 }
+
+bool mapfile_open(struct mapfile *m, const char *path) { return open_file(m, path, MAP_POPULATE); }
+
+bool mapfile_open_sparse(struct mapfile *m, const char *path) { return open_file(m, path, 0); }
 
 void mapfile_close(struct mapfile *m)
 {

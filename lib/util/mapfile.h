@@ -15,8 +15,12 @@ struct mapfile {
 	bool mapped;         /* munmap, not free, in mapfile_close */
 };
 
-/* False (errno set) when path cannot be opened or read. */
+/* False (errno set) when path cannot be opened or read.  A mapped file's
+ * pages are read in at once (the reader goes through all of it). */
 bool mapfile_open(struct mapfile *m, const char *path);
+/* The same for a file of which a reader touches a few places (a bisected
+ * dictionary): a mapped file's pages are read only when touched. */
+bool mapfile_open_sparse(struct mapfile *m, const char *path);
 void mapfile_close(struct mapfile *m);
 
 #endif
