@@ -74,34 +74,37 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_HMMLIST, OPT_WARP, OPT_CHILD, OPT_BEAM, OPT_DURATION_PRIOR,
+	       OPT_FREE, OPT_BIGRAM, OPT_LM_WEIGHT, OPT_PENALTY, OPT_EXACT_CONTEXTS, OPT_PSEUDO_CONTEXTS,
+	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING, OPT_VERSION };
 	static const struct option options[] = {
 		{ "text-file", required_argument, 0, 't' },
-		{ "text", required_argument, 0, 'T' },
+		{ "text", required_argument, 0, OPT_TEXT },
 		{ "phones", required_argument, 0, 'p' },
 		{ "model", required_argument, 0, 'm' },
 		{ "lang", required_argument, 0, 'l' },
-		{ "dict", required_argument, 0, 'D' },
-		{ "hmmlist", required_argument, 0, 'L' },
-		{ "warp", required_argument, 0, 'w' },
-		{ "child", no_argument, 0, 'c' },
-		{ "beam", required_argument, 0, 'b' },
-		{ "duration-prior", required_argument, 0, 'Z' },
-		{ "free", no_argument, 0, 'F' },
-		{ "bigram", required_argument, 0, 'G' },
-		{ "lm-weight", required_argument, 0, 'W' },
-		{ "penalty", required_argument, 0, 'P' },
-		{ "exact-contexts", no_argument, 0, 'E' },
-		{ "pseudo-contexts", no_argument, 0, 'S' },
-		{ "adapt", no_argument, 0, 'A' },
-		{ "no-adapt", no_argument, 0, 'N' },
-		{ "adapt-iterations", required_argument, 0, 'R' },
+		{ "dict", required_argument, 0, OPT_DICT },
+		{ "hmmlist", required_argument, 0, OPT_HMMLIST },
+		{ "warp", required_argument, 0, OPT_WARP },
+		{ "child", no_argument, 0, OPT_CHILD },
+		{ "beam", required_argument, 0, OPT_BEAM },
+		{ "duration-prior", required_argument, 0, OPT_DURATION_PRIOR },
+		{ "free", no_argument, 0, OPT_FREE },
+		{ "bigram", required_argument, 0, OPT_BIGRAM },
+		{ "lm-weight", required_argument, 0, OPT_LM_WEIGHT },
+		{ "penalty", required_argument, 0, OPT_PENALTY },
+		{ "exact-contexts", no_argument, 0, OPT_EXACT_CONTEXTS },
+		{ "pseudo-contexts", no_argument, 0, OPT_PSEUDO_CONTEXTS },
+		{ "adapt", no_argument, 0, OPT_ADAPT },
+		{ "no-adapt", no_argument, 0, OPT_NO_ADAPT },
+		{ "adapt-iterations", required_argument, 0, OPT_ADAPT_ITERATIONS },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
-		{ "info", no_argument, 0, 'I' },
-		{ "timing", no_argument, 0, 'X' },
+		{ "info", no_argument, 0, OPT_INFO },
+		{ "timing", no_argument, 0, OPT_TIMING },
 		{ "quiet", no_argument, 0, 'q' },
 		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, 'V' },
+		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
 	struct align_request req;
@@ -113,37 +116,37 @@ int main(int argc, char **argv)
 	for (int c; (c = getopt_long(argc, argv, "t:p:m:l:f:o:qh", options, NULL)) != -1;) {
 		switch (c) {
 		case 't': align_request_transcript(&req, TRANSCRIPT_FILE, optarg); break;
-		case 'T': align_request_transcript(&req, TRANSCRIPT_TEXT, optarg); break;
+		case OPT_TEXT: align_request_transcript(&req, TRANSCRIPT_TEXT, optarg); break;
 		case 'p': align_request_transcript(&req, TRANSCRIPT_PHONES, optarg); break;
 		case 'm': align_request_model(&req, optarg); break;
 		case 'l': align_request_lang(&req, "--lang", optarg); break;
-		case 'D': req.dict = optarg; break;
-		case 'L': req.hmmlist = optarg; break;
-		case 'w': align_request_warps(&req, "--warp", optarg); break;
-		case 'c': align_request_warps(&req, "--child", ALIGN_CHILD_WARPS); break;
-		case 'b': req.beam = cli_number("--beam", optarg, 1, 1e9); break;
-		case 'Z': req.duration = cli_number("--duration-prior", optarg, 0, 1000);
+		case OPT_DICT: req.dict = optarg; break;
+		case OPT_HMMLIST: req.hmmlist = optarg; break;
+		case OPT_WARP: align_request_warps(&req, "--warp", optarg); break;
+		case OPT_CHILD: align_request_warps(&req, "--child", ALIGN_CHILD_WARPS); break;
+		case OPT_BEAM: req.beam = cli_number("--beam", optarg, 1, 1e9); break;
+		case OPT_DURATION_PRIOR: req.duration = cli_number("--duration-prior", optarg, 0, 1000);
 			if (req.duration == 0) req.duration = -1;   /* none */
 			break;
-		case 'F': align_request_free_mode(&req); break;
-		case 'G': req.bigram = optarg; break;
-		case 'W': req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;
-		case 'P': req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
-		case 'E': req.free_opt.pseudo_contexts = false; break;
-		case 'S': req.free_opt.pseudo_contexts = true; break;
-		case 'A': req.adapt = 1; break;
-		case 'N': req.adapt = 0; break;
-		case 'R': req.adapt_opt.iterations = (int)cli_integer("--adapt-iterations", optarg, 1, ALIGN_MAX_ADAPT_ITERATIONS); break;
+		case OPT_FREE: align_request_free_mode(&req); break;
+		case OPT_BIGRAM: req.bigram = optarg; break;
+		case OPT_LM_WEIGHT: req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;
+		case OPT_PENALTY: req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
+		case OPT_EXACT_CONTEXTS: req.free_opt.pseudo_contexts = false; break;
+		case OPT_PSEUDO_CONTEXTS: req.free_opt.pseudo_contexts = true; break;
+		case OPT_ADAPT: req.adapt = 1; break;
+		case OPT_NO_ADAPT: req.adapt = 0; break;
+		case OPT_ADAPT_ITERATIONS: req.adapt_opt.iterations = (int)cli_integer("--adapt-iterations", optarg, 1, ALIGN_MAX_ADAPT_ITERATIONS); break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);
 			break;
 		case 'o': out_path = optarg; break;
-		case 'I': info = true; break;
-		case 'X': req.timing = true; break;
+		case OPT_INFO: info = true; break;
+		case OPT_TIMING: req.timing = true; break;
 		case 'q': req.quiet = true; break;
 		case 'h': cli_help(usage);
-		case 'V': cli_version();
+		case OPT_VERSION: cli_version();
 		default: cli_bad_option(argv);
 		}
 	}

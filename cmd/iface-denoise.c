@@ -59,6 +59,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+	enum { OPT_KNOWN_SPAN = CLI_OPT_LONG, OPT_VERSION };
 	static const struct option options[] = {
 		{ "method", required_argument, 0, 'm' },
 		{ "gmm", required_argument, 0, 'g' },
@@ -73,10 +74,10 @@ int main(int argc, char **argv)
 		{ "forward-only", no_argument, 0, '1' },
 		{ "known-noise", required_argument, 0, 'N' },
 		{ "estimates", required_argument, 0, 'E' },
-		{ "known-span", required_argument, 0, 'K' },
+		{ "known-span", required_argument, 0, OPT_KNOWN_SPAN },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, 'V' },
+		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
 	const char *method = "pf", *gmm_path = NULL, *out_path = "-", *noise_path = NULL, *estimates_path = NULL;
@@ -101,13 +102,13 @@ int main(int argc, char **argv)
 		case '1': pf.smooth = 0; break;
 		case 'N': noise_path = optarg; break;
 		case 'E': estimates_path = optarg; break;
-		case 'K': /* milliseconds to frames of PF_HOP samples, rounded */
+		case OPT_KNOWN_SPAN: /* milliseconds to frames of PF_HOP samples, rounded */
 			pf.known_span = (int)((cli_integer("--known-span", optarg, 0, 60000) * (PF_RATE / 1000) + PF_HOP / 2) / PF_HOP);
 			known_span_given = 1;
 			break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
-		case 'V': cli_version();
+		case OPT_VERSION: cli_version();
 		default: cli_bad_option(argv);
 		}
 	}

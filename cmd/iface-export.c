@@ -60,7 +60,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_FPS = 256, OPT_EXTENDED, OPT_MIN_FRAMES, OPT_PARAM, OPT_SKELETON, OPT_SLOT, OPT_ANIMATION, OPT_VERSION };
+	enum { OPT_FPS = CLI_OPT_LONG, OPT_EXTENDED, OPT_MIN_FRAMES, OPT_PARAM, OPT_SKELETON, OPT_SLOT, OPT_ANIMATION, OPT_VERSION };
 	static const struct option options[] = {
 		{ "format", required_argument, 0, 'f' },
 		{ "character", required_argument, 0, 'c' },

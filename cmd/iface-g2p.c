@@ -39,7 +39,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_TEXT = 256, OPT_DICT, OPT_TIMING, OPT_VERSION };
+	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_TIMING, OPT_VERSION };
 	static const struct option options[] = {
 		{ "phones", no_argument, 0, 'p' },
 		{ "lang", required_argument, 0, 'l' },

@@ -25,7 +25,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_OFFSET = 256, OPT_FLOAT, OPT_NOISE_OUT, OPT_VERSION };
+	enum { OPT_OFFSET = CLI_OPT_LONG, OPT_FLOAT, OPT_NOISE_OUT, OPT_VERSION };
 	static const struct option options[] = {
 		{ "noise", required_argument, 0, 'n' },
 		{ "snr", required_argument, 0, 's' },

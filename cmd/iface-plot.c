@@ -28,7 +28,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_SIZE = 256, OPT_FPS, OPT_FROM, OPT_TO, OPT_VERSION };
+	enum { OPT_SIZE = CLI_OPT_LONG, OPT_FPS, OPT_FROM, OPT_TO, OPT_VERSION };
 	static const struct option options[] = {
 		{ "output", required_argument, 0, 'o' },
 		{ "size", required_argument, 0, OPT_SIZE },

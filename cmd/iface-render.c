@@ -87,7 +87,7 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 
 int main(int argc, char **argv)
 {
-	enum { OPT_FPS = 256, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
+	enum { OPT_FPS = CLI_OPT_LONG, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
 	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_THREADS, OPT_VERSION };
 	static const struct option options[] = {
 		{ "character", required_argument, 0, 'c' },

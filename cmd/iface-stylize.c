@@ -30,7 +30,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_CUT = 256, OPT_POWER, OPT_DECAY, OPT_VERSION };
+	enum { OPT_CUT = CLI_OPT_LONG, OPT_POWER, OPT_DECAY, OPT_VERSION };
 	static const struct option options[] = {
 		{ "cut", required_argument, 0, OPT_CUT },
 		{ "power", required_argument, 0, OPT_POWER },

@@ -23,11 +23,12 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "detail", no_argument, 0, 'd' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, 'V' },
+		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
 	const char *out_path = "-";
@@ -38,7 +39,7 @@ int main(int argc, char **argv)
 		case 'd': detail = 1; break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
-		case 'V': cli_version();
+		case OPT_VERSION: cli_version();
 		default: cli_bad_option(argv);
 		}
 	}

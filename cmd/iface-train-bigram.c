@@ -96,6 +96,7 @@ static void count_phones(struct phone_counts *pc, const char *path, double w, lo
 
 int main(int argc, char **argv)
 {
+	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "cost-factor", required_argument, 0, 'F' },
 		{ "dict-weight", required_argument, 0, 'd' },
@@ -104,7 +105,7 @@ int main(int argc, char **argv)
 		{ "phones-weight", required_argument, 0, 'w' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, 'V' },
+		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
 	enum { MAX_TEXTS = 8 };
@@ -130,7 +131,7 @@ int main(int argc, char **argv)
 			break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
-		case 'V': cli_version();
+		case OPT_VERSION: cli_version();
 		default: cli_bad_option(argv);
 		}
 	}

@@ -35,6 +35,7 @@ enum { MAX_GAINS = 16 };
 
 int main(int argc, char **argv)
 {
+	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "components", required_argument, 0, 'k' },
 		{ "iterations", required_argument, 0, 'i' },
@@ -42,7 +43,7 @@ int main(int argc, char **argv)
 		{ "seed", required_argument, 0, 's' },
 		{ "output", required_argument, 0, 'o' },
 		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, 'V' },
+		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
 	int k = 16, iters = 30;
@@ -59,7 +60,7 @@ int main(int argc, char **argv)
 		case 's': seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
 		case 'o': out_path = optarg; break;
 		case 'h': cli_help(usage);
-		case 'V': cli_version();
+		case OPT_VERSION: cli_version();
 		default: cli_bad_option(argv);
 		}
 	}

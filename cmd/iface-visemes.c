@@ -33,7 +33,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_LEAD = 256, OPT_RELEASE, OPT_VERSION };
+	enum { OPT_LEAD = CLI_OPT_LONG, OPT_RELEASE, OPT_VERSION };
 	static const struct option options[] = {
 		{ "table", required_argument, 0, 'm' },
 		{ "character", required_argument, 0, 'c' },

@@ -20,7 +20,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_VERSION = 256 };
+	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "verbose", no_argument, 0, 'v' },
 		{ "help", no_argument, 0, 'h' },

@@ -13,6 +13,14 @@
 /* The version of iFACe: the Makefile's VERSION (the one place it
  * is written), compiled into cli.c alone. */
 const char *cli_version_number(void);
+/* Option IDs, the one scheme of cmd/: a long option that has a short form
+ * returns its letter (the getopt_long option string lists it); a long-only
+ * option returns an enumerator counted from CLI_OPT_LONG, beyond every
+ * character, so that no long-only option is a hidden short one:
+ *     enum { OPT_FPS = CLI_OPT_LONG, OPT_SIZE, OPT_VERSION };
+ * tests/structure/options.sh checks it. */
+#define CLI_OPT_LONG 256
+
 /* A macro's value as a string literal, for --help texts that name a
  * default: "(default " CLI_STR(RENDER_DEFAULT_FPS) ")". */
 #define CLI_STR(x) CLI_STR_(x)
