@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "anim/plot.h"
+#include "render/render.h"
 #include "streams/keys.h"
 #include "util/cli.h"
 #include "util/die.h"
@@ -39,7 +40,7 @@ int main(int argc, char **argv)
 		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
-	struct plot_options opt = { .fps = 30 };
+	struct plot_options opt = { .fps = RENDER_DEFAULT_FPS };
 	const char *out_path = "-";
 	cli_start(argc, argv);
 	for (int c; (c = getopt_long(argc, argv, "o:h", options, NULL)) != -1;) {

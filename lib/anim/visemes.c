@@ -197,3 +197,108 @@ void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq 
 	const struct phone *end = &phones->phones[phones->count - 1];
 	keys_add(keys, end->end + (is_silence(t, end) ? 0 : o->release), zero, "end");
 }
+
+/* The mouth opening of a key: what a viewer sees of it. */
+static double opening(const struct key_seq *keys, size_t k)
+{
+	double sum = 0;
+	for (int i = 0; i < keys->nshapes; i++)
+		sum += keys->keys[k].w[i];
+	return sum;
+}
+
+/* Of two keys too close together, the one to drop: the less open one (the
+ * vowels are what a viewer reads), else the one whose phone was shorter,
+ * else the earlier. */
+static size_t weaker(const struct key_seq *keys, const double *span, size_t a, size_t b)
+{
+	double oa = opening(keys, a), ob = opening(keys, b);
+	if (fabs(oa - ob) > 1e-9)
+		return oa < ob ? a : b;
+	if (fabs(span[a] - span[b]) > 1e-9)
+		return span[a] < span[b] ? a : b;
+	return a;
+}
+
+void visemes_min_frames(struct key_seq *keys, double fps, int min_frames)
+{
+	size_t K = keys->count;
+	if (min_frames <= 0 || K == 0)
+		return;
+	long *frame = xmalloc(sizeof(long) * K);
+	double *span = xmalloc(sizeof(double) * K);
+	bool *drop = xmalloc(sizeof(bool) * K), *fixed = xmalloc(sizeof(bool) * K);
+	size_t *kept = xmalloc(sizeof(size_t) * K), nkept = 0;
+	for (size_t k = 0; k < K; k++) {
+		frame[k] = lround(keys->keys[k].time * fps);
+		span[k] = k + 1 < K ? keys->keys[k + 1].time - keys->keys[k].time : 0;
+		drop[k] = false;
+		/* the first and last keys and the holds are the silences' ramps:
+		 * never dropped, and no shape of their own to show for long */
+		fixed[k] = keys->keys[k].hold || k == 0 || k + 1 == K;
+	}
+	/* the keys of one frame: with a fixed key among them, the others would
+	 * never be seen; of the fixed keys the first and the last stay (a
+	 * silence's closing and opening keys, written apart below) */
+	for (size_t g = 0, e; g < K; g = e) {
+		size_t first = K, last = K;
+		for (e = g; e < K && frame[e] == frame[g]; e++)
+			if (fixed[e]) {
+				if (first == K)
+					first = e;
+				last = e;
+			}
+		if (first < K)
+			for (size_t j = g; j < e; j++)
+				drop[j] = j != first && j != last;
+	}
+	/* the other keys at least min_frames apart, the weaker of two dropped */
+	for (size_t k = 0; k < K; k++) {
+		if (fixed[k] || drop[k])
+			continue;
+		while (nkept && frame[k] - frame[kept[nkept - 1]] < min_frames) {
+			size_t loser = weaker(keys, span, kept[nkept - 1], k);
+			drop[loser] = true;
+			if (loser == k)
+				break;
+			nkept--;
+		}
+		if (!drop[k])
+			kept[nkept++] = k;
+	}
+	size_t out = 0;
+	for (size_t k = 0; k < K; k++)
+		if (!drop[k]) {
+			keys->keys[out] = keys->keys[k];
+			keys->keys[out++].time = frame[k] / fps;
+		}
+	keys->count = out;
+	/* Streams print times to the millisecond: a hold key where the mouth
+	 * starts to open is written on or after its frame, one where it has
+	 * closed on or before it, so that the frame itself is closed; a single
+	 * hold key between two sounds becomes two, one on either side. */
+	for (size_t k = 0; k < keys->count; k++) {
+		struct key *key = &keys->keys[k];
+		if (!key->hold)
+			continue;
+		/* the last key is the closing one: nothing opens before it */
+		bool opens = k + 2 < keys->count && !keys->keys[k + 1].hold;
+		bool closes = k > 0 && !keys->keys[k - 1].hold;
+		double before = floor(key->time * 1000 + 1e-6) / 1000, after = ceil(key->time * 1000 - 1e-6) / 1000;
+		if (opens && closes && after > before) {
+			struct key copy = *key;
+			copy.time = after;
+			keys_add(keys, 0, copy.w, copy.phone);          /* room for it */
+			memmove(&keys->keys[k + 2], &keys->keys[k + 1], sizeof *keys->keys * (keys->count - k - 2));
+			keys->keys[k + 1] = copy;
+			keys->keys[k].time = before;
+			k++;
+		} else if (opens != closes)
+			key->time = opens ? after : before;
+	}
+	free(frame);
+	free(span);
+	free(drop);
+	free(fixed);
+	free(kept);
+}

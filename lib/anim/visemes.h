@@ -45,6 +45,9 @@ const struct viseme_row *viseme_lookup(const struct viseme_table *t, const char 
  * silence and is closed a release after the last sound before it. */
 #define VISEMES_DEFAULT_LEAD_MS 40
 #define VISEMES_DEFAULT_RELEASE_MS 80
+/* The minimum hold, in frames (visemes_min_frames; the measurement that
+ * chose it is in doc/benchmarks.md, scripts/bench-mouth). */
+#define VISEMES_DEFAULT_MIN_FRAMES 2
 
 struct visemes_options {
 	double lead, release;        /* seconds */
@@ -61,5 +64,14 @@ struct visemes_options {
  * line. */
 void visemes_from_phonemes(const struct viseme_table *t, const struct phone_seq *phones,
                            const struct visemes_options *o, struct key_seq *keys);
+
+/* The minimum hold (man/iface-visemes.1): every key moves to the nearest
+ * frame of fps (at most half a frame), and two keys that are neither hold
+ * keys nor the first or last key end up at least min_frames apart: of two
+ * closer ones the less open is dropped (then the one of the shorter phone,
+ * then the earlier).  A key on the frame of a hold, first or last key is
+ * dropped (it would never be seen), and of several of those on one frame
+ * one stays.  min_frames 0 leaves the keys as they are. */
+void visemes_min_frames(struct key_seq *keys, double fps, int min_frames);
 
 #endif

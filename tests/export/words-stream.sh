@@ -15,5 +15,5 @@ expect_error "stdin:2: expected '# word START END TEXT'" '# iface-phonemes 1\n# 
 expect_error "stdin:3: word 'ka' ends at 0.500, after the last phone (0.400)" '# iface-phonemes 1\n0.000 0.200 silB\n# word 0.200 0.500 ka\n0.200 0.300 k\n0.300 0.400 a\n'
 expect_error "stdin:3: word 'ki' starts at 0.200, before the previous word ends (0.300)" '# iface-phonemes 1\n# word 0.000 0.300 ka\n# word 0.200 0.400 ki\n0.000 0.400 a\n'
 expect_error "stdin:2: word 'x' from 0.300 to 0.200" '# iface-phonemes 1\n# word 0.300 0.200 x\n0.000 0.400 a\n'
-printf '0 2425000 silB -310.125\n2425000 3325000 a -40.5\n' | "$BIN/iface-visemes" | grep -q '^0.242 1.000 0.000 0.000 0.000 0.000 a$'
+printf '0 2425000 silB -310.125\n2425000 3325000 a -40.5\n' | "$BIN/iface-visemes" --min-frames 0 | grep -q '^0.242 1.000 0.000 0.000 0.000 0.000 a$'
 expect_error "stdin:1: too many fields" '0 2425000 silB x\n'

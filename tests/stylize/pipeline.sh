@@ -8,9 +8,10 @@ wav=$SHARED/data/speech/ja/segkit-sample.wav
 "$BIN/iface-visemes" "$TESTS/visemes/segkit-julius.in" |
 	"$BIN/iface-stylize" --cut 10 --power 30 --decay 30 --wav "$wav" -c "$TESTS/fixtures/mouth" >"$TMP/keys"
 head -1 "$TMP/keys" | grep -qx '# iface-keys 1'
-# 18 keys, of which the first, the last and two hold keys (silB's second,
-# silE's) are not Cut's: less round(10% of 14) = 1; the holds are kept
-[ "$(grep -vc '^#' "$TMP/keys")" -eq 17 ]
+# 17 keys (on frames, two apart), of which the first, the last and two
+# hold keys (silB's second, silE's) are not Cut's: less round(10% of 13) =
+# 1; the holds are kept
+[ "$(grep -vc '^#' "$TMP/keys")" -eq 16 ]
 [ "$(grep -c ' hold$' "$TMP/keys")" -eq 3 ]
 "$BIN/iface-plot" -o "$TMP/plot.png" "$TMP/keys"
 [ "$(head -c 8 "$TMP/plot.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]
