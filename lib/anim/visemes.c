@@ -1,4 +1,5 @@
-/* visemes.c - viseme tables and the phoneme-to-key conversion (visemes.h). */
+/* visemes.c - viseme tables, the phoneme-to-key conversion with its held
+ * silences, and the minimum hold on frames (visemes.h). */
 #include "anim/visemes.h"
 
 #include <math.h>
