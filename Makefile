@@ -161,10 +161,12 @@ check: all bench-tools
 bench: all bench-tools
 	IFACE_BIN=$(BIN) IFACE_BUILD=$(BUILD) scripts/bench
 
-# The clean-speech prior of iface-denoise, from the read speech of Debian's
-# pocketsphinx-testdata (scripts/setup installs it) and the spoken stamp
-# names of tuxpaint-stamps-default (many volunteers, 11 languages, ~1.4 s a
-# file; only this target needs it, 160 MB: apt-get install
+# The clean-speech prior of iface-denoise, from the LibriVox read speech of
+# Debian's pocketsphinx-testdata (scripts/setup installs it; its other
+# talkers, test/data/*.raw and test/data/cards/, are reserved for an
+# independent evaluation and not used) and the spoken stamp names of
+# tuxpaint-stamps-default (many volunteers, 11 languages, ~1.4 s a file;
+# only this target needs it, 160 MB: apt-get install
 # tuxpaint-stamps-default): every 9th file of each language, at most 40,
 # 8 minutes in all.  The result is committed.
 GMM_SPEECH := /usr/share/pocketsphinx/test/data
@@ -173,7 +175,7 @@ GMM_LANGS  := fr ru ro ca bg es be el da lt nl
 gmm: $(BIN)/iface-train-gmm
 	@[ -d $(GMM_STAMPS) ] || { echo "make gmm: needs $(GMM_STAMPS) (apt-get install tuxpaint-stamps-default)"; exit 1; }
 	$(BIN)/iface-train-gmm -o acoustic-models/denoise-gmm.txt \
-	  $(GMM_SPEECH)/librivox/*.wav $(GMM_SPEECH)/cards/*.wav \
+	  $(GMM_SPEECH)/librivox/*.wav \
 	  $$(for l in $(GMM_LANGS); do find $(GMM_STAMPS) -name "*_desc_$$l.ogg" | LC_ALL=C sort | awk 'NR % 9 == 1' | head -n 40; done)
 
 # The mora bigram and trigram of iface-align --free (man/iface-train-bigram.1),
