@@ -55,20 +55,64 @@ long stft_frame_start(const struct stft *s, size_t t)
 	return (long)t * s->hop - (s->n - s->hop);
 }
 
+void stft_analyze_frame(struct stft *s, const float *x, size_t count, size_t t)
+{
+	long start = stft_frame_start(s, t);
+	for (int i = 0; i < s->nfft; i++) {
+		long j = start + i;
+		s->frame[i] = i < s->n && j >= 0 && j < (long)count ? x[j] * s->window[i] : 0.0f;
+	}
+	fftwf_execute(s->fwd);
+}
+
 void stft_analyze(struct stft *s, const float *x, size_t count, struct spectrogram *sg)
 {
 	sg->nframes = stft_frame_count(s, count);
 	sg->nbins = s->nbins;
 	sg->X = xmalloc(sizeof(float complex) * (sg->nframes ? sg->nframes : 1) * (size_t)s->nbins);
 	for (size_t t = 0; t < sg->nframes; t++) {
-		long start = stft_frame_start(s, t);
-		for (int i = 0; i < s->nfft; i++) {
-			long j = start + i;
-			s->frame[i] = i < s->n && j >= 0 && j < (long)count ? x[j] * s->window[i] : 0.0f;
-		}
-		fftwf_execute(s->fwd);
+		stft_analyze_frame(s, x, count, t);
 		memcpy(sg->X + t * (size_t)s->nbins, s->spec, sizeof(float complex) * (size_t)s->nbins);
 	}
+}
+
+void stft_ola_init(struct stft_ola *o, const struct stft *s)
+{
+	o->ring = xcalloc((size_t)s->n, sizeof(float));
+	o->next = 0;
+}
+
+/* write the ring's samples [o->next, upto) into y, clearing their slots */
+static void ola_flush(struct stft_ola *o, size_t n, float *y, size_t upto)
+{
+	for (; o->next < upto; o->next++) {
+		y[o->next] = o->ring[o->next % n];
+		o->ring[o->next % n] = 0;
+	}
+}
+
+void stft_ola_add(struct stft_ola *o, struct stft *s, size_t t, float *y, size_t count)
+{
+	float norm = 1.0f / (float)s->nfft;  /* FFTW's c2r is unnormalised */
+	fftwf_execute(s->inv);
+	long start = stft_frame_start(s, t);
+	size_t n = (size_t)s->n;
+	for (int i = 0; i < s->n; i++) {
+		long j = start + i;
+		if (j >= 0 && j < (long)count)
+			o->ring[(size_t)j % n] += s->frame[i] * s->window[i] * norm;
+	}
+	/* frame t + 1 starts hop samples later: what lies before it is final */
+	long upto = start + s->hop;
+	if (upto > 0)
+		ola_flush(o, n, y, (size_t)upto < count ? (size_t)upto : count);
+}
+
+void stft_ola_finish(struct stft_ola *o, const struct stft *s, float *y, size_t count)
+{
+	ola_flush(o, (size_t)s->n, y, count);
+	free(o->ring);
+	o->ring = NULL;
 }
 
 void stft_synthesize(struct stft *s, const struct spectrogram *sg, float *y, size_t count)

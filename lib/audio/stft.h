@@ -41,6 +41,23 @@ void stft_analyze(struct stft *s, const float *x, size_t count, struct spectrogr
 /* Overlap-add sg back into y[0..count) (overwritten). */
 void stft_synthesize(struct stft *s, const struct spectrogram *sg, float *y, size_t count);
 void spectrogram_free(struct spectrogram *sg);
+/* One frame at a time, for long signals (no spectrogram kept): frame t of
+ * x[0..count) analysed into s->spec, exactly as stft_analyze computes it. */
+void stft_analyze_frame(struct stft *s, const float *x, size_t count, size_t t);
+/* Overlap-add synthesis in place over the analysed signal, frame by frame
+ * in order (t = 0, 1, ...): stft_ola_add inverts s->spec as frame t and
+ * adds it into a ring of s->n samples, then writes the samples that no
+ * later frame touches into y (the same buffer the frames are analysed
+ * from: only samples before frame t+1's start are written, which no later
+ * analysis reads); stft_ola_finish writes the rest.  The same sums in the
+ * same order as stft_synthesize, so the same output to the bit. */
+struct stft_ola {
+	float *ring;      /* s->n samples: output sample j at ring[j mod n] */
+	size_t next;      /* the next output sample to write */
+};
+void stft_ola_init(struct stft_ola *o, const struct stft *s);
+void stft_ola_add(struct stft_ola *o, struct stft *s, size_t t, float *y, size_t count);
+void stft_ola_finish(struct stft_ola *o, const struct stft *s, float *y, size_t count);
 /* The indices of the quietest fraction (0..1] of n frames by energy[t]
  * (at least one; ties broken by index), into idx (n slots); returns how
  * many.  A noise estimate from these needs no speech-free lead-in. */

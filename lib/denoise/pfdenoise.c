@@ -3,6 +3,7 @@
 #include "denoise/pfdenoise.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -48,40 +49,41 @@ static unsigned long long rng_next(struct rng *r)
 static double rng_uniform(struct rng *r) { return ((double)(rng_next(r) >> 11) + 0.5) / 9007199254740992.0; }
 
 
-static void logmel_frames(const struct spectrogram *sg, const struct melbank *mb, float *y)
+/* The log-mel spectrum of the frame in s->spec into y (PF_BANDS values). */
+static void logmel_frame(const struct stft *s, const struct melbank *mb, float *pow, float *y)
 {
-	float *pow = xmalloc(sizeof(float) * (size_t)sg->nbins);
 	double band[PF_BANDS];
-	for (size_t t = 0; t < sg->nframes; t++) {
-		const float complex *X = sg->X + t * (size_t)sg->nbins;
-		for (int k = 0; k < sg->nbins; k++)
-			pow[k] = crealf(X[k]) * crealf(X[k]) + cimagf(X[k]) * cimagf(X[k]);
-		melbank_apply(mb, pow, band);
-		for (int d = 0; d < PF_BANDS; d++)
-			y[t * PF_BANDS + d] = (float)fmax(log(band[d] + 1e-30), PF_LOG_FLOOR);
-	}
-	free(pow);
+	const float complex *X = s->spec;
+	for (int k = 0; k < s->nbins; k++)
+		pow[k] = crealf(X[k]) * crealf(X[k]) + cimagf(X[k]) * cimagf(X[k]);
+	melbank_apply(mb, pow, band);
+	for (int d = 0; d < PF_BANDS; d++)
+		y[d] = (float)fmax(log(band[d] + 1e-30), PF_LOG_FLOOR);
 }
 
-/* The front end: STFT of x into sg, the log-mel spectra returned. */
-static float *front_end(const float *x, size_t count, struct stft *s, struct spectrogram *sg, struct melbank *mb)
+/* The front end: the log-mel spectra of x, frame by frame (no spectrogram
+ * kept: a long take's would be 2 KB a frame); *nframes frames. */
+static float *front_end(const float *x, size_t count, struct stft *s, struct melbank *mb, size_t *nframes)
 {
 	stft_init(s, PF_FRAME, PF_HOP, PF_NFFT);
 	melbank_init(mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
-	stft_analyze(s, x, count, sg);
-	float *y = xmalloc(sizeof(float) * PF_BANDS * (sg->nframes ? sg->nframes : 1));
-	logmel_frames(sg, mb, y);
+	size_t T = stft_frame_count(s, count);
+	float *y = xmalloc(sizeof(float) * PF_BANDS * (T ? T : 1));
+	float *pow = xmalloc(sizeof(float) * (size_t)s->nbins);
+	for (size_t t = 0; t < T; t++) {
+		stft_analyze_frame(s, x, count, t);
+		logmel_frame(s, mb, pow, y + t * PF_BANDS);
+	}
+	free(pow);
+	*nframes = T;
 	return y;
 }
 
 float *pf_logmel(const float *x, size_t count, size_t *nframes)
 {
 	struct stft s;
-	struct spectrogram sg;
 	struct melbank mb;
-	float *y = front_end(x, count, &s, &sg, &mb);
-	*nframes = sg.nframes;
-	spectrogram_free(&sg);
+	float *y = front_end(x, count, &s, &mb, nframes);
 	melbank_free(&mb);
 	stft_free(&s);
 	return y;
@@ -466,8 +468,11 @@ static void pf_frame(struct pf *f, const float *y, const double *anchor, double 
  * forward one learnt).  Per frame t the posterior means of the noise and of
  * the clean speech go to nf and xf (forward) and nb and xb (backward), T x
  * PF_BANDS each; noise_var receives the filter's intrinsic noise variance. */
+/* The forward sweep's estimates into nf, xf; with both (the default), the
+ * backward sweep's replace them per frame and band where its noise
+ * estimate is the larger (the smoother, pf_run). */
 static void pf_track(const struct gmm *g, const struct pf_options *o, const float *y, size_t T,
-                     float *nf, float *xf, float *nb, float *xb, float *noise_var)
+                     float *nf, float *xf, bool both, float *noise_var)
 {
 	const int D = PF_BANDS;
 	struct pf f;
@@ -480,7 +485,7 @@ static void pf_track(const struct gmm *g, const struct pf_options *o, const floa
 	}
 	minstat_init(&ms, D, power, MINSTAT_SUBLEN);
 	size_t burn = T < PF_BURN_IN ? T : PF_BURN_IN;
-	for (int pass = 0; pass < (nb ? 3 : 2); pass++)
+	for (int pass = 0; pass < (both ? 3 : 2); pass++)
 	for (size_t i = 0; i < (pass ? T : burn); i++) {
 		size_t t = pass == 2 ? T - 1 - i : i;
 		for (int d = 0; d < D; d++)
@@ -491,11 +496,11 @@ static void pf_track(const struct gmm *g, const struct pf_options *o, const floa
 		pf_frame(&f, y + t * D, anchor, nh, xh);
 		if (!pass)
 			continue;
-		float *n = pass == 1 ? nf : nb, *x = pass == 1 ? xf : xb;
-		for (int d = 0; d < D; d++) {
-			n[t * D + d] = (float)nh[d];
-			x[t * D + d] = (float)xh[d];
-		}
+		for (int d = 0; d < D; d++)
+			if (pass == 1 || (float)nh[d] > nf[t * D + d]) {
+				nf[t * D + d] = (float)nh[d];
+				xf[t * D + d] = (float)xh[d];
+			}
 	}
 	minstat_free(&ms);
 	pf_free(&f);
@@ -533,48 +538,44 @@ static void known_noise_estimates(const struct gmm *g, const struct pf_options *
 /* pf_denoise and pf_denoise_known_noise: the estimates of the noise and
  * the clean speech, from the filter or (noise given) from the known noise,
  * then the gain, the look-ahead, the floor and the synthesis. */
+/* The Wiener gain of frame t and band d from the estimates: S / (S + N),
+ * the noise power exp(n^ + var), n^ being a mean of log powers (log-normal
+ * mean correction, with margin). */
+static double wiener_gain(const float *nf, const float *xf, const float *noise_var, size_t t, int d)
+{
+	double npow = exp(nf[t * PF_BANDS + d] + noise_var[d]), xpow = exp(xf[t * PF_BANDS + d]);
+	return xpow / (xpow + npow);
+}
+
 static void pf_run(float *x, const float *noise, size_t count, const struct gmm *g, const struct pf_options *o,
                    struct pf_estimates *est)
 {
 	if (g->dim != PF_BANDS)
 		die("the clean-speech GMM has dimension %d, the denoiser needs %d", g->dim, PF_BANDS);
 	struct stft s;
-	struct spectrogram sg;
 	struct melbank mb;
-	float *y = front_end(x, count, &s, &sg, &mb);
-	const size_t T = sg.nframes;
-	double *gain = xmalloc(sizeof(double) * PF_BANDS * (T ? T : 1));
+	size_t T;
+	float *y = front_end(x, count, &s, &mb, &T);
 	double *fsnr = xmalloc(sizeof(double) * (T ? T : 1));
 	size_t TD = PF_BANDS * (T ? T : 1);
 	float *nf = xmalloc(sizeof(float) * TD), *xf = xmalloc(sizeof(float) * TD);
-	float *nb = xmalloc(sizeof(float) * TD), *xb = xmalloc(sizeof(float) * TD);
 	float noise_var[PF_BANDS];
 	if (noise)
 		known_noise_estimates(g, o, y, noise, count, T, nf, xf, noise_var);
 	else
-		pf_track(g, o, y, T, nf, xf, o->smooth ? nb : NULL, xb, noise_var);
-	if (!noise && o->smooth)
 		/* the smoother: each sweep lags a change of the noise on its own
 		 * side, and a lagging sweep underestimates the noise (the extra
 		 * power is taken for speech) while an overestimate is soon
 		 * corrected (y cannot fall below the noise): per frame and band the
 		 * larger of the two noise estimates, with that sweep's clean
 		 * estimate. */
-		for (size_t j = 0; j < (size_t)T * PF_BANDS; j++)
-			if (nb[j] > nf[j]) {
-				nf[j] = nb[j];
-				xf[j] = xb[j];
-			}
+		pf_track(g, o, y, T, nf, xf, o->smooth, noise_var);
+	/* fsnr: each frame's clean-to-noise ratio in dB */
 	for (size_t t = 0; t < T; t++) {
-		/* Wiener gain S / (S + N); the noise power is exp(n^ + var), n^
-		 * being a mean of log powers (log-normal mean correction, with
-		 * margin).  fsnr: the frame's clean-to-noise ratio in dB. */
 		double se = 0, ne = 0;
 		for (int d = 0; d < PF_BANDS; d++) {
-			double npow = exp(nf[t * PF_BANDS + d] + noise_var[d]), xpow = exp(xf[t * PF_BANDS + d]);
-			gain[t * PF_BANDS + d] = xpow / (xpow + npow);
-			se += xpow;
-			ne += npow;
+			se += exp(xf[t * PF_BANDS + d]);
+			ne += exp(nf[t * PF_BANDS + d] + noise_var[d]);
 		}
 		fsnr[t] = 10 * log10((se + 1e-30) / (ne + 1e-30));
 	}
@@ -582,29 +583,12 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 		est->nframes = T;
 		est->observed = y;  /* handed over: y is not read past this point */
 		y = NULL;
-		est->noise = nf;
-		est->clean = xf;
-	} else {
-		free(nf);
-		free(xf);
 	}
-	free(nb);
-	free(xb);
-	/* the look-ahead: per band the largest gain of this frame and the next
-	 * o->lookahead ones (in place: frame t reads only frames >= t).  The
-	 * gain rises before a vowel's onset rather than with it: its first,
-	 * weak frames, whose noise estimate the speech already lifts, are not
-	 * taken down with the noise (the aligner placed such onsets late) */
-	for (size_t t = 0; t < T; t++)
-		for (int d = 0; d < PF_BANDS; d++)
-			for (size_t u = t + 1; u < T && u <= t + (size_t)o->lookahead; u++)
-				gain[t * PF_BANDS + d] = fmax(gain[t * PF_BANDS + d], gain[u * PF_BANDS + d]);
+	free(y);
 	/* the floor: shallow (speech_floor) within 1.5 s of speech, so that weak
 	 * parts of speech and the pauses of an utterance keep their shape for the
 	 * aligner (deep suppression there costs alignment accuracy); deep (floor)
 	 * in longer stretches where the estimates say there is only noise */
-	float *bins = xmalloc(sizeof(float) * (size_t)sg.nbins);
-	double band[PF_BANDS];
 	double *smooth = xmalloc(sizeof(double) * (T ? T : 1));
 	for (size_t t = 0; t < T; t++) {
 		/* mean over +-50 ms first: single frames of noise can look like speech */
@@ -614,26 +598,47 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 			sum += fsnr[u];
 		smooth[t] = sum / (double)n;
 	}
+	/* frame by frame: the spectrum again, the gain applied, overlap-added
+	 * in place (stft_ola) */
+	float *bins = xmalloc(sizeof(float) * (size_t)s.nbins);
+	double band[PF_BANDS];
+	struct stft_ola ola;
+	stft_ola_init(&ola, &s);
 	for (size_t t = 0; t < T; t++) {
 		double top = -INFINITY;
 		for (size_t u = t > PF_CONTEXT ? t - PF_CONTEXT : 0; u < T && u <= t + PF_CONTEXT; u++)
 			top = fmax(top, smooth[u]);
 		double mix = fmin(fmax((top - PF_NOISE_SNR) / (PF_SPEECH_SNR - PF_NOISE_SNR), 0), 1);
 		double gmin = pow(10.0, (o->floor_db + mix * (o->speech_floor_db - o->floor_db)) / 20.0);
-		for (int d = 0; d < PF_BANDS; d++)
-			band[d] = fmax(gain[t * PF_BANDS + d], gmin);
+		for (int d = 0; d < PF_BANDS; d++) {
+			/* the look-ahead: the largest gain of this frame and the next
+			 * o->lookahead ones.  The gain rises before a vowel's onset
+			 * rather than with it: its first, weak frames, whose noise
+			 * estimate the speech already lifts, are not taken down with
+			 * the noise (the aligner placed such onsets late) */
+			double gain = wiener_gain(nf, xf, noise_var, t, d);
+			for (size_t u = t + 1; u < T && u <= t + (size_t)o->lookahead; u++)
+				gain = fmax(gain, wiener_gain(nf, xf, noise_var, u, d));
+			band[d] = fmax(gain, gmin);
+		}
 		melbank_to_bins(&mb, band, bins);
-		float complex *X = sg.X + t * (size_t)sg.nbins;
-		for (int k = 0; k < sg.nbins; k++)
+		stft_analyze_frame(&s, x, count, t);
+		float complex *X = s.spec;
+		for (int k = 0; k < s.nbins; k++)
 			X[k] *= bins[k];
+		stft_ola_add(&ola, &s, t, x, count);
 	}
-	stft_synthesize(&s, &sg, x, count);
+	stft_ola_finish(&ola, &s, x, count);
+	if (est) {
+		est->noise = nf;
+		est->clean = xf;
+	} else {
+		free(nf);
+		free(xf);
+	}
 	free(bins);
-	free(gain);
 	free(fsnr);
 	free(smooth);
-	free(y);
-	spectrogram_free(&sg);
 	melbank_free(&mb);
 	stft_free(&s);
 }
