@@ -53,6 +53,28 @@ static void test_stft(void)
 			peak = i;
 	CHECK("stft: a scaled spectrum scales the output in place", peak == 1234 && fabsf(y[1234] - 0.5f) < 1e-5);
 	spectrogram_free(&sg);
+	/* frame by frame in place (stft_ola) gives stft_synthesize's output to
+	 * the bit, with a different gain in every frame and bin */
+	for (size_t i = 0; i < n; i++) {
+		r = r * 1103515245u + 12345u;
+		x[i] = (float)((r >> 8) % 2001) / 1000.0f - 1.0f;
+	}
+	stft_analyze(&s, x, n, &sg);
+	for (size_t i = 0; i < sg.nframes * (size_t)sg.nbins; i++)
+		sg.X[i] *= (float)(i % 7) / 7.0f;
+	stft_synthesize(&s, &sg, y, n);
+	struct stft_ola ola;
+	stft_ola_init(&ola, &s);
+	for (size_t t = 0; t < sg.nframes; t++) {
+		stft_analyze_frame(&s, x, n, t);
+		for (int k = 0; k < s.nbins; k++)
+			s.spec[k] *= (float)((t * (size_t)s.nbins + (size_t)k) % 7) / 7.0f;
+		stft_ola_add(&ola, &s, t, x, n);
+	}
+	stft_ola_finish(&ola, &s, x, n);
+	CHECK("stft: frame-by-frame synthesis in place equals the whole-signal one, to the bit",
+	      memcmp(x, y, sizeof(float) * n) == 0);
+	spectrogram_free(&sg);
 	CHECK("stft: an empty signal has no frames", stft_frame_count(&s, 0) == 0);
 	free(x);
 	free(y);
