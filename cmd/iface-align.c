@@ -47,6 +47,25 @@ static const char usage[] =
 "      --adapt-iterations N\n"
 "                        rounds of adaptation and decoding (default 1, at\n"
 "                        most 5)\n"
+"      --noise-adapt     fit the silence and pause models to the take's own\n"
+"                        noise (its first pass's silences and first and last\n"
+"                        100 ms), then decode again (the default without\n"
+"                        --free; Julius models only)\n"
+"      --no-noise-adapt  the silence models as trained\n"
+"      --noise-weight W  share of the take's noise in the silence models\n"
+"                        (default 0.5)\n"
+"      --noise-components K\n"
+"                        Gaussians of the take's noise (default 4)\n"
+"      --noise-rounds N  rounds of noise fitting and decoding (default 2,\n"
+"                        at most 5)\n"
+"      --noise-energy G  weight of the frame energy's log-likelihood in the\n"
+"                        adapted models (default 1; 0: none)\n"
+"      --noise-split S   the quiet frames count as noise when the take's two\n"
+"                        energy classes are S standard deviations apart\n"
+"                        (default 1)\n"
+"      --noise-silences-only\n"
+"                        adapt the begin and end silences only, not the\n"
+"                        short pause (sp)\n"
 "      --duration-prior R\n"
 "                        a phone state's stay costs 2 (log) per frame past R\n"
 "                        times the utterance's mean frames per state (at\n"
@@ -76,7 +95,9 @@ int main(int argc, char **argv)
 {
 	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_HMMLIST, OPT_WARP, OPT_CHILD, OPT_BEAM, OPT_DURATION_PRIOR,
 	       OPT_FREE, OPT_BIGRAM, OPT_LM_WEIGHT, OPT_PENALTY, OPT_EXACT_CONTEXTS, OPT_PSEUDO_CONTEXTS,
-	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING, OPT_VERSION };
+	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING, OPT_VERSION,
+	       OPT_NOISE_ADAPT, OPT_NO_NOISE_ADAPT, OPT_NOISE_WEIGHT, OPT_NOISE_COMPONENTS, OPT_NOISE_ROUNDS,
+	       OPT_NOISE_ENERGY, OPT_NOISE_SPLIT, OPT_NOISE_PAUSES };
 	static const struct option options[] = {
 		{ "text-file", required_argument, 0, 't' },
 		{ "text", required_argument, 0, OPT_TEXT },
@@ -98,6 +119,14 @@ int main(int argc, char **argv)
 		{ "adapt", no_argument, 0, OPT_ADAPT },
 		{ "no-adapt", no_argument, 0, OPT_NO_ADAPT },
 		{ "adapt-iterations", required_argument, 0, OPT_ADAPT_ITERATIONS },
+		{ "noise-adapt", no_argument, 0, OPT_NOISE_ADAPT },
+		{ "no-noise-adapt", no_argument, 0, OPT_NO_NOISE_ADAPT },
+		{ "noise-weight", required_argument, 0, OPT_NOISE_WEIGHT },
+		{ "noise-components", required_argument, 0, OPT_NOISE_COMPONENTS },
+		{ "noise-rounds", required_argument, 0, OPT_NOISE_ROUNDS },
+		{ "noise-energy", required_argument, 0, OPT_NOISE_ENERGY },
+		{ "noise-split", required_argument, 0, OPT_NOISE_SPLIT },
+		{ "noise-pauses", no_argument, 0, OPT_NOISE_PAUSES },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, OPT_INFO },
@@ -137,6 +166,14 @@ int main(int argc, char **argv)
 		case OPT_ADAPT: req.adapt = 1; break;
 		case OPT_NO_ADAPT: req.adapt = 0; break;
 		case OPT_ADAPT_ITERATIONS: req.adapt_opt.iterations = (int)cli_integer("--adapt-iterations", optarg, 1, ALIGN_MAX_ADAPT_ITERATIONS); break;
+		case OPT_NOISE_ADAPT: req.noise_adapt = 1; break;
+		case OPT_NO_NOISE_ADAPT: req.noise_adapt = 0; break;
+		case OPT_NOISE_WEIGHT: req.noise_opt.weight = cli_number("--noise-weight", optarg, 0.01, 1); break;
+		case OPT_NOISE_COMPONENTS: req.noise_opt.components = (int)cli_integer("--noise-components", optarg, 1, NOISE_ADAPT_MAX_COMPONENTS); break;
+		case OPT_NOISE_ROUNDS: req.noise_opt.rounds = (int)cli_integer("--noise-rounds", optarg, 1, 5); break;
+		case OPT_NOISE_ENERGY: req.noise_opt.energy_weight = cli_number("--noise-energy", optarg, 0, 10); break;
+		case OPT_NOISE_SPLIT: req.noise_opt.energy_split = cli_number("--noise-split", optarg, 0, 1e9); break;
+		case OPT_NOISE_PAUSES: req.noise_opt.pauses = true; break;
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

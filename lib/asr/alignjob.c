@@ -33,6 +33,8 @@ void align_request_init(struct align_request *req)
 	free_options_default(&req->free_opt);
 	mllr_options_default(&req->adapt_opt);
 	req->adapt = ALIGN_ADAPT_DEFAULT;
+	noise_adapt_options_default(&req->noise_opt);
+	req->noise_adapt = ALIGN_ADAPT_DEFAULT;
 }
 
 void align_request_free_mode(struct align_request *req)
@@ -421,6 +423,40 @@ static void adapt_winner(struct job *j, const struct mllr_options *opt, char *no
 	snprintf(note, note_size, "adapt=mllr rounds=%d classes=%s frames=%.0f", done, kinds[0] ? kinds : "-", frames);
 }
 
+/* The winner decoded again with its silence and pause models fitted to
+ * the take's noise (noiseadapt.h), opt->rounds times, each round's noise
+ * frames from the previous round's alignment.  The job keeps the original
+ * model and features: MLLR (--adapt), if asked, adapts the original from
+ * the noise-adapted segmentation.  Writes what was done into note. */
+static void noise_adapt_winner(struct job *j, const struct noise_adapt_options *opt, char *note, size_t note_size)
+{
+	int done = 0;
+	size_t frames = 0;
+	for (int it = 0; it < opt->rounds; it++) {
+		struct noise_model nm;
+		if (!noise_adapt_model(j->set, j->feat.data, j->energy, j->feat.nframes, &j->res, opt, &nm))
+			break;
+		struct job again = *j;
+		again.set = &nm.set;
+		if (nm.frames)
+			again.feat.data = nm.frames;
+		memset(&again.res, 0, sizeof again.res);
+		run_job(&again);
+		size_t fitted = nm.noise_frames;
+		noise_model_free(&nm);
+		if (again.res.fallback) {
+			align_result_free(&again.res);
+			break;
+		}
+		align_result_free(&j->res);
+		j->res = again.res;
+		frames = fitted;
+		done++;
+	}
+	snprintf(note, note_size, "noise_adapt=silence+energy rounds=%d frames=%zu components=%d weight=%.2f energy=%.2f",
+	         done, frames, opt->components, opt->weight, opt->energy_weight);
+}
+
 /* One run's working state, from the transcript to the chosen alignment:
  * what the steps below hand on to each other. */
 struct align_work {
@@ -437,6 +473,7 @@ struct align_work {
 	size_t best;
 	double first_total;               /* the winner's first-pass log-likelihood */
 	char adapt_note[96];
+	char noise_note[128];
 	/* CPU times (seconds): start, after the text, audio reading, after
 	 * the features, after the search, around the adaptation */
 	double t0, t_text, t_audio, t_feat, t_search, t_adapt0, t_adapt;
@@ -594,6 +631,14 @@ static void choose_winner(struct align_request *req, struct align_work *w)
 	w->best = best;
 	w->t_adapt0 = cpu_seconds();
 	w->first_total = jobs[best].res.total;   /* the candidate lines': the first pass's */
+	bool noise = req->noise_adapt == ALIGN_ADAPT_DEFAULT ? !req->free_mode : req->noise_adapt != 0;
+	if (noise && !w->silent && !jobs[best].res.fallback) {
+		if (noise_adapt_supported(jobs[best].set))
+			noise_adapt_winner(&jobs[best], &req->noise_opt, w->noise_note, sizeof w->noise_note);
+		else if (req->noise_adapt == 1)
+			warn("--noise-adapt: the model %s has no Gaussians of its own (CMU Sphinx): not adapted",
+			     base_name(req->model_paths[jobs[best].model_index]));
+	}
 	bool adapt = req->adapt == ALIGN_ADAPT_DEFAULT ? req->free_mode : req->adapt != 0;
 	if (adapt && !w->silent && !jobs[best].res.fallback) {
 		if (mllr_supported(jobs[best].set))
@@ -629,6 +674,8 @@ static void report_sequence(const struct align_request *req, const struct align_
 		                  req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
 		                  w->silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
+	if (w->noise_note[0])
+		phonemes_add_meta(seq, "%s", w->noise_note);
 	if (w->adapt_note[0])
 		phonemes_add_meta(seq, "%s", w->adapt_note);
 	if (w->njobs > 1 && !w->silent) {

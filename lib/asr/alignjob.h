@@ -23,6 +23,7 @@
 #include "asr/freedecode.h"
 #include "asr/hmm.h"
 #include "asr/mllr.h"
+#include "asr/noiseadapt.h"
 #include "streams/phonemes.h"
 
 #define ALIGN_CHILD_WARPS "1.0,0.94,0.88,0.82"
@@ -62,6 +63,11 @@ struct align_request {
 	 * 0 --no-adapt, ALIGN_ADAPT_DEFAULT: in free mode only */
 	int adapt;
 	struct mllr_options adapt_opt;
+	/* the silence and pause models re-estimated on the take, then the
+	 * winner decoded again (noiseadapt.h): 1 --noise-adapt, 0
+	 * --no-noise-adapt, ALIGN_ADAPT_DEFAULT: in forced alignment only */
+	int noise_adapt;
+	struct noise_adapt_options noise_opt;
 
 	char *default_model;          /* the installed model's path, when none was named */
 	bool japanese_missing;        /* no model named, the Japanese default not found: English fallback */

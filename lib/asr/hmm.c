@@ -184,6 +184,30 @@ static int cmp_logical(const void *a, const void *b)
 	return strcmp(((const struct hmm_logical *)a)->name, ((const struct hmm_logical *)b)->name);
 }
 
+void hmm_index_blocks(struct hmm_set *set)
+{
+	bool own_scores = set->hooks && set->hooks->state_loglik;
+	free(set->state_block_at);
+	free(set->state_block);
+	set->state_block_at = xmalloc(sizeof(size_t) * (set->nstates + 1));
+	set->state_block = NULL;
+	size_t nsb = 0, sbcap = 0;
+	for (size_t i = 0; i < set->nstates; i++) {
+		const struct hmm_state *s = &set->states[i];
+		set->state_block_at[i] = nsb;
+		for (int m = 0; m < s->ncomp && !own_scores; m++) {
+			size_t b = (size_t)s->gauss[m] / HMM_BLOCK, k = set->state_block_at[i];
+			while (k < nsb && set->state_block[k] != b)
+				k++;
+			if (k == nsb) {
+				GROW(set->state_block, sbcap, nsb + 1);
+				set->state_block[nsb++] = b;
+			}
+		}
+	}
+	set->state_block_at[set->nstates] = nsb;
+}
+
 void hmm_finish(struct hmm_set *set)
 {
 	if (set->dim <= 0 || set->nmodels == 0)
@@ -205,26 +229,7 @@ void hmm_finish(struct hmm_set *set)
 			if (m->state[k] < 0 || (size_t)m->state[k] >= set->nstates)
 				die_input(set->source, 0, "acoustic model: HMM %s refers to a missing state", m->name);
 	}
-	/* each state's gaussian blocks, in the order of first use */
-	free(set->state_block_at);
-	free(set->state_block);
-	set->state_block_at = xmalloc(sizeof(size_t) * (set->nstates + 1));
-	set->state_block = NULL;
-	size_t nsb = 0, sbcap = 0;
-	for (size_t i = 0; i < set->nstates; i++) {
-		const struct hmm_state *s = &set->states[i];
-		set->state_block_at[i] = nsb;
-		for (int m = 0; m < s->ncomp && !own_scores; m++) {
-			size_t b = (size_t)s->gauss[m] / HMM_BLOCK, k = set->state_block_at[i];
-			while (k < nsb && set->state_block[k] != b)
-				k++;
-			if (k == nsb) {
-				GROW(set->state_block, sbcap, nsb + 1);
-				set->state_block[nsb++] = b;
-			}
-		}
-	}
-	set->state_block_at[set->nstates] = nsb;
+	hmm_index_blocks(set);
 	/* physical names are logical names too, unless a list already has them */
 	if (set->nlogical)
 		qsort(set->logical, set->nlogical, sizeof *set->logical, cmp_logical);

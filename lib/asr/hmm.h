@@ -171,6 +171,10 @@ void hmm_add_logical_index(struct hmm_set *set, const char *name, int model);
  * the last hmm_add_*.  Dies (exit 2, naming set->source) on an
  * inconsistent set. */
 void hmm_finish(struct hmm_set *set);
+/* Each state's gaussian blocks (state_block_at, state_block), in the order
+ * of first use: hmm_finish calls it; a copy whose states changed
+ * (noiseadapt.h) calls it again. */
+void hmm_index_blocks(struct hmm_set *set);
 
 /* Model index of a physical name (linear: for readers), or -1. */
 int hmm_find_physical(const struct hmm_set *set, const char *name);

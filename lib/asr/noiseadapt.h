@@ -1,0 +1,100 @@
+/* noiseadapt.h - noise-adaptive decoding: the silence and pause models
+ * re-estimated on the take itself (issue 16).
+ *
+ * The acoustic models were trained on clean read speech, so in a booth
+ * take the noise before and after the line (babble of other talkers, game
+ * music) often matches a speech model better than silB/silE/sp, and the
+ * forced alignment puts whole runs of vowels into it.  So, after a first
+ * pass:
+ *   1. the take's noise frames: the frames that the pass labelled silB,
+ *      silE or sp (any silence or pause model), the first and last
+ *      `edge_frames` of the take (the recorder runs before and after the
+ *      line), and, when a two-class model of the frames' log energy finds
+ *      a quiet class well apart from the loud one (`energy_split` pooled
+ *      standard deviations), the frames of the quiet class;
+ *   2. a Gaussian mixture (`components` diagonal Gaussians, EM, the
+ *      features the model decodes: cepstra, deltas, delta energy) fitted to
+ *      them, each variance at least `var_share` of those frames' variance
+ *      in its dimension;
+ *   3. a copy of the model whose silence and pause states (only silB and
+ *      silE without `pauses`) output
+ *          (1 - weight) x their own mixture + weight x the take's mixture,
+ *      the speech states' mixtures untouched;
+ *   4. the frame's log energy as one more feature (Julius' models have
+ *      none: MFCC_E_N_D_Z keeps only its delta, so a talker 30 dB under
+ *      the line looks to them like the line itself): every Gaussian of the
+ *      copy gets one more dimension, a Gaussian of the log energy fitted to
+ *      the take's noise frames (silence and pause Gaussians, the take's
+ *      own) or to its other frames (speech Gaussians), its log-likelihood
+ *      scaled by `energy_weight` (0: no energy dimension).  Where noise and
+ *      speech are equally loud (0 dB) the two Gaussians nearly agree and
+ *      the term does little; where the noise is quieter it keeps the
+ *      speech off the lead-in;
+ *   5. the decoding again with the copy (and the features with the energy
+ *      added); steps 1-5 `rounds` times (each round's noise frames from the
+ *      previous round's alignment).
+ * A take with fewer than `min_frames` noise frames is left as it was.
+ * The model the decoders share is never written: the copy owns its
+ * Gaussian arrays and its states array (and the changed states' mixtures),
+ * and points into the original for the rest.  Models that score their own states (CMU Sphinx) are not
+ * adapted.
+ */
+#ifndef IFACE_NOISEADAPT_H
+#define IFACE_NOISEADAPT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "asr/align.h"
+#include "asr/hmm.h"
+
+#define NOISE_ADAPT_COMPONENTS 4
+#define NOISE_ADAPT_WEIGHT 0.5
+#define NOISE_ADAPT_EDGE_FRAMES 10
+#define NOISE_ADAPT_ROUNDS 2
+#define NOISE_ADAPT_MIN_FRAMES 20
+#define NOISE_ADAPT_VAR_SHARE 0.1
+#define NOISE_ADAPT_MAX_COMPONENTS 16
+#define NOISE_ADAPT_ENERGY_WEIGHT 1.0
+/* quiet frames count as noise when the take's two energy classes are this
+ * many standard deviations apart */
+#define NOISE_ADAPT_ENERGY_SPLIT 1.0
+#define NOISE_ADAPT_ENERGY_SPLIT_OFF 1e9
+/* the smallest variance of a log-energy Gaussian (natural log of power) */
+#define NOISE_ADAPT_ENERGY_VAR_MIN 0.25
+
+struct noise_adapt_options {
+	int components;
+	double weight;
+	int edge_frames;
+	int rounds;
+	int min_frames;
+	double var_share;
+	double energy_weight;
+	double energy_split;    /* NOISE_ADAPT_ENERGY_SPLIT; NOISE_ADAPT_ENERGY_SPLIT_OFF: no quiet-class frames */
+	bool pauses;            /* the short pause (sp) adapted too (the default), not only silB/silE */
+};
+
+void noise_adapt_options_default(struct noise_adapt_options *opt);
+
+/* A noise-adapted copy of a model (above). */
+struct noise_model {
+	struct hmm_set set;     /* set->dim is the original's, + 1 with the energy */
+	float *frames;          /* the features the copy decodes (with the energy), or NULL: the original's */
+	int *changed;           /* the silence and pause states given new mixtures */
+	size_t nchanged;
+	size_t noise_frames;    /* frames the take's mixture was fitted to */
+};
+
+/* Whether set can be adapted (its states are Gaussian mixtures of its own). */
+bool noise_adapt_supported(const struct hmm_set *set);
+/* Steps 1-4 from a pass's result r over nframes frames of set->dim values
+ * and their log energies (energy: one a frame):
+ * fills *out and returns true, or returns false (out untouched) when the
+ * take has fewer than opt->min_frames noise frames or set has no silence. */
+bool noise_adapt_model(const struct hmm_set *set, const float *frames, const float *energy, size_t nframes,
+                       const struct align_result *r, const struct noise_adapt_options *opt,
+                       struct noise_model *out);
+void noise_model_free(struct noise_model *m);
+
+#endif
