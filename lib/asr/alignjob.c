@@ -444,7 +444,7 @@ static void noise_adapt_winner(struct job *j, const struct noise_adapt_options *
 		run_job(&again);
 		size_t fitted = nm.noise_frames;
 		noise_model_free(&nm);
-		if (again.res.fallback) {
+		if (again.res.fallback || !noise_adapt_plausible(j->set, j->energy, j->feat.nframes, &j->res, &again.res)) {
 			align_result_free(&again.res);
 			break;
 		}

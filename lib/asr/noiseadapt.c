@@ -28,7 +28,7 @@ void noise_adapt_options_default(struct noise_adapt_options *opt)
 	opt->var_share = NOISE_ADAPT_VAR_SHARE;
 	opt->energy_weight = NOISE_ADAPT_ENERGY_WEIGHT;
 	opt->energy_split = NOISE_ADAPT_ENERGY_SPLIT;
-	opt->pauses = true;
+	opt->pauses = false;
 }
 
 bool noise_adapt_supported(const struct hmm_set *set)
@@ -59,8 +59,20 @@ static int cmp_float(const void *a, const void *b)
  * noise is quieter than the line, what is quiet is noise, whatever the
  * first pass made of it.  EM of two 1-D Gaussians from the 10th and 90th
  * percentiles. */
-static void quiet_frames(const float *energy, size_t nframes, double split, bool *mark)
+struct energy_split {
+	bool apart;               /* the two classes are apart */
+	double w[2], mu[2], var[2];
+};
+
+/* log-likelihood of e under class c of the two-class model */
+static double class_loglik(const struct energy_split *es, int c, double e)
 {
+	return log(es->w[c]) - 0.5 * log(es->var[c]) - 0.5 * (e - es->mu[c]) * (e - es->mu[c]) / es->var[c];
+}
+
+static void quiet_frames(const float *energy, size_t nframes, double split, bool *mark, struct energy_split *es)
+{
+	es->apart = false;
 	if (nframes < 20)
 		return;
 	float *e = xmalloc(sizeof(float) * nframes);
@@ -94,12 +106,28 @@ static void quiet_frames(const float *energy, size_t nframes, double split, bool
 	}
 	if (mu[1] - mu[0] < split * sqrt(0.5 * (var[0] + var[1])))
 		return;
-	for (size_t t = 0; t < nframes; t++) {
-		double l0 = log(w[0]) - 0.5 * log(var[0]) - 0.5 * (energy[t] - mu[0]) * (energy[t] - mu[0]) / var[0];
-		double l1 = log(w[1]) - 0.5 * log(var[1]) - 0.5 * (energy[t] - mu[1]) * (energy[t] - mu[1]) / var[1];
-		if (l0 > l1 && energy[t] < mu[1])
-			mark[t] = true;
+	es->apart = true;
+	for (int c = 0; c < 2; c++) {
+		es->w[c] = w[c];
+		es->mu[c] = mu[c];
+		es->var[c] = var[c];
 	}
+	for (size_t t = 0; t < nframes; t++)
+		if (class_loglik(es, 0, energy[t]) > class_loglik(es, 1, energy[t]) && energy[t] < mu[1])
+			mark[t] = true;
+}
+
+/* Whether the frames [from, to) are loud: the energy classes are apart
+ * and their mean energy is in the loud class (speech to the first or the
+ * last sample: not the take's noise). */
+static bool loud_edge(const float *energy, size_t from, size_t to, const struct energy_split *es)
+{
+	if (!es->apart || to <= from)
+		return false;
+	double m = 0;
+	for (size_t t = from; t < to; t++)
+		m += energy[t] / (double)(to - from);
+	return class_loglik(es, 1, m) > class_loglik(es, 0, m);
 }
 
 /* Step 1: which frames are the take's noise (mark[t]), and how many. */
@@ -115,10 +143,16 @@ static size_t noise_frames(const struct hmm_set *set, const float *energy, size_
 			if (t >= 0)
 				mark[t] = true;
 	}
-	quiet_frames(energy, nframes, opt->energy_split, mark);
+	struct energy_split es;
+	quiet_frames(energy, nframes, opt->energy_split, mark, &es);
 	size_t edge = opt->edge_frames > 0 ? (size_t)opt->edge_frames : 0;
-	for (size_t t = 0; t < edge && t < nframes; t++)
-		mark[t] = mark[nframes - 1 - t] = true;
+	if (edge > nframes)
+		edge = nframes;
+	bool head = !loud_edge(energy, 0, edge, &es), tail = !loud_edge(energy, nframes - edge, nframes, &es);
+	for (size_t t = 0; t < edge; t++) {
+		mark[t] |= head;
+		mark[nframes - 1 - t] |= tail;
+	}
 	size_t n = 0;
 	for (size_t t = 0; t < nframes; t++)
 		n += mark[t];
@@ -230,14 +264,15 @@ static void build_copy(const struct hmm_set *set, const struct gmm *g, const str
 					continue;
 				sil[nsil++] = st;
 				nadapt += pass == 0;
-				for (int q = 0; q < set->states[st].ncomp; q++)
+				for (int q = 0; q < set->states[st].ncomp && pass == 0; q++)
 					noisy[set->states[st].gauss[q]] = true;
 			}
 		}
-	/* a Gaussian that a speech state uses too stays in the speech class */
+	/* a Gaussian that a speech state (or a pause not adapted) uses too
+	 * stays in the speech class */
 	for (size_t st = 0; st < set->nstates; st++) {
 		bool is_sil = false;
-		for (size_t i = 0; i < nsil; i++)
+		for (size_t i = 0; i < nadapt; i++)
 			is_sil |= sil[i] == (int)st;
 		for (int q = 0; q < set->states[st].ncomp && !is_sil; q++)
 			noisy[set->states[st].gauss[q]] = false;
@@ -332,6 +367,55 @@ bool noise_adapt_model(const struct hmm_set *set, const float *frames, const flo
 	out->noise_frames = n;
 	gmm_free(&g);
 	return true;
+}
+
+/* frames that r labels as a silence or pause */
+static void silence_frames(const struct hmm_set *set, size_t nframes, const struct align_result *r, bool *sil)
+{
+	memset(sil, 0, nframes * sizeof *sil);
+	for (size_t i = 0; i < r->count; i++) {
+		const struct align_seg *g = &r->segs[i];
+		if (!silence_model(set, g->model[0] ? g->model : g->name))
+			continue;
+		for (long t = g->first; t < g->first + g->frames && t < (long)nframes; t++)
+			if (t >= 0)
+				sil[t] = true;
+	}
+}
+
+bool noise_adapt_plausible(const struct hmm_set *set, const float *energy, size_t nframes,
+                           const struct align_result *before, const struct align_result *after)
+{
+	bool *was = xmalloc(sizeof(bool) * (nframes ? nframes : 1)), *now = xmalloc(sizeof(bool) * (nframes ? nframes : 1));
+	silence_frames(set, nframes, before, was);
+	silence_frames(set, nframes, after, now);
+	double taken = 0, speech = 0;
+	size_t ntaken = 0, nspeech = 0;
+	for (size_t t = 0; t < nframes; t++)
+		if (now[t] && !was[t]) {
+			taken += energy[t];
+			ntaken++;
+		} else if (!now[t]) {
+			speech += energy[t];
+			nspeech++;
+		}
+	size_t was_speech = 0;
+	for (size_t t = 0; t < nframes; t++)
+		was_speech += !was[t];
+	free(was);
+	free(now);
+	/* the phones squeezed: faster than NOISE_ADAPT_MAX_RATE phones a
+	 * second and NOISE_ADAPT_MAX_SQUEEZE times faster than before */
+	size_t phones = 0;
+	for (size_t i = 0; i < after->count; i++)
+		phones += !silence_model(set, after->segs[i].model[0] ? after->segs[i].model : after->segs[i].name);
+	double rate = nspeech ? 100.0 * (double)phones / (double)nspeech : INFINITY;
+	double rate0 = was_speech ? 100.0 * (double)phones / (double)was_speech : INFINITY;
+	if (rate > NOISE_ADAPT_MAX_RATE && rate > NOISE_ADAPT_MAX_SQUEEZE * rate0)
+		return false;
+	if (ntaken <= NOISE_ADAPT_MAX_LOUD_FRAMES || nspeech == 0)
+		return true;
+	return taken / (double)ntaken < speech / (double)nspeech - NOISE_ADAPT_LOUD_MARGIN;
 }
 
 void noise_model_free(struct noise_model *m)

@@ -10,13 +10,15 @@
 # iterations say rounds=2; with --child the winner alone is adapted and
 # the candidate lines keep the first pass's log-likelihoods; free mode
 # adapts by default, and not with --no-adapt; a model without Gaussians
-# (CMU Sphinx) is named in a warning, not adapted.
+# (CMU Sphinx) is named in a warning, not adapted.  The noise adaptation
+# (on by default, tests/align/noise-adapt.sh) is turned off here, so that
+# MLLR is compared with the model as trained.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 set -e
 wav=$SHARED/data/speech/ja/segkit-sample.wav
 ph='ky o: w a | i i t e N k i d a'
-"$BIN/iface-align" --no-adapt -p "$ph" "$wav" >"$TMP/plain"
-"$BIN/iface-align" --adapt -p "$ph" "$wav" >"$TMP/adapted"
+"$BIN/iface-align" --no-noise-adapt --no-adapt -p "$ph" "$wav" >"$TMP/plain"
+"$BIN/iface-align" --no-noise-adapt --adapt -p "$ph" "$wav" >"$TMP/adapted"
 ! grep -q '^# adapt=' "$TMP/plain"
 grep -q '^# adapt=mllr rounds=1 classes=fb frames=204$' "$TMP/adapted"
 loglik() { sed -n 's/^# model=.* loglik=\([-0-9.]*\).*/\1/p' "$1"; }
@@ -28,8 +30,9 @@ paste <(grep -v '^#' "$TMP/plain") <(grep -v '^#' "$TMP/adapted") | awk '
 	  d = $5 - $1; if (d < 0) d = -d; if (d > worst) worst = d
 	  if (NR > 1 && $5 != prev) { print "not contiguous at " $5; bad = 1 } prev = $6 }
 	END { printf "largest boundary move %.3f s\n", worst; exit bad || worst > 0.030 }'
-"$BIN/iface-align" --adapt --adapt-iterations 2 -p "$ph" "$wav" | grep -q '^# adapt=mllr rounds=2 '
-"$BIN/iface-align" -p "$ph" "$wav" | cmp - "$TMP/plain"
+"$BIN/iface-align" --no-noise-adapt --adapt --adapt-iterations 2 -p "$ph" "$wav" | grep -q '^# adapt=mllr rounds=2 '
+"$BIN/iface-align" --no-noise-adapt -p "$ph" "$wav" | cmp - "$TMP/plain"
+! "$BIN/iface-align" -p "$ph" "$wav" | grep -q '^# adapt='
 "$BIN/iface-align" --child --no-adapt -p "$ph" "$wav" | grep '^# candidate=' >"$TMP/cand"
 "$BIN/iface-align" --child --adapt -p "$ph" "$wav" >"$TMP/child"
 grep '^# candidate=' "$TMP/child" | cmp - "$TMP/cand"
