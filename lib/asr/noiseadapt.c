@@ -130,19 +130,25 @@ static bool loud_edge(const float *energy, size_t from, size_t to, const struct 
 	return class_loglik(es, 1, m) > class_loglik(es, 0, m);
 }
 
-/* Step 1: which frames are the take's noise (mark[t]), and how many. */
-static size_t noise_frames(const struct hmm_set *set, const float *energy, size_t nframes, const struct align_result *r,
-                           const struct noise_adapt_options *opt, bool *mark)
+/* frames that r labels as a silence or pause */
+static void silence_frames(const struct hmm_set *set, size_t nframes, const struct align_result *r, bool *sil)
 {
-	memset(mark, 0, nframes * sizeof *mark);
+	memset(sil, 0, nframes * sizeof *sil);
 	for (size_t i = 0; i < r->count; i++) {
 		const struct align_seg *g = &r->segs[i];
 		if (!silence_model(set, g->model[0] ? g->model : g->name))
 			continue;
 		for (long t = g->first; t < g->first + g->frames && t < (long)nframes; t++)
 			if (t >= 0)
-				mark[t] = true;
+				sil[t] = true;
 	}
+}
+
+/* Step 1: which frames are the take's noise (mark[t]), and how many. */
+static size_t noise_frames(const struct hmm_set *set, const float *energy, size_t nframes, const struct align_result *r,
+                           const struct noise_adapt_options *opt, bool *mark)
+{
+	silence_frames(set, nframes, r, mark);
 	struct energy_split es;
 	quiet_frames(energy, nframes, opt->energy_split, mark, &es);
 	size_t edge = opt->edge_frames > 0 ? (size_t)opt->edge_frames : 0;
@@ -367,20 +373,6 @@ bool noise_adapt_model(const struct hmm_set *set, const float *frames, const flo
 	out->noise_frames = n;
 	gmm_free(&g);
 	return true;
-}
-
-/* frames that r labels as a silence or pause */
-static void silence_frames(const struct hmm_set *set, size_t nframes, const struct align_result *r, bool *sil)
-{
-	memset(sil, 0, nframes * sizeof *sil);
-	for (size_t i = 0; i < r->count; i++) {
-		const struct align_seg *g = &r->segs[i];
-		if (!silence_model(set, g->model[0] ? g->model : g->name))
-			continue;
-		for (long t = g->first; t < g->first + g->frames && t < (long)nframes; t++)
-			if (t >= 0)
-				sil[t] = true;
-	}
 }
 
 bool noise_adapt_plausible(const struct hmm_set *set, const float *energy, size_t nframes,
