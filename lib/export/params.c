@@ -12,15 +12,19 @@ void param_map_add(struct param_map *m, const char *spec)
 		die_usage("--param '%s': expected SHAPE=NAME (e.g. A=ParamA)", spec);
 	if (m->count == MAX_SHAPES)
 		die_usage("--param: at most %d of them", MAX_SHAPES);
-	char *copy = xstrdup(spec);
-	copy[eq - spec] = '\0';
-	if (param_map_name(m, copy))
-		die_usage("--param '%s': shape %s is given twice", spec, copy);
+	size_t len = (size_t)(eq - spec);
+	if (len >= SHAPE_NAME_MAX)
+		die_usage("--param '%s': no shape has a name that long", spec);
+	char shape[SHAPE_NAME_MAX];
+	memcpy(shape, spec, len);
+	shape[len] = '\0';
+	if (param_map_name(m, shape))
+		die_usage("--param '%s': shape %s is given twice", spec, shape);
 	for (size_t i = 0; i < m->count; i++)
 		if (!strcmp(m->name[i], eq + 1))
 			die_usage("--param '%s': %s is given to shape %s already", spec, eq + 1, m->shape[i]);
-	m->shape[m->count] = copy;
-	m->name[m->count] = copy + (eq - spec) + 1;
+	memcpy(m->shape[m->count], shape, SHAPE_NAME_MAX);
+	m->name[m->count] = eq + 1;
 	m->count++;
 }
 

@@ -9,13 +9,14 @@
 #include "streams/keys.h"
 
 struct param_map {
-	const char *shape[MAX_SHAPES];
-	const char *name[MAX_SHAPES];
+	char shape[MAX_SHAPES][SHAPE_NAME_MAX];
+	const char *name[MAX_SHAPES];     /* into the caller's spec */
 	size_t count;
 };
 
-/* Add "SHAPE=NAME" (the text stays the caller's: the two halves point into
- * a copy); dies (exit 2) on a malformed one, a repeated shape or too many. */
+/* Add "SHAPE=NAME" (spec must outlive the map: an argv string); dies (exit
+ * 2) on a malformed one, a shape name too long to be a shape, a repeated
+ * shape or name, or too many. */
 void param_map_add(struct param_map *m, const char *spec);
 /* The name given to shape, or NULL. */
 const char *param_map_name(const struct param_map *m, const char *shape);
