@@ -26,7 +26,14 @@ echo "not audio" >takes/broken.wav
 echo あい >takes/broken.txt
 echo "takes/broken.wav takes/broken.txt out/broken.y4m $TESTS/fixtures/mouth" >>list
 # the hosts' iface: notes which address each job came in on, then runs ours
-printf '#!/bin/sh\necho "$SSH_CONNECTION" | cut -d" " -f3 >>%s/hosts.log\nexec %s "$@"\n' "$TMP" "$BIN/iface" >remote-iface
+# (with the sanitizers' settings of make SAN=1 check, which ssh does not pass)
+{
+	echo '#!/bin/sh'
+	for v in LSAN_OPTIONS ASAN_OPTIONS UBSAN_OPTIONS; do
+		[ -n "${!v:-}" ] && printf 'export %s=%q\n' "$v" "${!v}"
+	done
+	printf 'echo "$SSH_CONNECTION" | cut -d" " -f3 >>%q/hosts.log\nexec %q "$@"\n' "$TMP" "$BIN/iface"
+} >remote-iface
 chmod +x remote-iface
 opts=(--sshloginfile logins --remote-iface "$TMP/remote-iface" --no-denoise --size 32x24 --fps 10 --samples 1 -q)
 status=0
