@@ -287,7 +287,7 @@ struct job {
 	struct mfcc_features feat;
 	const char *const *phones;
 	size_t nphones;
-	const struct phone_grammar *grammar;   /* free mode */
+	const struct free_net *net;            /* free mode: the model's search network */
 	struct free_options free_opt;
 	const float *energy;
 	struct align_options opt;
@@ -297,8 +297,8 @@ struct job {
 static void *run_job(void *arg)
 {
 	struct job *j = arg;
-	if (j->grammar)
-		free_decode(j->set, j->grammar, j->feat.data, j->feat.nframes, &j->free_opt, &j->res);
+	if (j->net)
+		free_decode(j->set, j->net, j->feat.data, j->feat.nframes, &j->free_opt, &j->res);
 	else
 		align_run(j->set, j->feat.data, j->feat.nframes, j->phones, j->nphones, j->energy, &j->opt, &j->res);
 	return NULL;
@@ -462,6 +462,7 @@ static void noise_adapt_winner(struct job *j, const struct noise_adapt_options *
 struct align_work {
 	struct pron pron;                 /* the transcript (not in free mode) */
 	struct phone_grammar grammar;     /* free mode */
+	struct free_net **nets;           /* free mode: per model */
 	struct model_phones *mp;          /* per model */
 	struct job *jobs;                 /* model x warp */
 	size_t njobs;
@@ -477,6 +478,7 @@ struct align_work {
 	/* CPU times (seconds): start, after the text, audio reading, after
 	 * the features, after the search, around the adaptation */
 	double t0, t_text, t_audio, t_feat, t_search, t_adapt0, t_adapt;
+	double t_net;                     /* free mode: building the search networks */
 };
 
 /* Prepare, 1: the transcript's phones (or free mode's grammar), the
@@ -496,6 +498,11 @@ static void prepare_phones(struct align_request *req, struct align_work *w)
 	for (size_t m = 0; m < req->nmodels; m++) {
 		if (req->free_mode) {
 			free_check_model(&req->models[m]);
+			double tn = cpu_seconds();
+			if (!w->nets)
+				w->nets = xcalloc(req->nmodels, sizeof *w->nets);
+			w->nets[m] = free_net_build(&req->models[m], &w->grammar, &req->free_opt);
+			w->t_net += cpu_seconds() - tn;
 			continue;
 		}
 		bool map = req->lang == ALIGN_LANG_JA && english_model(&req->models[m]);
@@ -579,7 +586,7 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 			j->energy = w->energy;
 			j->opt.beam = req->beam;
 			j->opt.duration = req->duration;
-			j->grammar = req->free_mode ? &w->grammar : NULL;
+			j->net = req->free_mode ? w->nets[m] : NULL;
 			j->free_opt = req->free_opt;
 			if (req->beam > 0)
 				j->free_opt.beam = req->beam;
@@ -707,11 +714,13 @@ static void report_timing(const struct align_request *req, const struct align_wo
 	if (!req->timing)
 		return;
 	double duration = w->duration;
-	fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, audio read %.2f ms, features %.2f ms, search %.2f ms"
-	        " (%zu decodings, %.3f ms per second of audio per decoding), adaptation %.2f ms, back-pointers %.1f MB\n",
-	        progname(), duration, 1e3 * (w->t_text - w->t0), 1e3 * req->load_seconds,
-	        1e3 * w->t_audio, 1e3 * (w->t_feat - w->t_text - req->load_seconds - w->t_audio), 1e3 * (w->t_search - w->t_feat), w->njobs,
-	        1e3 * (w->t_search - w->t_text - req->load_seconds - w->t_audio) / (duration > 0 ? duration : 1) / (double)w->njobs,
+	double before = req->load_seconds + w->t_audio + w->t_net;   /* between the text and the features */
+	fprintf(stderr, "%s: timing: audio %.3f s, CPU: transcript %.2f ms, models %.2f ms, network %.2f ms, audio read %.2f ms,"
+	        " features %.2f ms, search %.2f ms (%zu decodings, %.3f ms per second of audio per decoding), adaptation %.2f ms,"
+	        " back-pointers %.1f MB\n",
+	        progname(), duration, 1e3 * (w->t_text - w->t0), 1e3 * req->load_seconds, 1e3 * w->t_net,
+	        1e3 * w->t_audio, 1e3 * (w->t_feat - w->t_text - before), 1e3 * (w->t_search - w->t_feat), w->njobs,
+	        1e3 * (w->t_search - w->t_text - before) / (duration > 0 ? duration : 1) / (double)w->njobs,
 	        1e3 * (w->t_adapt - w->t_adapt0), w->jobs[w->best].res.peak_bytes / 1e6);
 }
 
@@ -728,6 +737,9 @@ static void align_work_free(const struct align_request *req, struct align_work *
 		model_phones_free(&w->mp[m]);
 	free(w->mp);
 	pron_free(&w->pron);
+	for (size_t m = 0; w->nets && m < req->nmodels; m++)
+		free_net_free(w->nets[m]);
+	free(w->nets);
 	phone_grammar_free(&w->grammar);
 	free(w->energy);
 	audio_free(&w->audio);

@@ -333,20 +333,30 @@ static void place_gaussians(struct reader *b)
 	for (uint32_t i = 0; i < b->ngauss; i++)
 		if (b->gauss_map[i] < 0)
 			b->gauss_map[i] = add_gaussian(b, i);
-	for (uint32_t c = 0; c < b->ncode; c++)
+	/* the codebooks in set indices: as the file lists them ("none" as -1:
+	 * a PDF's weights follow that order), and into the set without the
+	 * nones */
+	int *members = xmalloc(sizeof(int) * (b->ngauss ? b->ngauss : 1));
+	for (uint32_t c = 0; c < b->ncode; c++) {
+		int n = 0;
 		for (int k = 0; k < b->code_size[c]; k++)
 			if (b->code[c][k] >= 0)
-				b->code[c][k] = b->gauss_map[b->code[c][k]];
+				members[n++] = b->code[c][k] = b->gauss_map[b->code[c][k]];
+		hmm_add_codebook(b->set, n, members);
+	}
+	free(members);
+	if (b->ncode)
+		b->set->tmix = HMM_TMIX_DEFAULT;
 }
 
 /* One mixture PDF (rd_pdf_sub in Julius): returns a new state index. */
 static int read_pdf(struct reader *b, const char *name)
 {
 	struct rd *r = &b->r;
-	int n = rd_short(r);
+	int n = rd_short(r), c = -1;
 	int *g;
 	if (n == -1) {
-		uint32_t c = rd_id(r, b->ncode, false);
+		c = (int)rd_id(r, b->ncode, false);
 		n = b->code_size[c];
 		g = xmalloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
 		memcpy(g, b->code[c], sizeof(int) * (size_t)n);
@@ -366,6 +376,7 @@ static int read_pdf(struct reader *b, const char *name)
 		if (w[i] <= -1e5f)  /* Julius' LOG_ZERO: a pruned component */
 			w[i] = -INFINITY;
 	int s = hmm_add_state(b->set, name, n, g, w);
+	b->set->states[s].codebook = c;
 	free(g);
 	free(w);
 	return s;

@@ -19,49 +19,66 @@ struct hmmloc {
 	int n;                   /* emitting states, 0: not made yet */
 	float entry[HMM_MAX], exit[HMM_MAX];
 	float trans[HMM_MAX][HMM_MAX];
+	int npred[HMM_MAX];      /* the states with an arc into state j, */
+	int pred[HMM_MAX][HMM_MAX];   /* in ascending order */
+	int nexits, exits[HMM_MAX];   /* the states with an arc to the exit */
 };
 
-/* A unit in one context: its one or two HMMs, chosen for its left context
- * and the set of right contexts (first phones of its successors) it may
- * exit into. */
-struct node {
-	int unit, group;         /* grammar unit, entry group */
-	int hmm[2], nph;
-	int base, nem, split;    /* first global state, emitting states, local index of the second phone's first */
-	uint64_t rmask;          /* right contexts this node may exit into */
-	int pset[HMM_MAX];       /* the last phone's states: pseudo-state sets, -1: its own */
-	char model[2][32];       /* logical names used */
+/* A phone HMM of the network, its emitting states numbered from base.  A
+ * head is the first phone of a two-phone unit (C_V) in one left context;
+ * the unit's last phones ("lasts", one per distinct HMM over the right
+ * contexts) follow every head of the unit, and lead to the units whose
+ * first phone is one of their right contexts.  A one-phone unit (V, N, q,
+ * the silences) is its lasts alone, one set per left context. */
+enum seg_kind { SEG_HEAD, SEG_LAST };
+struct seg {
+	int unit, hmm, kind;
+	int base, nem;           /* first global state, emitting states */
+	int group;               /* the entry group that enters it (-1: a two-phone unit's last) */
+	uint64_t rmask;          /* a last: the right contexts it exits into */
+	int succ_at, nsucc;      /* a last: its successors (succ_ep, succ_unit) */
+	int pset[HMM_MAX];       /* a last's states: pseudo-state sets, -1: its own */
+	char model[32];          /* logical name */
 };
 
-struct record {
-	int node, prev;          /* node, previous record (-1: none) */
-	long last, mid;          /* last frame of the unit; first frame of its second phone */
-	double acoustic, acmid;  /* acoustic score up to its end; before its second phone */
-};
-
-struct token {
-	double score, ac, acmid; /* path score, its acoustic part, that before the unit's second phone */
-	long mid;                /* first frame of the unit's second phone */
-	int rec;                 /* record of the unit before */
-};
-
-/* The search network. */
-struct net {
+/* The network of one model and grammar (freedecode.h). */
+struct free_net {
 	int nph, sil;                    /* context phones; index of the silence context */
 	char ph[PH_MAX][8];
+	int nunit;
 	int *first, *last;               /* per unit: context index of its first and last phone */
 	struct hmmloc *loc;              /* per model of the set, made for those used */
 	int *cd_memo;                    /* per (l, p, r): find_cd's answer + 1, 0: not looked up */
-	bool pseudo;                     /* right contexts by pseudo-phones (else one node each) */
+	bool pseudo;                     /* right contexts by pseudo-phones */
 	int npset, *pset_start, *pset_mem, *pset_hash;   /* pseudo-state sets: their states */
 	size_t pset_cap, pmem_n, pmem_cap;
-	int nnode, S;
-	size_t node_cap;
-	struct node *nodes;
-	int *ep_group;                   /* per entry point (left * g->n + unit): its group, -1: none */
-	int ngroup, *group_first, *group_count;   /* the nodes a group enters */
-	int *succ_start, *succ;          /* per unit: allowed successors */
-	float *succ_lp;                  /* and their log P */
+	int nseg, S;
+	size_t seg_cap;
+	struct seg *segs;
+	int *state_id, *state_set;       /* global state -> the model's state, its pseudo-state set (-1) */
+	int *unit_last_at, *unit_last;   /* per two-phone unit: its lasts */
+	int *ep_group;                   /* per entry point (left * nunit + unit): its group, -1: none */
+	int ngroup, *group_at, *group_seg;   /* group gi enters group_seg[group_at[gi] .. group_at[gi+1]) */
+	size_t group_cap, gseg_n, gseg_cap;
+	int *succ_start, *succ;          /* per unit: its grammar successors */
+	float *succ_lp;                  /* and their bigram log P */
+	int *succ_ep, *succ_unit;        /* per last: the entry groups it leads to, their units */
+	float *succ_elp;                 /* and the bigram log P of each */
+	size_t nsucc_e, succ_e_cap;
+	const struct hmm_set *set;       /* what it was built for */
+	const struct phone_grammar *g;
+};
+
+struct record {
+	int seg, head, prev;     /* the last it left, the head it came through (-1), previous record */
+	long last, mid;          /* last frame of the unit; first frame of its last phone (-1: one phone) */
+	float ac, acmid;         /* the unit's acoustic score; that of its head */
+};
+
+struct token {
+	double score;            /* path score */
+	float ac, acmid;         /* acoustic score since the unit's entry; at its last phone's entry */
+	int rec, mid, head;      /* record of the unit before; frame its last phone began; head seg */
 };
 
 void free_options_default(struct free_options *opt)
@@ -70,6 +87,7 @@ void free_options_default(struct free_options *opt)
 	opt->lm_weight = -1;
 	opt->penalty = FREE_DEFAULT_PENALTY;
 	opt->pseudo_contexts = false;
+	opt->max_active = FREE_DEFAULT_MAX_ACTIVE;
 }
 
 static bool context_dependent(const struct hmm_set *set)
@@ -113,7 +131,7 @@ static bool is_sil(const char *p)
 	return strcmp(p, "silB") == 0 || strcmp(p, "silE") == 0 || strcmp(p, "sp") == 0;
 }
 
-static int ctx_index(struct net *n, const char *p)
+static int ctx_index(struct free_net *n, const char *p)
 {
 	if (is_sil(p))
 		return n->sil;
@@ -128,7 +146,7 @@ static int ctx_index(struct net *n, const char *p)
 
 /* The name of phone p between contexts l and r (context indices, the
  * silence's: none) in fallback kind k: 0 "l-p+r", 1 "l-p", 2 "p+r", 3 p. */
-static void cd_name(const struct net *n, int l, int p, int r, int k, char *name)
+static void cd_name(const struct free_net *n, int l, int p, int r, int k, char *name)
 {
 	const char *L = k < 2 ? n->ph[l] : NULL, *R = k % 2 == 0 && k < 3 ? n->ph[r] : NULL;
 	snprintf(name, 32, "%s%s%s%s%s", L ? L : "", L ? "-" : "", n->ph[p], R ? "+" : "", R ? R : "");
@@ -137,7 +155,7 @@ static void cd_name(const struct net *n, int l, int p, int r, int k, char *name)
 /* The HMM of phone p between contexts l and r (context indices, the
  * silence's: none): the triphone "l-p+r" when the model lists it, else
  * "l-p", "p+r", p; *kind says which.  Looked up once per triple. */
-static int find_cd(struct net *n, const struct hmm_set *set, int l, int p, int r, int *kind)
+static int find_cd(struct free_net *n, const struct hmm_set *set, int l, int p, int r, int *kind)
 {
 	int *memo = &n->cd_memo[((size_t)l * PH_MAX + (size_t)p) * PH_MAX + (size_t)r];
 	if (*memo == 0) {
@@ -159,7 +177,7 @@ static int find_cd(struct net *n, const struct hmm_set *set, int l, int p, int r
 }
 
 /* The local structure of HMM m; false when it has too many states. */
-static bool loc_make(struct net *n, const struct hmm_set *set, int m)
+static bool loc_make(struct free_net *n, const struct hmm_set *set, int m)
 {
 	struct hmmloc *l = &n->loc[m];
 	const struct hmm_model *hm = &set->models[m];
@@ -181,11 +199,19 @@ static bool loc_make(struct net *n, const struct hmm_set *set, int m)
 		for (int s2 = 1; s2 < len - 1; s2++)
 			l->trans[s - 1][s2 - 1] = a[s * len + s2];
 	}
+	for (int j = 0; j < l->n; j++) {
+		l->npred[j] = 0;
+		for (int i = 0; i < l->n; i++)
+			if (l->trans[i][j] > -INFINITY)
+				l->pred[j][l->npred[j]++] = i;
+		if (l->exit[j] > -INFINITY)
+			l->exits[l->nexits++] = j;
+	}
 	return true;
 }
 
 /* The index of the pseudo-state set of the n states mem (made once). */
-static int pset_get(struct net *n, const int *mem, int cnt)
+static int pset_get(struct free_net *n, const int *mem, int cnt)
 {
 	unsigned key = 2166136261u;
 	for (int i = 0; i < cnt; i++)
@@ -207,66 +233,62 @@ static int pset_get(struct net *n, const int *mem, int cnt)
 	return n->npset++;
 }
 
-static void add_node(struct net *n, const struct hmm_set *set, int unit, const int *h, int nph, uint64_t rmask,
-                     char model[2][32])
+/* A segment of HMM h for unit u; -1 when h has too many states. */
+static int add_seg(struct free_net *n, const struct hmm_set *set, int u, int h, int kind, uint64_t rmask,
+                   const char *model)
 {
-	for (int k = 0; k < nph; k++)
-		if (!loc_make(n, set, h[k]))
-			return;
-	GROW(n->nodes, n->node_cap, n->nnode + 1);
-	struct node *nd = &n->nodes[n->nnode++];
-	nd->unit = unit;
-	nd->nph = nph;
-	nd->hmm[0] = h[0];
-	nd->hmm[1] = nph == 2 ? h[1] : -1;
-	nd->split = n->loc[h[0]].n;
-	nd->nem = nd->split + (nph == 2 ? n->loc[h[1]].n : 0);
-	nd->rmask = rmask;
+	if (!loc_make(n, set, h))
+		return -1;
+	GROW(n->segs, n->seg_cap, (size_t)n->nseg + 1);
+	struct seg *sg = &n->segs[n->nseg];
+	memset(sg, 0, sizeof *sg);
+	sg->unit = u;
+	sg->hmm = h;
+	sg->kind = kind;
+	sg->base = n->S;
+	sg->nem = n->loc[h].n;
+	sg->group = -1;
+	sg->rmask = rmask;
 	for (int i = 0; i < HMM_MAX; i++)
-		nd->pset[i] = -1;
-	nd->base = n->S;
-	memcpy(nd->model, model, sizeof nd->model);
-	n->S += nd->nem;
+		sg->pset[i] = -1;
+	snprintf(sg->model, sizeof sg->model, "%s", model);
+	n->S += sg->nem;
+	return n->nseg++;
 }
 
-/* Nodes of unit u after left context l: one per distinct HMM of its last
- * phone over the right contexts its successors give. */
-static void unit_nodes(struct net *n, const struct hmm_set *set, const struct phone_grammar *g, int u, int l)
+/* The right contexts of unit u: the first phones of its successors. */
+static uint64_t right_contexts(const struct free_net *n, int u)
 {
-	const struct pg_unit *un = &g->units[u];
-	const char *L = l == n->sil ? NULL : n->ph[l];
-	char model[2][32] = { "", "" };
-	int h[2];
-	uint64_t rs = 0;   /* the right contexts */
+	uint64_t rs = 0;
 	for (int s = n->succ_start[u]; s < n->succ_start[u + 1]; s++)
 		rs |= (uint64_t)1 << n->first[n->succ[s]];
+	return rs;
+}
+
+/* The lasts of unit u whose last phone follows context xi: one per
+ * distinct HMM over its right contexts (exact contexts), or one whose
+ * states are the pseudo-states of all of them.  Appends their indices to
+ * out (returns how many). */
+static int make_lasts(struct free_net *n, const struct hmm_set *set, int u, int xi, int *out)
+{
+	const struct pg_unit *un = &n->g->units[u];
+	int k = un->nph - 1, cnt = 0;
+	uint64_t rs = right_contexts(n, u);
 	if (is_sil(un->ph[0])) {
-		snprintf(model[0], 32, "%s", un->ph[0]);
-		h[0] = hmm_find(set, un->ph[0]);
-		if (h[0] >= 0)
-			add_node(n, set, u, h, 1, rs, model);
-		return;
+		int h = hmm_find(set, un->ph[0]), sg;
+		if (h >= 0 && (sg = add_seg(n, set, u, h, SEG_LAST, rs, un->ph[0])) >= 0)
+			out[cnt++] = sg;
+		return cnt;
 	}
-	int k = un->nph - 1, kind;   /* the last phone */
-	if (un->nph == 2) {
-		if ((h[0] = find_cd(n, set, l, n->first[u], n->last[u], &kind)) < 0)
-			return;
-		cd_name(n, l, n->first[u], n->last[u], kind, model[0]);
-	}
-	const char *X = un->nph == 2 ? un->ph[0] : L;
-	int xi = un->nph == 2 ? n->first[u] : l;
-	/* the last phone's HMM for each right context; one node per distinct one */
 	int hm[PH_MAX], kd[PH_MAX];
-	for (int r = 0; r < n->nph + 1; r++) {
-		int ri = r == n->nph ? n->sil : r;
-		hm[ri] = -1;
-		if (!(rs >> ri & 1))
-			continue;
-		hm[ri] = find_cd(n, set, xi, n->last[u], ri, &kd[ri]);
+	for (int r = 0; r < PH_MAX; r++) {
+		hm[r] = -1;
+		if (rs >> r & 1)
+			hm[r] = find_cd(n, set, xi, n->last[u], r, &kd[r]);
 	}
+	char model[32];
 	if (n->pseudo) {
-		/* one node whose last phone is the pseudo-phone of all: each
-		 * state scores the best of the distinct HMMs' states there */
+		/* one last whose states score the best of the distinct HMMs' states */
 		int d[PH_MAX], nd = 0, r0 = -1;
 		for (int r = 0; r < PH_MAX; r++) {
 			if (!(rs >> r & 1) || hm[r] < 0)
@@ -280,23 +302,25 @@ static void unit_nodes(struct net *n, const struct hmm_set *set, const struct ph
 				d[nd++] = hm[r];
 		}
 		if (r0 < 0)
-			return;
-		h[k] = hm[r0];
+			return 0;
+		const char *X = xi == n->sil ? NULL : n->ph[xi];
 		if (nd == 1)
-			cd_name(n, xi, n->last[u], r0, kd[r0], model[k]);
+			cd_name(n, xi, n->last[u], r0, kd[r0], model);
 		else
-			snprintf(model[k], 32, "%s%s%s+*", X ? X : "", X ? "-" : "", un->ph[k]);
-		add_node(n, set, u, h, un->nph, rs, model);
-		if (nd > 1 && n->nnode > 0 && n->nodes[n->nnode - 1].unit == u) {
-			struct node *no = &n->nodes[n->nnode - 1];
-			int ns = set->models[h[k]].n - 2, mem[PH_MAX];
+			snprintf(model, sizeof model, "%s%s%s+*", X ? X : "", X ? "-" : "", un->ph[k]);
+		int sg = add_seg(n, set, u, hm[r0], SEG_LAST, rs, model);
+		if (sg < 0)
+			return 0;
+		if (nd > 1) {
+			int ns = set->models[hm[r0]].n - 2, mem[PH_MAX];
 			for (int s = 0; s < ns; s++) {
 				for (int i = 0; i < nd; i++)
 					mem[i] = set->models[d[i]].state[s];
-				no->pset[s] = pset_get(n, mem, nd);
+				n->segs[sg].pset[s] = pset_get(n, mem, nd);
 			}
 		}
-		return;
+		out[cnt++] = sg;
+		return cnt;
 	}
 	uint64_t done = 0;
 	for (int r = 0; r < PH_MAX; r++) {
@@ -307,24 +331,121 @@ static void unit_nodes(struct net *n, const struct hmm_set *set, const struct ph
 			if ((rs >> r2 & 1) && hm[r2] == hm[r])
 				mask |= (uint64_t)1 << r2;
 		done |= mask;
-		h[k] = hm[r];
-		cd_name(n, xi, n->last[u], r, kd[r], model[k]);
-		add_node(n, set, u, h, un->nph, mask, model);
+		cd_name(n, xi, n->last[u], r, kd[r], model);
+		int sg = add_seg(n, set, u, hm[r], SEG_LAST, mask, model);
+		if (sg >= 0)
+			out[cnt++] = sg;
+	}
+	return cnt;
+}
+
+/* A group entering the segments segs[0..cnt): the existing group that
+ * enters the same ones, or a new one. */
+static int group_of(struct free_net *n, const int *segs, int cnt, int from_group)
+{
+	for (int gi = from_group; gi < n->ngroup; gi++) {
+		if (n->group_at[gi + 1] - n->group_at[gi] != cnt)
+			continue;
+		const int *gs = n->group_seg + n->group_at[gi];
+		bool same = true;
+		for (int k = 0; k < cnt && same; k++) {
+			const struct seg *a = &n->segs[gs[k]], *b = &n->segs[segs[k]];
+			same = a->hmm == b->hmm && a->rmask == b->rmask && memcmp(a->pset, b->pset, sizeof a->pset) == 0;
+		}
+		if (same)
+			return gi;
+	}
+	GROW(n->group_at, n->group_cap, (size_t)n->ngroup + 2);
+	GROW(n->group_seg, n->gseg_cap, n->gseg_n + (size_t)cnt);
+	memcpy(n->group_seg + n->gseg_n, segs, sizeof(int) * (size_t)cnt);
+	n->gseg_n += (size_t)cnt;
+	n->group_at[n->ngroup + 1] = (int)n->gseg_n;
+	for (int k = 0; k < cnt; k++)
+		n->segs[segs[k]].group = n->ngroup;
+	return n->ngroup++;
+}
+
+/* The entry group of unit u after left context l (-1: none): a two-phone
+ * unit's head for its left context (heads of the same HMM shared), a
+ * one-phone unit's lasts for it (the same lasts for several left contexts
+ * shared). */
+static int unit_entry(struct free_net *n, const struct hmm_set *set, int u, int l, int group0, int seg0)
+{
+	const struct pg_unit *un = &n->g->units[u];
+	int segs[PH_MAX + 1], cnt, kind, nseg0 = n->nseg, S0 = n->S;
+	if (un->nph == 2) {
+		int h = find_cd(n, set, l, n->first[u], n->last[u], &kind);
+		if (h < 0)
+			return -1;
+		for (int k = seg0; k < n->nseg; k++)   /* a head of this unit with the same HMM */
+			if (n->segs[k].unit == u && n->segs[k].kind == SEG_HEAD && n->segs[k].hmm == h)
+				return n->segs[k].group;
+		char model[32];
+		cd_name(n, l, n->first[u], n->last[u], kind, model);
+		int sg = add_seg(n, set, u, h, SEG_HEAD, 0, model);
+		if (sg < 0)
+			return -1;
+		return group_of(n, &sg, 1, group0);
+	}
+	cnt = make_lasts(n, set, u, is_sil(un->ph[0]) ? n->sil : l, segs);
+	if (cnt == 0)
+		return -1;
+	int gi = group_of(n, segs, cnt, group0);
+	if (n->segs[segs[0]].group != gi) {
+		/* the same lasts as an earlier left context's: drop the copies */
+		n->nseg = nseg0;
+		n->S = S0;
+	}
+	return gi;
+}
+
+/* The successors of every last: the entry groups of the units that may
+ * follow it (their first phone one of its right contexts), with their
+ * bigram log P. */
+static void make_successors(struct free_net *n)
+{
+	for (int k = 0; k < n->nseg; k++) {
+		struct seg *sg = &n->segs[k];
+		sg->succ_at = (int)n->nsucc_e;
+		if (sg->kind != SEG_LAST)
+			continue;
+		int u = sg->unit;
+		size_t lbase = (size_t)n->last[u] * (size_t)n->nunit;
+		for (int i = n->succ_start[u]; i < n->succ_start[u + 1]; i++) {
+			int v = n->succ[i], ep = n->ep_group[lbase + (size_t)v];
+			if (ep < 0 || !(sg->rmask >> n->first[v] & 1))
+				continue;
+			if (n->nsucc_e == n->succ_e_cap) {
+				n->succ_e_cap = n->succ_e_cap ? 2 * n->succ_e_cap : 4096;
+				n->succ_ep = xrealloc(n->succ_ep, sizeof(int) * n->succ_e_cap);
+				n->succ_unit = xrealloc(n->succ_unit, sizeof(int) * n->succ_e_cap);
+				n->succ_elp = xrealloc(n->succ_elp, sizeof(float) * n->succ_e_cap);
+			}
+			n->succ_ep[n->nsucc_e] = ep;
+			n->succ_unit[n->nsucc_e] = v;
+			n->succ_elp[n->nsucc_e++] = n->succ_lp[i];
+		}
+		sg->nsucc = (int)n->nsucc_e - sg->succ_at;
 	}
 }
 
-static void net_build(struct net *n, const struct hmm_set *set, const struct phone_grammar *g, bool pseudo)
+struct free_net *free_net_build(const struct hmm_set *set, const struct phone_grammar *g, const struct free_options *opt)
 {
-	memset(n, 0, sizeof *n);
+	struct free_net *n = xcalloc(1, sizeof *n);
+	n->set = set;
+	n->g = g;
+	n->nunit = g->n;
 	n->sil = PH_MAX - 1;
 	n->loc = xcalloc(set->nmodels, sizeof *n->loc);
 	n->cd_memo = xcalloc((size_t)PH_MAX * PH_MAX * PH_MAX, sizeof *n->cd_memo);
-	n->pseudo = pseudo;
+	n->pseudo = opt->pseudo_contexts;
 	n->pset_hash = xmalloc(sizeof(int) * PSET_HASH);
 	for (int i = 0; i < PSET_HASH; i++)
 		n->pset_hash[i] = -1;
 	GROW(n->pset_start, n->pset_cap, 1);
 	n->pset_start[0] = 0;
+	GROW(n->group_at, n->group_cap, 1);
+	n->group_at[0] = 0;
 	n->first = xmalloc(sizeof(int) * (size_t)g->n);
 	n->last = xmalloc(sizeof(int) * (size_t)g->n);
 	for (int u = 0; u < g->n; u++) {
@@ -356,64 +477,70 @@ static void net_build(struct net *n, const struct hmm_set *set, const struct pho
 		for (int s = n->succ_start[u]; s < n->succ_start[u + 1]; s++)
 			lefts[n->succ[s]] |= (uint64_t)1 << n->last[u];
 	lefts[g->silb] |= (uint64_t)1 << n->sil;
-	/* the nodes of each unit and left context; contexts whose nodes come
-	 * out the same (a context-free model: all) share one group */
 	size_t nep = (size_t)PH_MAX * (size_t)g->n;
 	n->ep_group = xmalloc(sizeof(int) * nep);
-	n->group_first = xmalloc(sizeof(int) * nep);
-	n->group_count = xmalloc(sizeof(int) * nep);
 	for (size_t e = 0; e < nep; e++)
 		n->ep_group[e] = -1;
+	/* each unit: its entry group per left context, then (two-phone units)
+	 * its lasts, shared by all of its heads */
+	n->unit_last_at = xmalloc(sizeof(int) * (size_t)(g->n + 1));
+	n->unit_last = NULL;
+	size_t nul = 0, ul_cap = 0;
 	for (int u = 0; u < g->n; u++) {
-		int g0 = n->ngroup;
-		for (int l = 0; l < PH_MAX; l++) {
-			if (!(lefts[u] >> l & 1))
-				continue;
-			int first = n->nnode, S0 = n->S;
-			unit_nodes(n, set, g, u, l);
-			int cnt = n->nnode - first, gi = g0;
-			for (; gi < n->ngroup; gi++) {
-				bool same = n->group_count[gi] == cnt;
-				for (int k = 0; k < cnt && same; k++) {
-					const struct node *a = &n->nodes[n->group_first[gi] + k], *b = &n->nodes[first + k];
-					same = a->hmm[0] == b->hmm[0] && a->hmm[1] == b->hmm[1] && a->rmask == b->rmask
-					       && memcmp(a->pset, b->pset, sizeof a->pset) == 0;
-				}
-				if (same)
-					break;
-			}
-			if (gi < n->ngroup) {
-				n->nnode = first;
-				n->S = S0;
-			} else {
-				n->group_first[gi] = first;
-				n->group_count[gi] = cnt;
-				for (int k = first; k < n->nnode; k++)
-					n->nodes[k].group = gi;
-				n->ngroup++;
-			}
-			n->ep_group[(size_t)l * (size_t)g->n + (size_t)u] = gi;
+		int group0 = n->ngroup, seg0 = n->nseg;
+		for (int l = 0; l < PH_MAX; l++)
+			if (lefts[u] >> l & 1)
+				n->ep_group[(size_t)l * (size_t)g->n + (size_t)u] = unit_entry(n, set, u, l, group0, seg0);
+		n->unit_last_at[u] = (int)nul;
+		if (g->units[u].nph == 2 && n->nseg > seg0) {
+			int segs[PH_MAX + 1];
+			int cnt = make_lasts(n, set, u, n->first[u], segs);
+			GROW(n->unit_last, ul_cap, nul + (size_t)cnt + 1);
+			memcpy(n->unit_last + nul, segs, sizeof(int) * (size_t)cnt);
+			nul += (size_t)cnt;
 		}
 	}
+	n->unit_last_at[g->n] = (int)nul;
 	free(lefts);
+	make_successors(n);
+	n->state_id = xmalloc(sizeof(int) * (size_t)(n->S > 0 ? n->S : 1));
+	n->state_set = xmalloc(sizeof(int) * (size_t)(n->S > 0 ? n->S : 1));
+	for (int k = 0; k < n->nseg; k++) {
+		const struct seg *sg = &n->segs[k];
+		for (int j = 0; j < sg->nem; j++) {
+			n->state_id[sg->base + j] = set->models[sg->hmm].state[j];
+			n->state_set[sg->base + j] = sg->pset[j];
+		}
+	}
+	return n;
 }
 
-static void net_free(struct net *n)
+void free_net_free(struct free_net *n)
 {
+	if (!n)
+		return;
 	free(n->first);
 	free(n->last);
 	free(n->loc);
 	free(n->cd_memo);
-	free(n->nodes);
 	free(n->pset_start);
 	free(n->pset_mem);
 	free(n->pset_hash);
+	free(n->segs);
+	free(n->state_id);
+	free(n->state_set);
+	free(n->unit_last_at);
+	free(n->unit_last);
 	free(n->ep_group);
-	free(n->group_first);
-	free(n->group_count);
+	free(n->group_at);
+	free(n->group_seg);
 	free(n->succ_start);
 	free(n->succ);
 	free(n->succ_lp);
+	free(n->succ_ep);
+	free(n->succ_unit);
+	free(n->succ_elp);
+	free(n);
 }
 
 static struct token *tokens_alloc(int S)
@@ -431,8 +558,8 @@ static int add_record(struct record **recs, size_t *n, size_t *cap, struct recor
 	return (int)(*n)++;
 }
 
-static void add_seg(struct align_result *out, size_t *cap, const char *name, const char *model, long first, long last,
-                    double ac)
+static void add_phone(struct align_result *out, size_t *cap, const char *name, const char *model, long first, long last,
+                      double ac)
 {
 	GROW(out->segs, *cap, out->count + 1);
 	struct align_seg *sg = &out->segs[out->count++];
@@ -477,39 +604,37 @@ static const float *lm_row(struct lm_cache *c, const struct phone_grammar *g, in
 }
 
 /* One decoding's search (after Julius' FSBeam, the work area of its
- * first pass): the network, the two token sets of the frame before and
- * the frame being made, the nodes holding tokens, the entry points that
- * exits reach, the unit-level back-pointer records, and the caches of the
- * state and language-model scores.  A frame is made in three phases:
- * search_exits (the exits of frame t-1 within the beam into the entry
- * points of their successors), search_propagate (the tokens within each
- * node, and into the nodes just entered) and search_prune (the beam, and
- * the list of nodes that still hold tokens); search_backtrace writes the
- * best path at the end. */
+ * first pass): the two token sets of the frame before and the frame being
+ * made, the segments holding tokens, the entries that exits reach, the
+ * unit-level back-pointer records, and the caches of the state and
+ * language-model scores.  A frame is made in three phases: search_exits
+ * (the exits of frame t-1 within the beam: lasts into the entry groups of
+ * their successors, heads into their unit's lasts), search_propagate (the
+ * tokens within each segment, and into those just entered) and
+ * search_prune (the beam, and the list of segments that still hold
+ * tokens); search_backtrace writes the best path at the end. */
 struct search {
 	const struct hmm_set *set;
 	const struct phone_grammar *g;
+	const struct free_net *net;
 	const struct free_options *opt;
 	double beam, lmw;
-	struct net net;
 	struct hmm_scorer sc;
 	long t;                          /* the frame being made */
-	int *state_id;                   /* global state -> the model's state */
-	int *state_set;                  /* global state -> its pseudo-state set, -1: its own */
 	long *pstamp;                    /* per pseudo-state set: frame its cache is for */
 	float *pcache;
 	struct token *cur, *nxt;         /* frame t-1's tokens, frame t's */
 	double best, best_prev;          /* the best token of frame t, of t-1 */
-	int *active, nactive;            /* nodes holding tokens */
-	int *todo, ntodo, nold;          /* nodes to visit at t; the first nold hold tokens */
-	long *stamp;                     /* per node: frame it was put on todo */
-	int *exmade;                     /* per node: its exit's record at t, -1: none yet */
-	struct record *exr;              /* per node: its best exit at t-1 */
+	int *active, nactive;            /* segments holding tokens */
+	int *todo, ntodo, nold;          /* segments to visit at t; the first nold hold tokens */
+	double *segbest;                 /* per todo entry: its best token (the histogram pruning) */
+	long *stamp;                     /* per segment: frame it was put on todo */
+	int *exmade;                     /* per last: its exit's record at t, -1: none yet */
+	struct record *exr;              /* per last: its best exit at t-1 */
 	double *ep_score;                /* per entry group: the best entry at t */
-	int *ep_from, *ep_list, nepl;    /* and the node it came from; the groups reached */
-	double *ubest;                   /* per unit and right context: the best exit (bigram) */
-	int *unode, *ulist, nul;         /* and its node; the units that exited */
-	bool *utouched;
+	int *ep_from, *ep_list, nepl;    /* and the last it came from; the groups reached */
+	struct token *uh;                /* per two-phone unit: its heads' best exit at t-1 */
+	int *uh_list, nuh;               /* the units whose heads exited */
 	struct lm_cache lmc;
 	struct record *recs;             /* back-pointer records */
 	size_t nrec, rcap;
@@ -519,7 +644,7 @@ struct search {
  * of the best PSEUDO_BEST of its states' (Julius' "-iwcd1 best N"). */
 static float pseudo_loglik(struct search *s, int p)
 {
-	const struct net *n = &s->net;
+	const struct free_net *n = s->net;
 	if (s->pstamp[p] != s->t) {
 		float top[PSEUDO_BEST];   /* descending */
 		int k = 0;
@@ -549,65 +674,51 @@ static float pseudo_loglik(struct search *s, int p)
  * (cached per frame by the scorer), or its pseudo-state set's. */
 static inline float state_loglik(struct search *s, int v)
 {
-	return s->state_set[v] < 0 ? hmm_scorer_state(&s->sc, s->state_id[v]) : pseudo_loglik(s, s->state_set[v]);
+	const struct free_net *n = s->net;
+	return n->state_set[v] < 0 ? hmm_scorer_state(&s->sc, n->state_id[v]) : pseudo_loglik(s, n->state_set[v]);
 }
 
-static void search_init(struct search *s, const struct hmm_set *set, const struct phone_grammar *g,
+static void search_init(struct search *s, const struct hmm_set *set, const struct free_net *net,
                         const struct free_options *opt)
 {
 	memset(s, 0, sizeof *s);
 	s->set = set;
-	s->g = g;
+	s->g = net->g;
+	s->net = net;
 	s->opt = opt;
 	s->beam = free_beam(opt, set);
 	s->lmw = free_lm_weight(opt, set);
-	net_build(&s->net, set, g, opt->pseudo_contexts);
-	const struct net *n = &s->net;
-	int nn = n->nnode, S = n->S;
-	s->state_id = xmalloc(sizeof(int) * (size_t)(S > 0 ? S : 1));
-	s->state_set = xmalloc(sizeof(int) * (size_t)(S > 0 ? S : 1));
-	for (int k = 0; k < nn; k++) {
-		const struct node *nd = &n->nodes[k];
-		for (int v = 0; v < nd->nem; v++) {
-			int ph = v >= nd->split, ls = v - (ph ? nd->split : 0);
-			s->state_id[nd->base + v] = set->models[nd->hmm[ph]].state[ls];
-			s->state_set[nd->base + v] = ph == nd->nph - 1 ? nd->pset[ls] : -1;
-		}
-	}
-	s->pstamp = xmalloc(sizeof(long) * (size_t)(n->npset + 1));
-	s->pcache = xmalloc(sizeof(float) * (size_t)(n->npset + 1));
-	for (int i = 0; i < n->npset; i++)
+	int nseg = net->nseg, S = net->S, nu = net->nunit;
+	s->pstamp = xmalloc(sizeof(long) * (size_t)(net->npset + 1));
+	s->pcache = xmalloc(sizeof(float) * (size_t)(net->npset + 1));
+	for (int i = 0; i < net->npset; i++)
 		s->pstamp[i] = -1;
-	size_t ngr = (size_t)n->ngroup + 1;
+	size_t ngr = (size_t)net->ngroup + 1;
 	s->ep_score = xmalloc(sizeof(double) * ngr);
 	s->ep_from = xmalloc(sizeof(int) * ngr);
 	s->ep_list = xmalloc(sizeof(int) * ngr);
 	for (size_t e = 0; e < ngr; e++)
 		s->ep_score[e] = -INFINITY;
-	s->active = xmalloc(sizeof(int) * (size_t)(nn + 1));
-	s->todo = xmalloc(sizeof(int) * (size_t)(nn + 1));
-	s->stamp = xmalloc(sizeof(long) * (size_t)(nn + 1));
-	s->exmade = xmalloc(sizeof(int) * (size_t)(nn + 1));
-	s->exr = xmalloc(sizeof(struct record) * (size_t)(nn + 1));
-	for (int k = 0; k < nn; k++)
+	s->active = xmalloc(sizeof(int) * (size_t)(nseg + 1));
+	s->todo = xmalloc(sizeof(int) * (size_t)(nseg + 1));
+	s->segbest = xmalloc(sizeof(double) * (size_t)(nseg + 1));
+	s->stamp = xmalloc(sizeof(long) * (size_t)(nseg + 1));
+	s->exmade = xmalloc(sizeof(int) * (size_t)(nseg + 1));
+	s->exr = xmalloc(sizeof(struct record) * (size_t)(nseg + 1));
+	for (int k = 0; k < nseg; k++)
 		s->stamp[k] = -1;
-	s->ubest = xmalloc(sizeof(double) * (size_t)g->n * PH_MAX);
-	s->unode = xmalloc(sizeof(int) * (size_t)g->n * PH_MAX);
-	s->ulist = xmalloc(sizeof(int) * (size_t)g->n);
-	s->utouched = xcalloc((size_t)g->n, sizeof *s->utouched);
-	for (size_t k = 0; k < (size_t)g->n * PH_MAX; k++)
-		s->ubest[k] = -INFINITY;
-	lm_cache_init(&s->lmc, g);
+	s->uh = tokens_alloc(nu);
+	s->uh_list = xmalloc(sizeof(int) * (size_t)(nu + 1));
+	lm_cache_init(&s->lmc, s->g);
 	s->cur = tokens_alloc(S);
 	s->nxt = tokens_alloc(S);
 	hmm_scorer_init(&s->sc, set);
+	hmm_scorer_tied(&s->sc, FREE_TMIX, true);
 }
 
 static void search_free(struct search *s)
 {
 	free(s->recs);
-	free(s->state_id);
-	free(s->state_set);
 	free(s->pstamp);
 	free(s->pcache);
 	free(s->ep_score);
@@ -615,16 +726,14 @@ static void search_free(struct search *s)
 	free(s->ep_list);
 	free(s->active);
 	free(s->todo);
+	free(s->segbest);
 	free(s->stamp);
 	free(s->exmade);
 	free(s->exr);
+	free(s->uh);
+	free(s->uh_list);
 	free(s->lmc.row);
 	free(s->lmc.mem);
-	free(s->ubest);
-	free(s->unode);
-	free(s->ulist);
-	free(s->utouched);
-	net_free(&s->net);
 	free(s->cur);
 	free(s->nxt);
 	hmm_scorer_free(&s->sc);
@@ -633,26 +742,27 @@ static void search_free(struct search *s)
 /* Frame 0: silB's entry states. */
 static void search_start(struct search *s, const float *x)
 {
-	const struct net *n = &s->net;
-	int g0 = n->ep_group[(size_t)n->sil * (size_t)s->g->n + (size_t)s->g->silb];
+	const struct free_net *n = s->net;
+	int g0 = n->ep_group[(size_t)n->sil * (size_t)n->nunit + (size_t)s->g->silb];
 	s->t = 0;
 	s->best = -INFINITY;
 	hmm_scorer_frame(&s->sc, 0, x);
-	for (int k = g0 < 0 ? 0 : n->group_first[g0]; g0 >= 0 && k < n->group_first[g0] + n->group_count[g0]; k++) {
-		const struct node *nd = &n->nodes[k];
-		const struct hmmloc *h0 = &n->loc[nd->hmm[0]];
-		for (int j = 0; j < h0->n; j++)
-			if (h0->entry[j] > -INFINITY) {
-				int v = nd->base + j;
-				double l = state_loglik(s, v);
-				s->cur[v] = (struct token){ h0->entry[j] + l, l, 0, -1, -1 };
+	for (int k = g0 < 0 ? 0 : n->group_at[g0]; g0 >= 0 && k < n->group_at[g0 + 1]; k++) {
+		int q = n->group_seg[k];
+		const struct seg *sg = &n->segs[q];
+		const struct hmmloc *h = &n->loc[sg->hmm];
+		for (int j = 0; j < h->n; j++)
+			if (h->entry[j] > -INFINITY) {
+				int v = sg->base + j;
+				float l = state_loglik(s, v);
+				s->cur[v] = (struct token){ h->entry[j] + l, l, 0, -1, -1, sg->kind == SEG_HEAD ? q : -1 };
 				if (s->cur[v].score > s->best) s->best = s->cur[v].score;
 			}
-		s->active[s->nactive++] = k;
+		s->active[s->nactive++] = q;
 	}
 }
 
-/* An entry into group ep with score x from node p (the best one wins). */
+/* An entry into group ep with score x from last p (the best one wins). */
 static void enter_group(struct search *s, int ep, double x, int p)
 {
 	if (s->ep_score[ep] == -INFINITY)
@@ -663,93 +773,84 @@ static void enter_group(struct search *s, int ep, double x, int p)
 	}
 }
 
-/* The exits at frame t-1 within the beam, into the entry points of their
- * successors (with the trigram: each node's own; with the bigram: each
- * unit's best exit per right context first); the nodes holding tokens and
- * those entered go on todo. */
-static void search_exits(struct search *s)
+static void put_todo(struct search *s, int q)
 {
-	const struct net *n = &s->net;
-	const struct phone_grammar *g = s->g;
-	double floor_ = s->best_prev - s->beam, pen = s->opt->penalty;
-	s->ntodo = s->nepl = s->nul = 0;
-	s->nold = s->nactive;
-	for (int a = 0; a < s->nactive; a++) {
-		int p = s->active[a];
-		const struct node *np = &n->nodes[p];
-		const struct hmmloc *hl = &n->loc[np->hmm[np->nph - 1]];
-		int off = np->nph == 2 ? np->split : 0;
-		s->stamp[p] = s->t;
-		s->todo[s->ntodo++] = p;
-		s->exmade[p] = -1;
-		double e = -INFINITY;
-		int bs = -1;
-		for (int j = 0; j < hl->n; j++) {
-			double x = s->cur[np->base + off + j].score + hl->exit[j];
-			if (x > e) { e = x; bs = np->base + off + j; }
-		}
-		if (bs < 0 || e < floor_)
-			continue;
-		const struct token *tb = &s->cur[bs];
-		s->exr[p] = (struct record){ p, tb->rec, s->t - 1, tb->mid, tb->ac, tb->acmid };
-		if (g->trigram) {
-			/* the language model depends on the unit before too: this
-			 * node's exit into each successor it leads to */
-			int u = np->unit, w = tb->rec >= 0 ? n->nodes[s->recs[tb->rec].node].unit : -1;
-			const float *lp = lm_row(&s->lmc, g, w, u);
-			size_t lbase = (size_t)n->last[u] * (size_t)g->n;
-			for (int k = n->succ_start[u]; k < n->succ_start[u + 1]; k++) {
-				int v = n->succ[k];
-				int ep = n->ep_group[lbase + (size_t)v];
-				if (!(np->rmask >> n->first[v] & 1) || ep < 0)
-					continue;
-				double x = e + s->lmw * lp[v] + pen;
-				if (x >= floor_)
-					enter_group(s, ep, x, p);
-			}
-			continue;
-		}
-		/* the unit's best exit for each right context */
-		double *ub = s->ubest + (size_t)np->unit * PH_MAX;
-		int *un = s->unode + (size_t)np->unit * PH_MAX;
-		if (!s->utouched[np->unit]) {
-			s->utouched[np->unit] = true;
-			s->ulist[s->nul++] = np->unit;
-		}
-		for (uint64_t m = np->rmask; m; m &= m - 1) {
-			int r = __builtin_ctzll(m);
-			if (e > ub[r]) { ub[r] = e; un[r] = p; }
-		}
-	}
-	for (int k = 0; k < s->nul; k++) {
-		int u = s->ulist[k];
-		double *ub = s->ubest + (size_t)u * PH_MAX;
-		const int *un = s->unode + (size_t)u * PH_MAX;
-		size_t lbase = (size_t)n->last[u] * (size_t)g->n;
-		for (int i = n->succ_start[u]; i < n->succ_start[u + 1]; i++) {
-			int v = n->succ[i], r = n->first[v];
-			int ep = n->ep_group[lbase + (size_t)v];
-			if (ub[r] == -INFINITY || ep < 0)
-				continue;
-			double x = ub[r] + s->lmw * n->succ_lp[i] + pen;
-			if (x >= floor_)
-				enter_group(s, ep, x, un[r]);
-		}
-		for (int r = 0; r < PH_MAX; r++)
-			ub[r] = -INFINITY;
-		s->utouched[u] = false;
-	}
-	for (int k = 0; k < s->nepl; k++) {
-		int ep = s->ep_list[k];
-		for (int q = n->group_first[ep]; q < n->group_first[ep] + n->group_count[ep]; q++)
-			if (s->stamp[q] != s->t) {
-				s->stamp[q] = s->t;
-				s->todo[s->ntodo++] = q;
-			}
+	if (s->stamp[q] != s->t) {
+		s->stamp[q] = s->t;
+		s->todo[s->ntodo++] = q;
 	}
 }
 
-/* The record of node `from`'s exit at t-1 (made once, when an entry it won
+/* The best exit of segment sg at t-1 (its state in *bs; -INFINITY: none). */
+static double best_exit(const struct search *s, const struct seg *sg, int *bs)
+{
+	const struct hmmloc *h = &s->net->loc[sg->hmm];
+	double e = -INFINITY;
+	*bs = -1;
+	for (int k = 0; k < h->nexits; k++) {
+		int j = h->exits[k];
+		double x = s->cur[sg->base + j].score + h->exit[j];
+		if (x > e) { e = x; *bs = sg->base + j; }
+	}
+	return e;
+}
+
+/* The exits at frame t-1 within the beam: each last's into the entry
+ * groups of its successors (the language model's log P with the unit
+ * before as its history), each head's into its unit's lasts (the best head
+ * of a unit for all of them); the segments holding tokens and those
+ * entered go on todo. */
+static void search_exits(struct search *s)
+{
+	const struct free_net *n = s->net;
+	const struct phone_grammar *g = s->g;
+	double floor_ = s->best_prev - s->beam, pen = s->opt->penalty;
+	s->ntodo = s->nepl = s->nuh = 0;
+	s->nold = s->nactive;
+	for (int a = 0; a < s->nactive; a++) {
+		int p = s->active[a];
+		const struct seg *sg = &n->segs[p];
+		s->stamp[p] = s->t;
+		s->todo[s->ntodo++] = p;
+		int bs;
+		double e = best_exit(s, sg, &bs);
+		if (bs < 0 || e < floor_)
+			continue;
+		const struct token *tb = &s->cur[bs];
+		if (sg->kind == SEG_HEAD) {
+			struct token *uh = &s->uh[sg->unit];
+			if (uh->score == -INFINITY)
+				s->uh_list[s->nuh++] = sg->unit;
+			if (e > uh->score) {
+				*uh = *tb;
+				uh->score = e;
+				uh->head = p;
+			}
+			continue;
+		}
+		s->exmade[p] = -1;
+		s->exr[p] = (struct record){ p, tb->head, tb->rec, s->t - 1, tb->mid, tb->ac, tb->acmid };
+		int u = sg->unit, w = tb->rec >= 0 ? n->segs[s->recs[tb->rec].seg].unit : -1;
+		const float *lp = g->trigram ? lm_row(&s->lmc, g, w, u) : NULL;
+		for (int i = sg->succ_at; i < sg->succ_at + sg->nsucc; i++) {
+			double x = e + s->lmw * (lp ? lp[n->succ_unit[i]] : n->succ_elp[i]) + pen;
+			if (x >= floor_)
+				enter_group(s, n->succ_ep[i], x, p);
+		}
+	}
+	for (int k = 0; k < s->nepl; k++) {
+		int ep = s->ep_list[k];
+		for (int i = n->group_at[ep]; i < n->group_at[ep + 1]; i++)
+			put_todo(s, n->group_seg[i]);
+	}
+	for (int k = 0; k < s->nuh; k++) {
+		int u = s->uh_list[k];
+		for (int i = n->unit_last_at[u]; i < n->unit_last_at[u + 1]; i++)
+			put_todo(s, n->unit_last[i]);
+	}
+}
+
+/* The record of last `from`'s exit at t-1 (made once, when an entry it won
  * is used), or -1. */
 static int exit_record(struct search *s, int from)
 {
@@ -760,94 +861,111 @@ static int exit_record(struct search *s, int from)
 	return s->exmade[from];
 }
 
-/* Frame t's token in state v: score sb before the state's likelihood, or
- * none when it is out of the beam. */
-static void put_token(struct search *s, int v, double sb, double ac, int rec, long mid, double acmid)
+/* Segment q's tokens at frame t: from its own at t-1, from its entry group
+ * (a unit entered), from its unit's heads (a two-phone unit's last). */
+static void propagate(struct search *s, int q)
 {
-	if (sb == -INFINITY || sb < s->best_prev - s->beam) {
-		s->nxt[v].score = -INFINITY;
-		return;
+	const struct free_net *n = s->net;
+	const struct seg *sg = &n->segs[q];
+	const struct hmmloc *h = &n->loc[sg->hmm];
+	const struct token *cs = s->cur + sg->base;
+	/* the entry: a token to start from, with its score before the entry
+	 * transition */
+	struct token in = { -INFINITY, 0, 0, -1, -1, -1 };
+	if (sg->group >= 0 && s->ep_score[sg->group] > -INFINITY) {
+		int from = s->ep_from[sg->group];
+		in = (struct token){ s->ep_score[sg->group], 0, 0, exit_record(s, from), -1, sg->kind == SEG_HEAD ? q : -1 };
+	} else if (sg->group < 0 && s->uh[sg->unit].score > -INFINITY) {
+		in = s->uh[sg->unit];
+		in.acmid = in.ac;
+		in.mid = (int)s->t;
 	}
-	double l = state_loglik(s, v);
-	s->nxt[v] = (struct token){ sb + l, ac + l, acmid, mid, rec };
-	if (s->nxt[v].score > s->best) s->best = s->nxt[v].score;
-}
-
-/* A node just entered: only its entry states. */
-static void propagate_entered(struct search *s, const struct node *nq)
-{
-	const struct hmmloc *h0 = &s->net.loc[nq->hmm[0]];
-	double entry = s->ep_score[nq->group];
-	int from = s->ep_from[nq->group], erec = exit_record(s, from);
-	for (int j = 0; j < nq->nem; j++)
-		put_token(s, nq->base + j, j < nq->split ? entry + h0->entry[j] : -INFINITY, s->exr[from].acoustic, erec, -1, 0);
-}
-
-/* A node holding tokens: its transitions (from its first phone into its
- * second at the split), and the entry when one reached it. */
-static void propagate_held(struct search *s, const struct node *nq)
-{
-	const struct hmmloc *h0 = &s->net.loc[nq->hmm[0]], *h1 = nq->nph == 2 ? &s->net.loc[nq->hmm[1]] : h0;
-	int split = nq->split;
-	const struct token *cs = s->cur + nq->base;
-	double entry = s->ep_score[nq->group];
-	int from = entry > -INFINITY ? s->ep_from[nq->group] : -1;
-	int erec = exit_record(s, from);
-	for (int j = 0; j < nq->nem; j++) {
-		double sb = from >= 0 && j < split ? entry + h0->entry[j] : -INFINITY;
-		double acb = from >= 0 ? s->exr[from].acoustic : 0, amb = 0;
-		int rb = erec, bi = -1;
-		long mb = -1;
-		bool cross = false;
-		if (j < split) {
-			for (int i = 0; i < split; i++)
-				if (cs[i].score + h0->trans[i][j] > sb) { sb = cs[i].score + h0->trans[i][j]; bi = i; }
-		} else {
-			int jj = j - split;
-			for (int i = 0; i < split; i++)
-				if (cs[i].score + h0->exit[i] + h1->entry[jj] > sb) { sb = cs[i].score + h0->exit[i] + h1->entry[jj]; bi = i; cross = true; }
-			for (int i = split; i < nq->nem; i++)
-				if (cs[i].score + h1->trans[i - split][jj] > sb) { sb = cs[i].score + h1->trans[i - split][jj]; bi = i; cross = false; }
+	double floor_ = s->best_prev - s->beam;
+	for (int j = 0; j < sg->nem; j++) {
+		double sb = in.score + h->entry[j];
+		int bi = -1;
+		for (int k = 0; k < h->npred[j]; k++) {
+			int i = h->pred[j][k];
+			if (cs[i].score + h->trans[i][j] > sb) {
+				sb = cs[i].score + h->trans[i][j];
+				bi = i;
+			}
 		}
-		if (bi >= 0) {
-			const struct token *u = &cs[bi];
-			acb = u->ac;
-			rb = u->rec;
-			if (cross) { mb = s->t; amb = u->ac; }
-			else { mb = u->mid; amb = u->acmid; }
+		int v = sg->base + j;
+		if (!(sb >= floor_)) {
+			s->nxt[v].score = -INFINITY;
+			continue;
 		}
-		put_token(s, nq->base + j, sb, acb, rb, mb, amb);
+		float l = state_loglik(s, v);
+		const struct token *from = bi >= 0 ? &cs[bi] : &in;
+		s->nxt[v] = (struct token){ sb + l, from->ac + l, from->acmid, from->rec, from->mid, from->head };
+		if (s->nxt[v].score > s->best) s->best = s->nxt[v].score;
 	}
 }
 
-/* The tokens of frame t in every node on todo. */
+/* The tokens of frame t in every segment on todo. */
 static void search_propagate(struct search *s)
 {
 	s->best = -INFINITY;
-	for (int k = 0; k < s->ntodo; k++) {
-		const struct node *nq = &s->net.nodes[s->todo[k]];
-		if (k >= s->nold)
-			propagate_entered(s, nq);
-		else
-			propagate_held(s, nq);
-	}
+	for (int k = 0; k < s->ntodo; k++)
+		propagate(s, s->todo[k]);
 	for (int k = 0; k < s->nepl; k++)
 		s->ep_score[s->ep_list[k]] = -INFINITY;
+	for (int k = 0; k < s->nuh; k++)
+		s->uh[s->uh_list[k]].score = -INFINITY;
 }
 
-/* The beam on frame t's tokens; a node without tokens leaves the active
- * list with both of its token sets cleared.  Then frame t becomes the
- * frame before. */
+/* The k-th largest (k from 1) of v[0..n), v reordered (quickselect). */
+static double kth_largest(double *v, int n, int k)
+{
+	int lo = 0, hi = n - 1, want = k - 1;
+	while (lo < hi) {
+		double pivot = v[(lo + hi) / 2];
+		int i = lo, j = hi;
+		while (i <= j) {
+			while (v[i] > pivot) i++;
+			while (v[j] < pivot) j--;
+			if (i <= j) {
+				double t = v[i]; v[i] = v[j]; v[j] = t;
+				i++;
+				j--;
+			}
+		}
+		if (want <= j) hi = j;
+		else if (want >= i) lo = i;
+		else break;
+	}
+	return v[want];
+}
+
+/* The beam on frame t's tokens, and at most max_active segments (those
+ * whose best token is among the max_active best); a segment without
+ * tokens leaves the active list with both of its token sets cleared.
+ * Then frame t becomes the frame before. */
 static void search_prune(struct search *s)
 {
+	const struct free_net *n = s->net;
 	s->nactive = 0;
+	double floor_ = s->best - s->beam;
+	int cap = s->opt->max_active;
+	if (cap > 0 && s->ntodo > cap) {
+		for (int k = 0; k < s->ntodo; k++) {
+			const struct seg *sg = &n->segs[s->todo[k]];
+			double b = -INFINITY;
+			for (int j = 0; j < sg->nem; j++)
+				if (s->nxt[sg->base + j].score > b) b = s->nxt[sg->base + j].score;
+			s->segbest[k] = b;
+		}
+		double kth = kth_largest(s->segbest, s->ntodo, cap);
+		if (kth > floor_) floor_ = kth;
+	}
 	for (int k = 0; k < s->ntodo; k++) {
 		int q = s->todo[k];
-		const struct node *nq = &s->net.nodes[q];
+		const struct seg *sg = &n->segs[q];
 		bool alive = false;
-		for (int j = 0; j < nq->nem; j++) {
-			int v = nq->base + j;
-			if (s->nxt[v].score < s->best - s->beam)
+		for (int j = 0; j < sg->nem; j++) {
+			int v = sg->base + j;
+			if (s->nxt[v].score < floor_)
 				s->nxt[v].score = -INFINITY;
 			else
 				alive = true;
@@ -855,43 +973,55 @@ static void search_prune(struct search *s)
 		if (alive)
 			s->active[s->nactive++] = q;
 		else
-			for (int j = 0; j < nq->nem; j++)
-				s->cur[nq->base + j].score = -INFINITY;
+			for (int j = 0; j < sg->nem; j++)
+				s->cur[sg->base + j].score = -INFINITY;
 	}
 	struct token *tmp = s->cur;
 	s->cur = s->nxt;
 	s->nxt = tmp;
 }
 
+/* The phones of one unit's record, in time order, from frame first. */
+static void unit_phones(const struct search *s, const struct record *rc, long first, struct align_result *out, size_t *cap)
+{
+	const struct free_net *n = s->net;
+	const struct seg *sg = &n->segs[rc->seg];
+	const struct pg_unit *u = &s->g->units[sg->unit];
+	if (u->nph == 2 && sg->kind == SEG_LAST && rc->head >= 0 && rc->mid > first && rc->mid <= rc->last) {
+		add_phone(out, cap, u->ph[0], n->segs[rc->head].model, first, rc->mid - 1, rc->acmid);
+		add_phone(out, cap, u->ph[1], sg->model, rc->mid, rc->last, rc->ac - rc->acmid);
+	} else {
+		add_phone(out, cap, u->ph[sg->kind == SEG_HEAD ? 0 : u->nph - 1], sg->model, first, rc->last, rc->ac);
+	}
+}
+
 /* The end (frame T-1): the best token leaving silE, else the best token
- * of any unit; the path back through its records, written as phones. */
+ * of any segment; the path back through its records, written as phones. */
 static void search_backtrace(struct search *s, size_t T, struct align_result *out)
 {
-	const struct net *n = &s->net;
+	const struct free_net *n = s->net;
 	const struct phone_grammar *g = s->g;
-	int bestnode = -1, bs = -1;
+	int bestseg = -1, bs = -1;
 	double fin = -INFINITY;
-	for (int pass = 0; pass < 2 && bestnode < 0; pass++)
+	for (int pass = 0; pass < 2 && bestseg < 0; pass++)
 		for (int a = 0; a < s->nactive; a++) {
 			int p = s->active[a];
-			const struct node *np = &n->nodes[p];
-			if (pass == 0 && np->unit != g->sile) continue;
-			const struct hmmloc *hl = &n->loc[np->hmm[np->nph - 1]];
-			int off = np->nph == 2 ? np->split : 0;
-			for (int j = 0; j < np->nem; j++) {
-				int v = np->base + j;
-				double e = s->cur[v].score + (pass == 0 ? (j >= off ? hl->exit[j - off] : -INFINITY) : 0);
-				if (e > fin) { fin = e; bs = v; bestnode = p; }
+			const struct seg *sg = &n->segs[p];
+			if (pass == 0 && (sg->unit != g->sile || sg->kind != SEG_LAST)) continue;
+			const struct hmmloc *h = &n->loc[sg->hmm];
+			for (int j = 0; j < sg->nem; j++) {
+				int v = sg->base + j;
+				double e = s->cur[v].score + (pass == 0 ? h->exit[j] : 0);
+				if (e > fin) { fin = e; bs = v; bestseg = p; }
 			}
 		}
 	out->total = fin;
 	out->beam_used = s->beam;
-	out->fallback = bestnode < 0 || n->nodes[bestnode].unit != g->sile;
-	if (bestnode >= 0) {
+	out->fallback = bestseg < 0 || n->segs[bestseg].unit != g->sile;
+	if (bestseg >= 0) {
 		const struct token *tb = &s->cur[bs];
-		out->acoustic = tb->ac;
 		int last = add_record(&s->recs, &s->nrec, &s->rcap,
-		                      (struct record){ bestnode, tb->rec, (long)T - 1, tb->mid, tb->ac, tb->acmid });
+		                      (struct record){ bestseg, tb->head, tb->rec, (long)T - 1, tb->mid, tb->ac, tb->acmid });
 		/* reverse the chain, then write the phones in time order */
 		int nr = 0;
 		for (int r = last; r >= 0; r = s->recs[r].prev) nr++;
@@ -899,35 +1029,28 @@ static void search_backtrace(struct search *s, size_t T, struct align_result *ou
 		for (int r = last, k = nr; r >= 0; r = s->recs[r].prev) seq[--k] = r;
 		size_t cap = 0;
 		long first = 0;
-		double ac0 = 0;
 		for (int k = 0; k < nr; k++) {
 			const struct record *rc = &s->recs[seq[k]];
-			const struct node *nd = &n->nodes[rc->node];
-			const struct pg_unit *u = &g->units[nd->unit];
+			int unit = n->segs[rc->seg].unit;
 			if (k > 0) {
-				int w = k > 1 ? n->nodes[s->recs[seq[k - 2]].node].unit : -1;
-				out->lm += lm_row(&s->lmc, g, w, n->nodes[s->recs[seq[k - 1]].node].unit)[nd->unit];
+				int w = k > 1 ? n->segs[s->recs[seq[k - 2]].seg].unit : -1;
+				out->lm += lm_row(&s->lmc, g, w, n->segs[s->recs[seq[k - 1]].seg].unit)[unit];
 			}
-			if (u->nph == 2 && rc->mid > first && rc->mid <= rc->last) {
-				add_seg(out, &cap, u->ph[0], nd->model[0], first, rc->mid - 1, rc->acmid - ac0);
-				add_seg(out, &cap, u->ph[1], nd->model[1], rc->mid, rc->last, rc->acoustic - rc->acmid);
-			} else {
-				add_seg(out, &cap, u->ph[0], nd->model[0], first, rc->last, rc->acoustic - ac0);
-			}
+			unit_phones(s, rc, first, out, &cap);
+			out->acoustic += rc->ac;
 			first = rc->last + 1;
-			ac0 = rc->acoustic;
 		}
 		free(seq);
 	}
 	out->peak_bytes = s->rcap * sizeof *s->recs;
 }
 
-void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const float *frames, size_t T,
+void free_decode(const struct hmm_set *set, const struct free_net *net, const float *frames, size_t T,
                  const struct free_options *opt, struct align_result *out)
 {
 	memset(out, 0, sizeof *out);
 	struct search s;
-	search_init(&s, set, g, opt);
+	search_init(&s, set, net, opt);
 	search_start(&s, frames);
 	for (size_t t = 1; t < T; t++) {
 		s.t = (long)t;

@@ -3,37 +3,44 @@
  * over the acoustic model's phone HMMs (context-free, or triphones across
  * morae) connected by the syllable grammar of phonegrammar.h.
  *
- * Network: one node per unit of the grammar (a mora: C_V, V, N, q, or
- * silB, silE, sp) and left context, the unit's phone HMMs chained (exit of
- * the first into the entry of the second) with their own transitions.
- * Each phone takes the model's HMM for its context, "l-p+r" when the
- * logical list has it, else "l-p", "p+r", p (a monophone model: always p,
- * so every unit has one node).  Contexts cross morae: l of a unit's first
- * phone is the last phone of the unit before (none after silB and sp),
- * which the node fixes; r of its last phone is the first phone of the unit
- * after (none before sp and silE), which the node fixes too: it is copied
- * once per distinct HMM of its last phone, and a copy only leads to the
- * units whose first phone is one of its contexts (exact contexts, the
- * default).  With pseudo_contexts the node is made once and each of its
- * last phone's states scores the mean of the best 3 of the states of the
- * HMMs of all the right contexts the unit's successors give (Julius'
- * pseudo-phones of its first pass, "-iwcd1 best 3"): fewer nodes, but the
- * exact network under a narrower beam (FREE_DEFAULT_BEAM_EXACT) costs
- * about the same and recognises more.
- * Nodes that come out the same for several left contexts are shared.
+ * Network (free_net_build, once per model and grammar, shared by every
+ * decoding with that model: warps, threads, the adapted second pass): the
+ * phone HMMs of the grammar's units (a mora: C_V, V, N, q, or silB, silE,
+ * sp), each phone taking the model's HMM for its context, "l-p+r" when the
+ * logical list has it, else "l-p", "p+r", p (a monophone model: always p).
+ * Contexts cross morae: l of a unit's first phone is the last phone of the
+ * unit before (none after silB and sp); r of its last phone is the first
+ * phone of the unit after (none before sp and silE).  A unit's last phone
+ * is made once per distinct HMM over the right contexts its successors
+ * give ("lasts"), and a last only leads to the units whose first phone is
+ * one of its contexts (exact contexts, the default).  A two-phone unit's
+ * first phone ("head") is made once per distinct HMM over its left
+ * contexts, and every head of the unit leads into every one of its lasts
+ * (whose HMMs do not depend on the left context): the unit is a small
+ * graph, not a copy per pair of contexts (48,902 copies of the segmentation
+ * kit's PTM model's units became 10,080 HMMs, and the search 3-4 times
+ * cheaper, the same phones on the test set).  A one-phone unit's lasts
+ * depend on both contexts: a set per left context (sets that come out the
+ * same shared).  With pseudo_contexts a unit has one last, whose states
+ * score the mean of the best 3 of the states of the HMMs of all its right
+ * contexts (Julius' pseudo-phones of its first pass, "-iwcd1 best 3").
  * A token that leaves unit p at frame t-1 enters unit q at frame t with
  *     lm_weight * log P(q | p) + penalty
  * added to its score (penalty < 0 is the insertion penalty, per mora),
  * where P(q | p) is the grammar's (-INFINITY: no arc).  The path starts in
- * silB at frame 0 and must leave silE at the last frame (when beam pruning
- * or a too-short input leaves no such path, the best token of any unit is
+ * silB at frame 0 and must leave silE at the last frame (when pruning or a
+ * too-short input leaves no such path, the best token of any unit is
  * taken).  Pruning: every frame, states more than `beam` below the best are
- * dropped, and a unit's exit is only propagated when it is within the
- * beam; only nodes holding tokens or entered are visited, and likelihoods
- * are computed only for states that hold a token.
- * Back-pointers are unit-level records (node, last frame, the first frame
- * of its second phone, acoustic scores, previous record), made only for
- * exits that won an entry: a few per frame.
+ * dropped, and of the phone HMMs that hold tokens only the max_active with
+ * the best tokens keep them (histogram pruning, FREE_DEFAULT_MAX_ACTIVE);
+ * an exit is only propagated when it is within the beam; only HMMs holding
+ * tokens or entered are visited, and likelihoods are computed only for
+ * states that hold a token.  Tied states (the PTM model) score the
+ * FREE_TMIX likeliest gaussians of their codebook, found exactly.
+ * Back-pointers are unit-level records (the last left, the head come
+ * through, last frame, the first frame of its last phone, acoustic scores,
+ * previous record), made only for exits that won an entry: a few per
+ * frame.
  *
  * The result is an align_result (align.h), so that iface-align writes it
  * as it writes a forced alignment: total = path score including the
@@ -57,12 +64,19 @@
 #define FREE_DEFAULT_LM_WEIGHT 4.0        /* context-free (monophone) models */
 #define FREE_DEFAULT_LM_WEIGHT_CD 6.0     /* models with triphones or biphones */
 #define FREE_DEFAULT_PENALTY 0.0
+#define FREE_DEFAULT_MAX_ACTIVE 250       /* phone HMMs holding tokens a frame, at most */
+/* A tied state (the PTM model) scores the FREE_TMIX likeliest gaussians of
+ * its codebook, found exactly: every component gave the same phones on the
+ * test set, Julius' beam Gaussian pruning (forced alignment's, for its
+ * conformance) lost 6 points on espeak-ng speech. */
+#define FREE_TMIX 4
 
 struct free_options {
 	double beam;          /* natural log; <= 0: the model's default */
 	double lm_weight;     /* scale of log P(q | p); < 0: the model's default */
 	double penalty;       /* natural log added at every phone entry */
 	bool pseudo_contexts; /* pseudo-phones for the right context instead of a node per HMM */
+	int max_active;       /* at most this many phone HMMs hold tokens a frame; 0: the beam alone */
 };
 
 void free_options_default(struct free_options *opt);
@@ -80,8 +94,17 @@ double free_compare_score(const struct align_result *r, const struct free_option
 /* Dies (exit 2, naming the model) when the model lacks silB, silE or a vowel. */
 void free_check_model(const struct hmm_set *set);
 
-/* Recognise nframes frames of set->dim values. */
-void free_decode(const struct hmm_set *set, const struct phone_grammar *g, const float *frames, size_t nframes,
+/* The search network of a model and grammar (its structure only: a copy
+ * of the model with other means, mllr.h's, decodes with it too; both must
+ * outlive it).  Read-only while decoding, so decoders in several threads
+ * share one; opt: only its pseudo_contexts is used. */
+struct free_net;
+struct free_net *free_net_build(const struct hmm_set *set, const struct phone_grammar *g, const struct free_options *opt);
+void free_net_free(struct free_net *net);
+
+/* Recognise nframes frames of set->dim values with net (built for set, or
+ * for the model set is an adapted copy of). */
+void free_decode(const struct hmm_set *set, const struct free_net *net, const float *frames, size_t nframes,
                  const struct free_options *opt, struct align_result *out);
 
 #endif

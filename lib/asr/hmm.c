@@ -11,6 +11,10 @@
 #include "util/cpu.h"
 #include "util/die.h"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 #define LOG_2PI 1.8378770664093453
 
 void hmm_init(struct hmm_set *set, const char *source)
@@ -38,6 +42,11 @@ void hmm_free(struct hmm_set *set)
 	for (size_t i = 0; i < set->nlogical; i++)
 		free(set->logical[i].name);
 	free(set->states);
+	free(set->codebook_at);
+	free(set->codebook_gauss);
+	free(set->codebook_block_at);
+	free(set->codebook_block);
+	free(set->codebook_dense);
 	free(set->trans);
 	free(set->models);
 	free(set->logical);
@@ -119,6 +128,7 @@ int hmm_add_state(struct hmm_set *set, const char *name, int ncomp, const int *g
 	GROW(set->states, set->states_cap, set->nstates + 1);
 	struct hmm_state *s = &set->states[set->nstates];
 	s->name = dup_or_null(name);
+	s->codebook = -1;
 	s->gauss = xmalloc(sizeof(int) * (size_t)(ncomp > 0 ? ncomp : 1));
 	s->logw = xmalloc(sizeof(float) * (size_t)(ncomp > 0 ? ncomp : 1));
 	s->ncomp = 0;
@@ -129,6 +139,18 @@ int hmm_add_state(struct hmm_set *set, const char *name, int ncomp, const int *g
 		s->logw[s->ncomp++] = logw[m];
 	}
 	return (int)set->nstates++;
+}
+
+int hmm_add_codebook(struct hmm_set *set, int n, const int *gauss)
+{
+	GROW(set->codebook_at, set->codebooks_cap, set->ncodebooks + 2);
+	if (set->ncodebooks == 0)
+		set->codebook_at[0] = 0;
+	size_t at = set->codebook_at[set->ncodebooks];
+	GROW(set->codebook_gauss, set->codebook_gauss_cap, at + (size_t)n);
+	memcpy(set->codebook_gauss + at, gauss, sizeof(int) * (size_t)n);
+	set->codebook_at[set->ncodebooks + 1] = at + (size_t)n;
+	return (int)set->ncodebooks++;
 }
 
 int hmm_add_trans(struct hmm_set *set, const char *name, int n, const float *logp)
@@ -184,28 +206,57 @@ static int cmp_logical(const void *a, const void *b)
 	return strcmp(((const struct hmm_logical *)a)->name, ((const struct hmm_logical *)b)->name);
 }
 
-void hmm_index_blocks(struct hmm_set *set)
+/* The distinct gaussian blocks of each of n gaussian lists, in the order
+ * of first use, list i's at (*block)[(*at)[i] .. (*at)[i+1]): the lists
+ * are the states' components (states), the codebooks' members (set), or
+ * empty (neither). */
+static void block_lists(size_t n, const struct hmm_state *states, const struct hmm_set *set, size_t **at,
+                        size_t **block)
 {
-	bool own_scores = set->hooks && set->hooks->state_loglik;
-	free(set->state_block_at);
-	free(set->state_block);
-	set->state_block_at = xmalloc(sizeof(size_t) * (set->nstates + 1));
-	set->state_block = NULL;
-	size_t nsb = 0, sbcap = 0;
-	for (size_t i = 0; i < set->nstates; i++) {
-		const struct hmm_state *s = &set->states[i];
-		set->state_block_at[i] = nsb;
-		for (int m = 0; m < s->ncomp && !own_scores; m++) {
-			size_t b = (size_t)s->gauss[m] / HMM_BLOCK, k = set->state_block_at[i];
-			while (k < nsb && set->state_block[k] != b)
+	free(*at);
+	free(*block);
+	*at = xmalloc(sizeof(size_t) * (n + 1));
+	*block = NULL;
+	size_t nb = 0, cap = 0;
+	for (size_t i = 0; i < n; i++) {
+		(*at)[i] = nb;
+		const int *g = states ? states[i].gauss : set ? set->codebook_gauss + set->codebook_at[i] : NULL;
+		size_t len = states ? (size_t)states[i].ncomp : set ? set->codebook_at[i + 1] - set->codebook_at[i] : 0;
+		for (size_t m = 0; m < len; m++) {
+			size_t b = (size_t)g[m] / HMM_BLOCK, k = (*at)[i];
+			while (k < nb && (*block)[k] != b)
 				k++;
-			if (k == nsb) {
-				GROW(set->state_block, sbcap, nsb + 1);
-				set->state_block[nsb++] = b;
+			if (k == nb) {
+				GROW(*block, cap, nb + 1);
+				(*block)[nb++] = b;
 			}
 		}
 	}
-	set->state_block_at[set->nstates] = nsb;
+	(*at)[n] = nb;
+}
+
+void hmm_index_blocks(struct hmm_set *set)
+{
+	if (set->hooks && set->hooks->state_loglik)
+		block_lists(set->nstates, NULL, NULL, &set->state_block_at, &set->state_block);
+	else
+		block_lists(set->nstates, set->states, NULL, &set->state_block_at, &set->state_block);
+}
+
+/* Each codebook's gaussian blocks, and whether it fills them. */
+static void index_codebooks(struct hmm_set *set)
+{
+	block_lists(set->ncodebooks, NULL, set, &set->codebook_block_at, &set->codebook_block);
+	/* codebooks that are whole blocks of consecutive gaussians */
+	free(set->codebook_dense);
+	set->codebook_dense = xmalloc(sizeof(bool) * (set->ncodebooks + 1));
+	for (size_t c = 0; c < set->ncodebooks; c++) {
+		size_t at = set->codebook_at[c], n = set->codebook_at[c + 1] - at;
+		bool dense = n % HMM_BLOCK == 0 && set->codebook_gauss[at] % HMM_BLOCK == 0;
+		for (size_t m = 1; m < n && dense; m++)
+			dense = set->codebook_gauss[at + m] == set->codebook_gauss[at] + (int)m;
+		set->codebook_dense[c] = dense;
+	}
 }
 
 void hmm_finish(struct hmm_set *set)
@@ -220,7 +271,18 @@ void hmm_finish(struct hmm_set *set)
 		for (int m = 0; m < s->ncomp; m++)
 			if (s->gauss[m] < 0 || (size_t)s->gauss[m] >= set->ngauss)
 				die_input(set->source, 0, "acoustic model: state %zu refers to a missing gaussian", i);
+		if (s->codebook >= 0 && (size_t)s->codebook >= set->ncodebooks)
+			die_input(set->source, 0, "acoustic model: state %zu refers to a missing codebook", i);
+		set->states[i].ascending = true;
+		for (int m = 1; m < s->ncomp; m++)
+			if (s->gauss[m] <= s->gauss[m - 1])
+				set->states[i].ascending = false;
 	}
+	for (size_t k = 0; set->ncodebooks && k < set->codebook_at[set->ncodebooks]; k++)
+		if (set->codebook_gauss[k] < 0 || (size_t)set->codebook_gauss[k] >= set->ngauss)
+			die_input(set->source, 0, "acoustic model: a codebook refers to a missing gaussian");
+	if (set->tmix < 0 || set->tmix > HMM_TMIX_MAX)
+		die_input(set->source, 0, "acoustic model: %d gaussians a tied state (at most %d)", set->tmix, HMM_TMIX_MAX);
 	for (size_t i = 0; i < set->nmodels; i++) {
 		const struct hmm_model *m = &set->models[i];
 		if (m->n < 3 || m->trans < 0 || (size_t)m->trans >= set->ntrans || set->trans[m->trans].n != m->n)
@@ -230,6 +292,7 @@ void hmm_finish(struct hmm_set *set)
 				die_input(set->source, 0, "acoustic model: HMM %s refers to a missing state", m->name);
 	}
 	hmm_index_blocks(set);
+	index_codebooks(set);
 	/* physical names are logical names too, unless a list already has them */
 	if (set->nlogical)
 		qsort(set->logical, set->nlogical, sizeof *set->logical, cmp_logical);
@@ -280,15 +343,27 @@ float hmm_gauss_loglik(const struct hmm_set *set, int g, const float *x)
 
 typedef float vec4 __attribute__((vector_size(16)));
 typedef float vec8 __attribute__((vector_size(32)));
+typedef int ivec4 __attribute__((vector_size(16)));
+typedef int ivec8 __attribute__((vector_size(32)));
 
-/* Block b's log-likelihoods: per lane the scalar loop's operations in its
- * order (two 4-wide SSE accumulators, GCC/Clang vector extension).  The
- * padding lanes have gconst +inf: -inf. */
-void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float *out)
+/* hmm_block_loglik's numbers for block b into out, for the lanes whose
+ * running sum (x - mean)^2 / variance, plus their gconst when with_gconst,
+ * stays within th[d] after every dimension d; returns the lanes that
+ * passed it, a bit each (all set: the block stopped there, out is not
+ * written).  Julius' gprune_beam compares the sum alone, formed in the
+ * same order from 0 (th: the frame before's largest sums there plus its
+ * beam); an exact top-N compares the whole -2 log N so far with the list's
+ * last (th[d] the same for every d: the sum only grows). */
+static unsigned block_bounded(const struct hmm_set *set, size_t b, const float *x, const float *th, bool with_gconst,
+                              float *out)
 {
 	size_t d = (size_t)set->dim;
 	const float *m = set->bmean + b * d * HMM_BLOCK, *iv = set->bivar + b * d * HMM_BLOCK;
-	vec4 acc0 = { 0 }, acc1 = { 0 };
+	vec4 acc0 = { 0 }, acc1 = { 0 }, g0, g1;
+	memcpy(&g0, set->gconst + b * HMM_BLOCK, sizeof g0);
+	memcpy(&g1, set->gconst + b * HMM_BLOCK + 4, sizeof g1);
+	vec4 off0 = with_gconst ? g0 : (vec4){ 0 }, off1 = with_gconst ? g1 : (vec4){ 0 };
+	ivec4 over0 = { 0 }, over1 = { 0 };
 	for (size_t i = 0; i < d; i++, m += HMM_BLOCK, iv += HMM_BLOCK) {
 		vec4 m0, m1, v0, v1;
 		memcpy(&m0, m, sizeof m0);
@@ -298,14 +373,31 @@ void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float
 		vec4 d0 = x[i] - m0, d1 = x[i] - m1;
 		acc0 += d0 * d0 * v0;
 		acc1 += d1 * d1 * v1;
+		over0 |= acc0 + off0 > th[i];
+		over1 |= acc1 + off1 > th[i];
+		ivec4 all = over0 & over1;
+		if ((all[0] & all[1] & all[2] & all[3]) != 0)
+			return 0xff;
 	}
-	vec4 g0, g1;
-	memcpy(&g0, set->gconst + b * HMM_BLOCK, sizeof g0);
-	memcpy(&g1, set->gconst + b * HMM_BLOCK + 4, sizeof g1);
 	acc0 = -0.5f * (g0 + acc0);
 	acc1 = -0.5f * (g1 + acc1);
 	memcpy(out, &acc0, sizeof acc0);
 	memcpy(out + 4, &acc1, sizeof acc1);
+	unsigned pruned = 0;
+	for (int l = 0; l < 4; l++)
+		pruned |= (over0[l] != 0) << l | (over1[l] != 0) << (l + 4);
+	return pruned;
+}
+
+/* Block b's log-likelihoods: per lane the scalar loop's operations in its
+ * order (two 4-wide SSE accumulators, GCC/Clang vector extension), no
+ * bound.  The padding lanes have gconst +inf: -inf. */
+void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float *out)
+{
+	float none[1024];
+	for (int d = 0; d < set->dim; d++)
+		none[d] = INFINITY;
+	block_bounded(set, b, x, none, false, out);
 }
 
 #ifdef CPU_X86_SIMD
@@ -336,9 +428,44 @@ static void blocks2_avx2(const struct hmm_set *set, size_t ba, size_t bb, const 
 	memcpy(outa, &a, sizeof a);
 	memcpy(outb, &b, sizeof b);
 }
+/* block_bounded with one 8-wide vector (the same operations per lane) */
+__attribute__((target("avx2")))
+static unsigned block_bounded_avx2(const struct hmm_set *set, size_t b, const float *x, const float *th,
+                                   bool with_gconst, float *out)
+{
+	size_t d = (size_t)set->dim;
+	const float *m = set->bmean + b * d * HMM_BLOCK, *iv = set->bivar + b * d * HMM_BLOCK;
+	vec8 acc = { 0 }, g;
+	memcpy(&g, set->gconst + b * HMM_BLOCK, sizeof g);
+	vec8 off = with_gconst ? g : (vec8){ 0 };
+	ivec8 over = { 0 };
+	for (size_t i = 0; i < d; i++, m += HMM_BLOCK, iv += HMM_BLOCK) {
+		vec8 m0, v0;
+		memcpy(&m0, m, sizeof m0);
+		memcpy(&v0, iv, sizeof v0);
+		vec8 d0 = x[i] - m0;
+		acc += d0 * d0 * v0;
+		over |= acc + off > th[i];
+		if (_mm256_testc_si256((__m256i)over, _mm256_set1_epi32(-1)))
+			return 0xff;
+	}
+	acc = -0.5f * (g + acc);
+	memcpy(out, &acc, sizeof acc);
+	return (unsigned)_mm256_movemask_ps((__m256)over);
+}
 static bool have_avx2;
 __attribute__((constructor)) static void hmm_cpu_init(void) { have_avx2 = cpu_has_avx2(); }
 #endif
+
+static unsigned block_bounded_any(const struct hmm_set *set, size_t b, const float *x, const float *th,
+                                  bool with_gconst, float *out)
+{
+#ifdef HMM_AVX2
+	if (have_avx2)
+		return block_bounded_avx2(set, b, x, th, with_gconst, out);
+#endif
+	return block_bounded(set, b, x, th, with_gconst, out);
+}
 
 /* The blocks bs[0..n) into cache (block b at cache + b*HMM_BLOCK). */
 static void blocks_loglik(const struct hmm_set *set, const size_t *bs, int n, const float *x, float *cache)
@@ -376,7 +503,6 @@ static float log_sum_scalar(const float *v, int n)
 }
 
 #ifdef HMM_AVX2
-#include <immintrin.h>
 /* expf of four floats, to the bit what glibc's expf gives on a machine
  * with AVX2 and FMA (its __expf_fma, which such a machine runs: the
  * algorithm of ARM's optimized-routines, a 32-entry table of 2^(i/32) and
@@ -455,6 +581,75 @@ float hmm_log_sum(const float *v, int n)
 }
 #define log_sum hmm_log_sum
 
+/* The positions of the k <= N largest of val[0..n) (ties: the earlier
+ * first), largest first, into top; returns k. */
+static int top_positions(const float *val, int n, int N, int *top)
+{
+	float tv[HMM_TMIX_MAX];
+	int k = 0;
+	for (int i = 0; i < n; i++) {
+		float v = val[i];
+		if (k == N && !(v > tv[N - 1]))
+			continue;
+		int j = k < N ? k++ : N - 1;
+		for (; j > 0 && v > tv[j - 1]; j--) {
+			tv[j] = tv[j - 1];
+			top[j] = top[j - 1];
+		}
+		tv[j] = v;
+		top[j] = i;
+	}
+	return k;
+}
+
+/* The component of state s that is gaussian g, or -1 (a binary search
+ * where the components are in ascending order, as a tied state's are when
+ * its codebook was placed in order: binhmm.c). */
+static int component_of(const struct hmm_state *s, int g)
+{
+	if (s->ascending && s->gauss[s->ncomp - 1] - s->gauss[0] == s->ncomp - 1) {   /* consecutive */
+		int m = g - s->gauss[0];
+		return m >= 0 && m < s->ncomp ? m : -1;
+	}
+	if (!s->ascending) {
+		for (int m = 0; m < s->ncomp; m++)
+			if (s->gauss[m] == g)
+				return m;
+		return -1;
+	}
+	int lo = 0, hi = s->ncomp - 1;
+	while (lo <= hi) {
+		int mid = (lo + hi) / 2;
+		if (s->gauss[mid] == g)
+			return mid;
+		if (s->gauss[mid] < g)
+			lo = mid + 1;
+		else
+			hi = mid - 1;
+	}
+	return -1;
+}
+
+/* A tied state's log-likelihood from its codebook's likeliest gaussians
+ * top[0..k) (gaussian indices; val: log N by gaussian): the state's
+ * weights of those it has, log-added. */
+static float tied_from_top(const struct hmm_state *s, const int *top, int k, const float *val)
+{
+	float v[HMM_TMIX_MAX];
+	int n = 0;
+	for (int i = 0; i < k; i++) {
+		int m = component_of(s, top[i]);
+		if (m >= 0)
+			v[n++] = s->logw[m] + val[top[i]];
+	}
+	return n ? log_sum(v, n) : HMM_LOG_ZERO;
+}
+
+static bool scores_top(const struct hmm_set *set, const struct hmm_state *s)
+{
+	return set->tmix > 0 && s->codebook >= 0;
+}
+
 float hmm_state_loglik(const struct hmm_set *set, int state, const float *x)
 {
 	if (set->hooks && set->hooks->state_loglik)
@@ -462,6 +657,20 @@ float hmm_state_loglik(const struct hmm_set *set, int state, const float *x)
 	const struct hmm_state *s = &set->states[state];
 	if (s->ncomp <= 0)
 		return -INFINITY;
+	if (scores_top(set, s)) {
+		size_t at = set->codebook_at[s->codebook], n = set->codebook_at[s->codebook + 1] - at;
+		float *v = xmalloc(sizeof(float) * (n ? n : 1)), *val = xmalloc(sizeof(float) * set->ngauss);
+		for (size_t m = 0; m < n; m++)
+			val[set->codebook_gauss[at + m]] = v[m] = hmm_gauss_loglik(set, set->codebook_gauss[at + m], x);
+		int top[HMM_TMIX_MAX];
+		int k = top_positions(v, (int)n, set->tmix, top);
+		for (int i = 0; i < k; i++)
+			top[i] = set->codebook_gauss[at + (size_t)top[i]];
+		float r = tied_from_top(s, top, k, val);
+		free(v);
+		free(val);
+		return r;
+	}
 	float buf[256], *v = s->ncomp <= 256 ? buf : xmalloc(sizeof(float) * (size_t)s->ncomp);
 	for (int m = 0; m < s->ncomp; m++)
 		v[m] = s->logw[m] + hmm_gauss_loglik(set, s->gauss[m], x);
@@ -480,12 +689,33 @@ void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set)
 	sc->gcache = xmalloc(sizeof(float) * (set->ngauss + HMM_BLOCK));
 	sc->sstamp = xmalloc(sizeof(long) * (set->nstates + 1));
 	sc->scache = xmalloc(sizeof(float) * (set->nstates + 1));
+	sc->cstamp = xmalloc(sizeof(long) * (set->ncodebooks + 1));
+	sc->ctop = xmalloc(sizeof(int) * (set->ncodebooks * HMM_TMIX_MAX + 1));
+	sc->tmix = set->tmix;
+	sc->ctop_n = xmalloc(sizeof(int) * (set->ncodebooks + 1));
+	for (size_t c = 0; c < set->ncodebooks; c++)
+		sc->cstamp[c] = -1;
+	size_t most = 1;   /* the most components of a state, gaussians of a codebook */
+	for (size_t i = 0; i < set->nstates; i++)
+		if ((size_t)set->states[i].ncomp > most) most = (size_t)set->states[i].ncomp;
+	for (size_t c = 0; c < set->ncodebooks; c++)
+		if (set->codebook_at[c + 1] - set->codebook_at[c] > most) most = set->codebook_at[c + 1] - set->codebook_at[c];
+	sc->tmp = xmalloc(sizeof(float) * (most + (size_t)set->dim));
+	sc->bpruned = xcalloc(set->ngauss / HMM_BLOCK + 1, 1);
 	for (size_t i = 0; i < set->ngauss; i++)
 		sc->gstamp[i] = -1;
 	for (size_t i = 0; i < set->nstates; i++)
 		sc->sstamp[i] = -1;
 	if (set->hooks && set->hooks->scratch_new)
 		sc->scratch = set->hooks->scratch_new(set);
+}
+
+void hmm_scorer_tied(struct hmm_scorer *sc, int tmix, bool exact)
+{
+	if (tmix < 0 || tmix > HMM_TMIX_MAX)
+		die("hmm_scorer_tied: %d gaussians a tied state (at most %d)", tmix, HMM_TMIX_MAX);
+	sc->tmix = sc->set->tmix > 0 ? tmix : 0;   /* a model without codebooks stays as it is */
+	sc->tmix_exact = exact;
 }
 
 void hmm_scorer_free(struct hmm_scorer *sc)
@@ -496,6 +726,11 @@ void hmm_scorer_free(struct hmm_scorer *sc)
 	free(sc->gcache);
 	free(sc->sstamp);
 	free(sc->scache);
+	free(sc->cstamp);
+	free(sc->ctop);
+	free(sc->ctop_n);
+	free(sc->tmp);
+	free(sc->bpruned);
 	memset(sc, 0, sizeof *sc);
 }
 
@@ -503,6 +738,191 @@ void hmm_scorer_frame(struct hmm_scorer *sc, long t, const float *x)
 {
 	sc->frame = t;
 	sc->x = x;
+}
+
+/* The blocks bs[at .. end) that the cache lacks this frame, computed
+ * (whole blocks: their neighbours are most likely the same state's or
+ * codebook's other components). */
+static void scorer_blocks(struct hmm_scorer *sc, const size_t *bs, size_t at, size_t end)
+{
+	size_t need[32];
+	int nneed = 0;
+	for (size_t k = at; k < end; k++) {
+		size_t b = bs[k];
+		if (sc->gstamp[b] == sc->frame)
+			continue;
+		sc->gstamp[b] = sc->frame;
+		need[nneed++] = b;
+		if (nneed == 32) {
+			blocks_loglik(sc->set, need, nneed, sc->x, sc->gcache);
+			nneed = 0;
+		}
+	}
+	blocks_loglik(sc->set, need, nneed, sc->x, sc->gcache);
+}
+
+/* A state's mixture, every component. */
+static float scorer_mixture(struct hmm_scorer *sc, int state, const struct hmm_state *s)
+{
+	const struct hmm_set *set = sc->set;
+	int n = s->ncomp;
+	scorer_blocks(sc, set->state_block, set->state_block_at[state], set->state_block_at[state + 1]);
+	float *v = sc->tmp;
+	for (int m = 0; m < n; m++)
+		v[m] = s->logw[m] + sc->gcache[s->gauss[m]];
+	return log_sum(v, n);
+}
+
+/* Gaussian g (log N in val[g]) into the list top/tv of k <= N, best
+ * first (an equal one after those already there); returns the new k. */
+static int top_insert(int *top, float *tv, int k, int N, int g, const float *val)
+{
+	float v = val[g];
+	if (k == N && !(v > tv[N - 1]))
+		return k;
+	int j = k < N ? k++ : N - 1;
+	for (; j > 0 && v > tv[j - 1]; j--) {
+		tv[j] = tv[j - 1];
+		top[j] = top[j - 1];
+	}
+	tv[j] = v;
+	top[j] = g;
+	return k;
+}
+
+/* Codebook c's likeliest gaussians for the current frame into the
+ * scorer's top list, as Julius 4.6 finds them (its default build's
+ * gprune_beam, then the tmix best): when the codebook's list of the frame
+ * before is known, a gaussian is dropped as soon as its running sum over
+ * the dimensions passes, at some dimension, the largest running sum there
+ * of the frame before's listed gaussians plus HMM_TMIX_BEAM; the frame
+ * before's listed ones are always kept.  Otherwise (the first frame, or a
+ * codebook not scored the frame before) every gaussian competes. */
+static void codebook_top_julius(struct hmm_scorer *sc, int c)
+{
+	const struct hmm_set *set = sc->set;
+	int N = sc->tmix, *top = sc->ctop + (size_t)c * HMM_TMIX_MAX, nlast = 0, last[HMM_TMIX_MAX];
+	size_t dim = (size_t)set->dim;
+	float *th = sc->tmp, tv[HMM_TMIX_MAX];
+	if (sc->frame > 0 && sc->cstamp[c] == sc->frame - 1)
+		nlast = sc->ctop_n[c];
+	memcpy(last, top, sizeof(int) * (size_t)nlast);
+	for (size_t d = 0; d < dim; d++)
+		th[d] = nlast ? 0 : INFINITY;
+	for (int i = 0; i < nlast; i++) {
+		size_t g = (size_t)last[i], at = g / HMM_BLOCK * dim * HMM_BLOCK + g % HMM_BLOCK;
+		float acc = 0;
+		for (size_t d = 0; d < dim; d++) {
+			float x = sc->x[d] - set->bmean[at + d * HMM_BLOCK];
+			acc += x * x * set->bivar[at + d * HMM_BLOCK];
+			if (th[d] < acc) th[d] = acc;
+		}
+	}
+	for (size_t d = 0; d < dim && nlast; d++)
+		th[d] += HMM_TMIX_BEAM;
+	for (size_t kb = set->codebook_block_at[c]; kb < set->codebook_block_at[c + 1]; kb++) {
+		size_t b = set->codebook_block[kb];
+		sc->bpruned[b] = (uint8_t)block_bounded_any(set, b, sc->x, th, false, sc->gcache + b * HMM_BLOCK);
+	}
+	/* the candidates, best first: the frame before's list is never dropped */
+	int k = 0;
+	for (int i = 0; i < nlast; i++) {
+		int g = last[i];
+		if (sc->bpruned[g / HMM_BLOCK] == 0xff)   /* its block stopped early */
+			sc->gcache[g] = hmm_gauss_loglik(set, g, sc->x);
+		sc->bpruned[g / HMM_BLOCK] &= (unsigned char)~(1u << (g % HMM_BLOCK));
+	}
+	if (set->codebook_dense[c]) {
+		/* the codebook fills its blocks: the lanes kept are the candidates */
+		for (size_t kb = set->codebook_block_at[c]; kb < set->codebook_block_at[c + 1]; kb++) {
+			size_t b = set->codebook_block[kb];
+			for (unsigned keep = ~(unsigned)sc->bpruned[b] & 0xff; keep; keep &= keep - 1)
+				k = top_insert(top, tv, k, N, (int)(b * HMM_BLOCK) + __builtin_ctz(keep), sc->gcache);
+		}
+	} else {
+		for (size_t m = set->codebook_at[c]; m < set->codebook_at[c + 1]; m++) {
+			int g = set->codebook_gauss[m];
+			if (!(sc->bpruned[g / HMM_BLOCK] >> (g % HMM_BLOCK) & 1))
+				k = top_insert(top, tv, k, N, g, sc->gcache);
+		}
+	}
+	sc->ctop_n[c] = k;
+}
+
+/* Codebook c's tmix likeliest gaussians, exactly (Julius' "safe"
+ * pruning): the frame before's list first, then each block of the
+ * codebook, stopped as soon as every lane's running sum with its gconst
+ * shows it cannot beat the list's last (a codebook that does not fill its
+ * blocks: every gaussian computed). */
+static void codebook_top_exact(struct hmm_scorer *sc, int c)
+{
+	const struct hmm_set *set = sc->set;
+	int N = sc->tmix, *top = sc->ctop + (size_t)c * HMM_TMIX_MAX, k = 0;
+	size_t dim = (size_t)set->dim;
+	float tv[HMM_TMIX_MAX], *th = sc->tmp;
+	size_t b0 = set->codebook_block_at[c], b1 = set->codebook_block_at[c + 1];
+	if (!set->codebook_dense[c]) {
+		for (size_t kb = b0; kb < b1; kb++)
+			blocks_loglik(set, &set->codebook_block[kb], 1, sc->x, sc->gcache);
+		for (size_t m = set->codebook_at[c]; m < set->codebook_at[c + 1]; m++)
+			k = top_insert(top, tv, k, N, set->codebook_gauss[m], sc->gcache);
+		sc->ctop_n[c] = k;
+		return;
+	}
+	/* the blocks of the frame before's list first (whole: they set the
+	 * limit), then the others against it */
+	unsigned char *first = sc->bpruned;   /* here: 1 for the blocks done */
+	int nlast = sc->frame > 0 && sc->cstamp[c] == sc->frame - 1 ? sc->ctop_n[c] : 0;
+	size_t done[HMM_TMIX_MAX];
+	int ndone = 0;
+	for (int i = 0; i < nlast; i++) {
+		size_t b = (size_t)top[i] / HMM_BLOCK;
+		if (first[b])
+			continue;
+		first[b] = 1;
+		done[ndone++] = b;
+	}
+	if (ndone > 0)
+		blocks_loglik(set, done, ndone, sc->x, sc->gcache);
+	for (int i = 0; i < ndone; i++)
+		for (int l = 0; l < HMM_BLOCK; l++)
+			k = top_insert(top, tv, k, N, (int)(done[i] * HMM_BLOCK) + l, sc->gcache);
+	for (size_t kb = b0; kb < b1; kb++) {
+		size_t b = set->codebook_block[kb];
+		if (first[b])
+			continue;
+		/* a lane enters the list only above its last: -0.5 (gconst + sum) > tv[N-1] */
+		float limit = k == N ? -2 * tv[N - 1] : INFINITY;
+		for (size_t d = 0; d < dim; d++)
+			th[d] = limit;
+		unsigned out = block_bounded_any(set, b, sc->x, th, true, sc->gcache + b * HMM_BLOCK);
+		for (unsigned keep = ~out & 0xff; keep; keep &= keep - 1)
+			k = top_insert(top, tv, k, N, (int)(b * HMM_BLOCK) + __builtin_ctz(keep), sc->gcache);
+	}
+	for (int i = 0; i < ndone; i++)
+		first[done[i]] = 0;
+	sc->ctop_n[c] = k;
+}
+
+/* Codebook c's likeliest gaussians for the current frame into the
+ * scorer's top list, once a frame. */
+static void codebook_top(struct hmm_scorer *sc, int c)
+{
+	if (sc->tmix_exact)
+		codebook_top_exact(sc, c);
+	else
+		codebook_top_julius(sc, c);
+	sc->cstamp[c] = sc->frame;
+}
+
+/* A tied state: its codebook's likeliest gaussians this frame (found once
+ * a frame per codebook), with the state's weights. */
+static float scorer_tied(struct hmm_scorer *sc, const struct hmm_state *s)
+{
+	int c = s->codebook;
+	if (sc->cstamp[c] != sc->frame)
+		codebook_top(sc, c);
+	return tied_from_top(s, sc->ctop + (size_t)c * HMM_TMIX_MAX, sc->ctop_n[c], sc->gcache);
 }
 
 float hmm_scorer_state(struct hmm_scorer *sc, int state)
@@ -520,29 +940,7 @@ float hmm_scorer_state(struct hmm_scorer *sc, int state)
 	int n = s->ncomp;
 	if (n <= 0)
 		return -INFINITY;
-	/* the state's blocks not computed yet this frame (whole blocks: their
-	 * neighbours are most likely this state's, or this codebook's, other
-	 * components) */
-	size_t need[32];
-	int nneed = 0;
-	for (size_t k = set->state_block_at[state]; k < set->state_block_at[state + 1]; k++) {
-		size_t b = set->state_block[k];
-		if (sc->gstamp[b] == sc->frame)
-			continue;
-		sc->gstamp[b] = sc->frame;
-		need[nneed++] = b;
-		if (nneed == 32) {
-			blocks_loglik(set, need, nneed, sc->x, sc->gcache);
-			nneed = 0;
-		}
-	}
-	blocks_loglik(set, need, nneed, sc->x, sc->gcache);
-	float buf[256], *v = n <= 256 ? buf : xmalloc(sizeof(float) * (size_t)n);
-	for (int m = 0; m < n; m++)
-		v[m] = s->logw[m] + sc->gcache[s->gauss[m]];
-	float r = log_sum(v, n);
-	if (v != buf)
-		free(v);
+	float r = sc->tmix > 0 && s->codebook >= 0 ? scorer_tied(sc, s) : scorer_mixture(sc, state, s);
 	sc->sstamp[state] = sc->frame;
 	sc->scache[state] = r;
 	return r;

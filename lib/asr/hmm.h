@@ -11,7 +11,15 @@
  *              log N(x; g) = -0.5 * (gconst + sum (x-mean)^2 * ivar)
  *   states     a mixture: ncomp components, each a gaussian index and a
  *              natural-log weight; tied-mixture states (Julius PTM, Sphinx
- *              semi-continuous/PTM) simply share gaussian indices
+ *              semi-continuous/PTM) share gaussian indices, and name the
+ *              codebook they draw on
+ *   codebooks  a tied-mixture model's gaussian sets: a tied state scores
+ *              only the tmix gaussians of its codebook that are likeliest
+ *              for the frame (Julius' -tmix, default HMM_TMIX_DEFAULT),
+ *              each with the state's weight; tmix 0: every component.  The
+ *              scorer (hmm_scorer_state) finds them as Julius 4.6 does by
+ *              default (its beam Gaussian pruning from the frame before's
+ *              list), hmm_state_loglik exactly (Julius' "safe" pruning)
  *   trans      an n x n matrix of natural-log transition probabilities over
  *              the model's n states, HTK style: state 0 is the non-emitting
  *              entry, n-1 the non-emitting exit; -INFINITY = no arc
@@ -30,6 +38,16 @@
 #include <stddef.h>
 
 #define HMM_BLOCK 8   /* hmm_block_loglik is written for 8 (two 4-wide vectors) */
+/* Gaussians a tied state scores, the likeliest of its codebook (Julius'
+ * -tmix default); and the log-likelihood of a tied state whose weights
+ * leave out all of them (Julius' LOG_ZERO, in natural log: finite, so that
+ * a path through it is not lost). */
+#define HMM_TMIX_DEFAULT 2
+#define HMM_TMIX_MAX 64
+/* The beam of that choice, on the scale of the sum (x - mean)^2 / variance
+ * (Julius' TMBEAMWIDTH; see hmm_scorer_state). */
+#define HMM_TMIX_BEAM 5.0f
+#define HMM_LOG_ZERO (-1e6f)
 
 /* HTK parameter kinds (HTK book, "Parameter Kinds"): base | qualifiers. */
 enum {
@@ -62,6 +80,8 @@ struct hmm_analysis {
 
 struct hmm_state {
 	char *name;          /* macro name (~s), or NULL */
+	int codebook;        /* the codebook of a tied state, -1: none */
+	bool ascending;      /* gauss[] in ascending order (hmm_finish) */
 	int ncomp;
 	int *gauss;          /* ncomp gaussian indices */
 	float *logw;         /* ncomp natural-log mixture weights */
@@ -134,6 +154,17 @@ struct hmm_set {
 
 	size_t nstates, states_cap;
 	struct hmm_state *states;
+	/* codebooks (tied mixtures): codebook c's gaussians are
+	 * codebook_gauss[codebook_at[c] .. codebook_at[c+1]); tmix: how many a
+	 * tied state scores (0: all of its components) */
+	size_t ncodebooks, codebooks_cap;
+	size_t *codebook_at;
+	int *codebook_gauss;
+	size_t codebook_gauss_cap;
+	int tmix;
+	/* made by hmm_finish: each codebook's gaussian blocks, as state_block */
+	size_t *codebook_block_at, *codebook_block;
+	bool *codebook_dense;      /* codebook c is whole blocks of consecutive gaussians */
 	/* made by hmm_finish: the distinct gaussian blocks each state's
 	 * components lie in, state i's at state_block[state_block_at[i] ..
 	 * state_block_at[i+1]) (what a scorer computes for it) */
@@ -158,6 +189,10 @@ void hmm_reserve_gauss(struct hmm_set *set, size_t n);
 /* Weights are natural logs; components whose log weight is -INFINITY are
  * dropped.  Arrays are copied. */
 int hmm_add_state(struct hmm_set *set, const char *name, int ncomp, const int *gauss, const float *logw);
+/* A codebook of n gaussians (copied); returns its index.  A state is
+ * tied to it by setting states[s].codebook (all its components must be
+ * the codebook's). */
+int hmm_add_codebook(struct hmm_set *set, int n, const int *gauss);
 /* logp: n*n natural logs, copied. */
 int hmm_add_trans(struct hmm_set *set, const char *name, int n, const float *logp);
 /* state: n-2 indices, copied. */
@@ -197,7 +232,8 @@ void hmm_block_loglik(const struct hmm_set *set, size_t b, const float *x, float
 /* log sum_i exp(v[i]) over n >= 1 terms (terms 24 or more below the
  * largest left out): the log-add of mixture components. */
 float hmm_log_sum(const float *v, int n);
-/* log sum_m w_m N(x; g_m) of one state (log-add of the components). */
+/* log sum_m w_m N(x; g_m) of one state (log-add of the components; of
+ * the tmix likeliest gaussians of its codebook for a tied state). */
 float hmm_state_loglik(const struct hmm_set *set, int state, const float *x);
 
 /* Per-frame cache of gaussian log-likelihoods, so that tied-mixture states
@@ -211,9 +247,20 @@ struct hmm_scorer {
 	float *gcache;
 	long *sstamp;              /* per state */
 	float *scache;
+	long *cstamp;              /* per codebook: frame its top list is for */
+	int *ctop;                 /* per codebook: its tmix likeliest gaussians */
+	int *ctop_n;
+	float *tmp;                /* a state's components, a codebook's gaussians */
+	unsigned char *bpruned;    /* per gaussian block: the lanes its codebook's beam dropped this frame */
+	int tmix;                  /* gaussians a tied state scores (0: all); set->tmix unless changed */
+	bool tmix_exact;           /* its codebook's likeliest exactly, not as Julius finds them */
 	void *scratch;             /* hooks->scratch_new's */
 };
 void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set);
+/* Score tied states with the tmix likeliest gaussians of their codebooks
+ * (0: every component), found exactly (exact) or as Julius 4.6 finds them
+ * (the default: set->tmix, Julius' beam). */
+void hmm_scorer_tied(struct hmm_scorer *sc, int tmix, bool exact);
 void hmm_scorer_free(struct hmm_scorer *sc);
 /* Make x (dim values, kept by pointer) the current frame number t. */
 void hmm_scorer_frame(struct hmm_scorer *sc, long t, const float *x);

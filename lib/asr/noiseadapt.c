@@ -326,6 +326,7 @@ static void build_copy(const struct hmm_set *set, const struct gmm *g, const str
 			ns->logw[o->ncomp + j] = (float)(log(g->weight[j]) + take);
 		}
 		ns->ncomp = nc;
+		ns->codebook = -1;   /* the take's Gaussians are in no codebook: score the whole mixture */
 	}
 	free(gi);
 	c->state_block_at = NULL;

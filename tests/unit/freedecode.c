@@ -105,8 +105,9 @@ int main(void)
 	struct hmm_set mono;
 	htkmmf_read(&mono, path);
 	free_check_model(&mono);
+	struct free_net *mnet = free_net_build(&mono, &g, &opt);
 	struct align_result r;
-	free_decode(&mono, &g, x, T, &opt, &r);
+	free_decode(&mono, mnet, x, T, &opt, &r);
 	int ok = exact(&r, seq, sizeof seq);
 	printf("# monophone: %s\n", seq);
 	CHECK("monophones: the phones on their frames", ok && !r.fallback);
@@ -118,14 +119,16 @@ int main(void)
 	struct free_options narrow = opt;
 	narrow.beam = 40;   /* above the grammar's entry cost, 4 ln 200 */
 	struct align_result rn;
-	free_decode(&mono, &g, x, T, &narrow, &rn);
+	free_decode(&mono, mnet, x, T, &narrow, &rn);
 	ok = exact(&rn, seq, sizeof seq);
 	printf("# beam %g: %s\n", narrow.beam, seq);
 	CHECK("a narrow beam: the same phones", ok);
 	align_result_free(&rn);
 	narrow = opt;
 	narrow.pseudo_contexts = true;
-	free_decode(&mono, &g, x, T, &narrow, &rn);
+	struct free_net *pnet = free_net_build(&mono, &g, &narrow);
+	free_decode(&mono, pnet, x, T, &narrow, &rn);
+	free_net_free(pnet);
 	CHECK("pseudo-contexts with a monophone model: the same phones", exact(&rn, seq, sizeof seq));
 	align_result_free(&rn);
 	align_result_free(&r);
@@ -133,22 +136,25 @@ int main(void)
 	float sil[2 * 30];
 	for (int t = 0; t < 30; t++)
 		mean_of(0, t * NST / 30, sil + 2 * t);
-	free_decode(&mono, &g, sil, 30, &opt, &r);
+	free_decode(&mono, mnet, sil, 30, &opt, &r);
 	CHECK("silence alone: silB (then silE)", r.count >= 1 && r.count <= 2 && strcmp(r.segs[0].name, "silB") == 0
 	      && (r.count == 1 || strcmp(r.segs[1].name, "silE") == 0));
 	align_result_free(&r);
+	free_net_free(mnet);
 	hmm_free(&mono);
 
 	write_mmf(path, 1);
 	struct hmm_set tri;
 	htkmmf_read(&tri, path);
-	free_decode(&tri, &g, x, T, &opt, &r);
+	struct free_net *tnet = free_net_build(&tri, &g, &opt);
+	free_decode(&tri, tnet, x, T, &opt, &r);
 	ok = exact(&r, seq, sizeof seq);
 	printf("# triphone: %s\n", seq);
 	const struct align_seg *si = seg_of(&r, "i");
 	CHECK("triphone: the phones on their frames", ok);
 	CHECK("triphone: i takes s-i+t across the mora boundary", si && strcmp(si->model, "s-i+t") == 0);
 	align_result_free(&r);
+	free_net_free(tnet);
 	hmm_free(&tri);
 	phone_grammar_free(&g);
 	unlink(path);
