@@ -7,6 +7,7 @@
 
 #include "audio/audio.h"
 #include "render/character_load.h"
+#include "render/encoder.h"
 #include "render/model.h"
 #include "render/render.h"
 #include "render/renderjob.h"
@@ -21,8 +22,9 @@
 static const char usage[] =
 "usage: iface-render -c CHARACTER [-o OUT] [--fps N] [--size WxH] [--audio AUDIO]\n"
 "                    [--start S] [--end S] [--expression NAME[:W]]... [--no-blink]\n"
-"                    [--transparent] [--samples N] [--threads N] [-q] [-v]\n"
-"                    [KEYS|-]\n"
+"                    [--transparent] [--samples N] [--threads N] [--preset P]\n"
+"                    [-q] [-v] [KEYS|-]\n"
+"       iface-render [--preset P] --encoder-args\n"
 "\n"
 "Render a key stream (iface-keys 1) with a character: frame n shows time\n"
 "n/fps, weights interpolated linearly between keys; the blendshapes are\n"
@@ -52,6 +54,11 @@ static const char usage[] =
 "      --threads N      renderers drawing frames at once, each an OpenGL\n"
 "                       context in a thread (default 2 with 2 or more CPUs,\n"
 "                       else 1; one per 48 frames)\n"
+"      --preset P       x264's preset for .mp4 .mkv .mov (default " ENCODER_DEFAULT_PRESET "):\n"
+"                       " ENCODER_PRESETS "\n"
+"      --encoder-args   print the ffmpeg options of such a file's sound and\n"
+"                       picture, one a line, and exit (for scripts that run\n"
+"                       ffmpeg themselves)\n"
 "  -q, --quiet          no progress line\n"
 "  -v, --verbose        print the start-up times, the CPU time per frame, the\n"
 "                       frame rate and the first frame's delay at the end\n"
@@ -85,10 +92,20 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 	progress_step(&run->progress);
 }
 
+/* --encoder-args: the sound's options, then the picture's, one a line */
+static void print_encoder_args(const char *preset)
+{
+	const char *args[2 * ENCODER_MAX_ARGS];
+	int n = encoder_audio_args(args);
+	n += encoder_video_args(preset, args + n);
+	for (int i = 0; i < n; i++)
+		printf("%s\n", args[i]);
+}
+
 int main(int argc, char **argv)
 {
 	enum { OPT_FPS = CLI_OPT_LONG, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
-	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_THREADS, OPT_VERSION };
+	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_THREADS, OPT_PRESET, OPT_ENCODER_ARGS, OPT_VERSION };
 	static const struct option options[] = {
 		{ "character", required_argument, 0, 'c' },
 		{ "output", required_argument, 0, 'o' },
@@ -102,17 +119,19 @@ int main(int argc, char **argv)
 		{ "transparent", no_argument, 0, OPT_TRANSPARENT },
 		{ "samples", required_argument, 0, OPT_SAMPLES },
 		{ "threads", required_argument, 0, OPT_THREADS },
+		{ "preset", required_argument, 0, OPT_PRESET },
+		{ "encoder-args", no_argument, 0, OPT_ENCODER_ARGS },
 		{ "quiet", no_argument, 0, 'q' },
 		{ "verbose", no_argument, 0, 'v' },
 		{ "help", no_argument, 0, 'h' },
 		{ "version", no_argument, 0, OPT_VERSION },
 		{ 0, 0, 0, 0 },
 	};
-	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL;
+	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL, *preset = ENCODER_DEFAULT_PRESET;
 	const char *expressions[MAX_SHAPES];
 	int nexpr = 0, fps = RENDER_DEFAULT_FPS, threads = render_job_default_threads();
 	double start = 0, end = -1;
-	bool blink = true, quiet = false, verbose = false;
+	bool blink = true, quiet = false, verbose = false, encoder_args = false;
 	struct render_options ro = { RENDER_DEFAULT_WIDTH, RENDER_DEFAULT_HEIGHT, RENDER_DEFAULT_SAMPLES, false };
 	cli_start(argc, argv);
 	for (int c; (c = getopt_long(argc, argv, "c:o:qvh", options, NULL)) != -1;) {
@@ -133,6 +152,12 @@ int main(int argc, char **argv)
 		case OPT_TRANSPARENT: ro.transparent = true; break;
 		case OPT_SAMPLES: ro.samples = (int)cli_integer("--samples", optarg, 1, 4); break;
 		case OPT_THREADS: threads = (int)cli_integer("--threads", optarg, 1, 8); break;
+		case OPT_PRESET:
+			if (!encoder_preset_known(optarg))
+				die_usage("--preset: '%s' is not one of x264's presets (" ENCODER_PRESETS ")", optarg);
+			preset = optarg;
+			break;
+		case OPT_ENCODER_ARGS: encoder_args = true; break;
 		case 'q': quiet = true; break;
 		case 'v': verbose = true; break;
 		case 'h': cli_help(usage);
@@ -141,6 +166,10 @@ int main(int argc, char **argv)
 		}
 	}
 	const char *in_path = cli_one_input(argc, argv);
+	if (encoder_args) {
+		print_encoder_args(preset);
+		return 0;
+	}
 	if (!char_dir)
 		die_usage("no character: use -c characters/NAME (see --help)");
 
@@ -188,7 +217,7 @@ int main(int argc, char **argv)
 
 	long frames = tl.last - tl.first + 1;
 	double length = (end >= 0 ? end : duration > 0 ? duration : (tl.last + 1) / (double)fps) - start;
-	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start };
+	struct video_options vo = { ro.width, ro.height, fps, frames, ro.transparent, audio_path, length, start, preset };
 	struct run run = { &tl, video_open(out_path, &vo), { 0 }, since_keys, 0, 0 };
 	if (verbose)
 		fprintf(stderr, "%s: start-up: character %.0f ms, model %.0f ms, renderer %.0f ms, then the keys %.0f ms\n",

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "render/encoder.h"
 #include "render/imageio.h"
 #include "util/die.h"
 
@@ -204,27 +205,11 @@ static void start_ffmpeg(struct video *v)
 		argv[n++] = "0:v:0";
 		argv[n++] = "-map";
 		argv[n++] = "1:a:0";
-		argv[n++] = "-c:a";
-		argv[n++] = "aac";
-		argv[n++] = "-b:a";
-		argv[n++] = "160k";
+		n += encoder_audio_args(argv + n);
 		argv[n++] = "-t";
 		argv[n++] = duration;
 	}
-	argv[n++] = "-c:v";
-	argv[n++] = "libx264";
-	/* the fastest preset: a cartoon compresses well anyway (SSIM 0.9997 at
-	 * CRF 18 against 0.9988 for veryfast, at twice the size), x264 costs
-	 * 40% less CPU, and zerolatency hands each frame on at once (scripts/
-	 * iface uses the same settings) */
-	argv[n++] = "-preset";
-	argv[n++] = "ultrafast";
-	argv[n++] = "-tune";
-	argv[n++] = "zerolatency";
-	argv[n++] = "-crf";
-	argv[n++] = "18";
-	argv[n++] = "-pix_fmt";
-	argv[n++] = "yuv420p";
+	n += encoder_video_args(v->opt.preset, argv + n);
 	if (!strcmp(format, "mp4") || !strcmp(format, "mov")) {
 		argv[n++] = "-movflags";
 		argv[n++] = "+faststart";

@@ -24,6 +24,7 @@ struct video_options {
 	const char *audio;        /* file to mux (FFmpeg outputs), or NULL */
 	double duration;          /* seconds of video (the audio is cut to it) */
 	double audio_start;       /* where in the audio the first frame is */
+	const char *preset;       /* x264's, for FFmpeg outputs (NULL: encoder.h's default) */
 };
 
 /* Check the destination (an unwritable path, a pattern without %d for
