@@ -277,131 +277,211 @@ static int duration_cap(const struct graph *g, size_t T, double rate)
 	return cap < ALIGN_DURATION_MIN ? ALIGN_DURATION_MIN : (int)cap;
 }
 
+/* Back-pointers in chunks that never move (growing one buffer by doubling
+ * copied it, and each moved page faulted again). */
+struct bp_pool {
+	uint8_t **chunk;
+	size_t nchunk, chunk_cap, left, bytes;
+	uint8_t *at;
+};
+
+/* width bytes of back-pointers for one frame */
+static uint8_t *bp_take(struct bp_pool *pool, int width)
+{
+	if ((size_t)width > pool->left) {
+		size_t size = (size_t)width > ((size_t)1 << 20) ? (size_t)width : (size_t)1 << 20;
+		GROW(pool->chunk, pool->chunk_cap, pool->nchunk + 1);
+		pool->chunk[pool->nchunk++] = pool->at = xmalloc(size);
+		pool->left = size;
+		pool->bytes += size;
+	}
+	uint8_t *bp = pool->at;
+	pool->at += width;
+	pool->left -= (size_t)width;
+	return bp;
+}
+
+static void bp_free(struct bp_pool *pool)
+{
+	for (size_t i = 0; i < pool->nchunk; i++)
+		free(pool->chunk[i]);
+	free(pool->chunk);
+}
+
+/* One Viterbi pass's state: the scores of the live states [lo, hi] at the
+ * current frame, and each frame's band of back-pointers. */
+struct viterbi {
+	const struct graph *g;
+	int S;
+	double beam;
+	int cap;                     /* duration prior's cap (0: none) */
+	double *cur, *nxt;
+	/* frames that the survivor of each state has spent in it (the
+	 * duration prior, align.h) */
+	int *dcur, *dnxt;
+	int *band_lo, *band_n;       /* per frame: first state and width of its band */
+	uint8_t **band;              /* per frame: back-pointers (predecessor index) */
+	struct bp_pool pool;
+	struct hmm_scorer sc;
+	int lo, hi;                  /* live states; hi < 0: none */
+	double best;                 /* the best score at the current frame */
+};
+
+static void viterbi_init(struct viterbi *vt, const struct hmm_set *set, const struct graph *g, size_t T,
+                         double beam, int cap)
+{
+	memset(vt, 0, sizeof *vt);
+	int S = vt->S = g->nstates;
+	vt->g = g;
+	vt->beam = beam;
+	vt->cap = cap;
+	vt->cur = xmalloc(sizeof(double) * (size_t)S);
+	vt->nxt = xmalloc(sizeof(double) * (size_t)S);
+	vt->dcur = xcalloc((size_t)S, sizeof(int));
+	vt->dnxt = xcalloc((size_t)S, sizeof(int));
+	for (int v = 0; v < S; v++)
+		vt->cur[v] = vt->nxt[v] = -INFINITY;
+	vt->band_lo = xmalloc(sizeof(int) * T);
+	vt->band_n = xmalloc(sizeof(int) * T);
+	vt->band = xmalloc(sizeof(uint8_t *) * T);
+	hmm_scorer_init(&vt->sc, set);
+}
+
+/* Frame 0: the initial states, scored. */
+static void viterbi_start(struct viterbi *vt, const float *x)
+{
+	const struct graph *g = vt->g;
+	hmm_scorer_frame(&vt->sc, 0, x);
+	vt->lo = vt->S;
+	vt->hi = -1;
+	vt->best = -INFINITY;
+	for (int v = 0; v < vt->S; v++)
+		if (g->init[v] > -INFINITY) {
+			vt->cur[v] = g->init[v] + hmm_scorer_state(&vt->sc, g->state_hmm[v]);
+			vt->dcur[v] = 1;
+			if (v < vt->lo) vt->lo = v;
+			if (v > vt->hi) vt->hi = v;
+			if (vt->cur[v] > vt->best) vt->best = vt->cur[v];
+		}
+	vt->band_lo[0] = 0;
+	vt->band_n[0] = 0;
+	vt->band[0] = NULL;
+}
+
+/* Frame t, 1: every state reachable from the live ones takes its best
+ * predecessor (back-pointer kept), within the beam of the last frame's
+ * best, scored on frame t into nxt; returns the frame's best. */
+static double viterbi_expand(struct viterbi *vt, size_t t, int nlo, int nhi)
+{
+	const struct graph *g = vt->g;
+	int width = nhi - nlo + 1;
+	uint8_t *bp = bp_take(&vt->pool, width);
+	vt->band[t] = bp;
+	vt->band_lo[t] = nlo;
+	vt->band_n[t] = width;
+	double fbest = -INFINITY;
+	for (int v = nlo; v <= nhi; v++) {
+		double b = -INFINITY;
+		int arg = 0;
+		/* past the cap a phone state's self-loop costs the penalty */
+		bool over = vt->cap > 0 && vt->dcur[v] >= vt->cap && g->slots[g->state_slot[v]].kind == SLOT_PHONE;
+		/* cur is -inf outside [lo, hi]: no range test needed */
+		for (int p = g->pred_start[v], k = 0; p < g->pred_start[v + 1]; p++, k++) {
+			double s = vt->cur[g->pred[p].u] + g->pred[p].lp;
+			if (over && g->pred[p].u == v) s -= ALIGN_DURATION_PENALTY;
+			if (s > b) { b = s; arg = k; }
+		}
+		bp[v - nlo] = (uint8_t)arg;
+		vt->dnxt[v] = b > -INFINITY && g->pred[g->pred_start[v] + arg].u == v ? vt->dcur[v] + 1 : 1;
+		if (b > -INFINITY && b >= vt->best - vt->beam) {
+			b += hmm_scorer_state(&vt->sc, g->state_hmm[v]);
+			if (b > fbest) fbest = b;
+		} else {
+			b = -INFINITY;
+		}
+		vt->nxt[v] = b;
+	}
+	return fbest;
+}
+
+/* Frame t, 2: the states within the beam of the frame's best become the
+ * live ones (cur), the rest -inf; false when none is left. */
+static bool viterbi_prune(struct viterbi *vt, int nlo, int nhi, double fbest)
+{
+	for (int v = vt->lo; v <= vt->hi; v++)
+		vt->cur[v] = -INFINITY;
+	vt->lo = vt->S;
+	vt->hi = -1;
+	double floor_ = fbest - vt->beam;
+	for (int v = nlo; v <= nhi; v++) {
+		if (vt->nxt[v] >= floor_ && vt->nxt[v] > -INFINITY) {
+			vt->cur[v] = vt->nxt[v];
+			vt->dcur[v] = vt->dnxt[v];
+			if (v < vt->lo) vt->lo = v;
+			vt->hi = v;
+		}
+		vt->nxt[v] = -INFINITY;
+	}
+	for (int v = vt->lo; v <= vt->hi; v++)
+		if (!(vt->cur[v] >= floor_)) vt->cur[v] = -INFINITY;
+	vt->best = fbest;
+	return vt->hi >= 0;
+}
+
+/* The best live final state after the last frame, and the path to it
+ * through the back-pointers; false if no final state is live. */
+static bool viterbi_backtrace(const struct viterbi *vt, size_t T, int *path)
+{
+	const struct graph *g = vt->g;
+	int end = -1;
+	double b = -INFINITY;
+	for (int v = vt->lo; v <= vt->hi; v++)
+		if (g->final[v] > -INFINITY && vt->cur[v] + g->final[v] > b) {
+			b = vt->cur[v] + g->final[v];
+			end = v;
+		}
+	if (end < 0)
+		return false;
+	int u = end;
+	for (size_t t = T; t-- > 0;) {
+		path[t] = u;
+		if (t == 0) break;
+		int k = vt->band[t][u - vt->band_lo[t]];
+		u = g->pred[g->pred_start[u] + k].u;
+	}
+	return true;
+}
+
+static void viterbi_free(struct viterbi *vt)
+{
+	hmm_scorer_free(&vt->sc);
+	free(vt->cur);
+	free(vt->nxt);
+	free(vt->dcur);
+	free(vt->dnxt);
+	free(vt->band_lo);
+	free(vt->band_n);
+	bp_free(&vt->pool);
+	free(vt->band);
+}
+
 /* One Viterbi pass with a given beam; false if no path reached the end. */
 static bool viterbi(const struct hmm_set *set, const struct graph *g, const float *frames, size_t T,
                     double beam, int cap, int *path, size_t *peak)
 {
-	int S = g->nstates, dim = set->dim;
-	double *cur = xmalloc(sizeof(double) * (size_t)S), *nxt = xmalloc(sizeof(double) * (size_t)S);
-	/* frames that the survivor of each state has spent in it (the
-	 * duration prior, align.h) */
-	int *dcur = xcalloc((size_t)S, sizeof(int)), *dnxt = xcalloc((size_t)S, sizeof(int));
-	for (int v = 0; v < S; v++)
-		cur[v] = nxt[v] = -INFINITY;
-	int *band_lo = xmalloc(sizeof(int) * T), *band_n = xmalloc(sizeof(int) * T);
-	/* back-pointers in chunks that never move (growing one buffer by
-	 * doubling copied it, and each moved page faulted again) */
-	uint8_t **band = xmalloc(sizeof(uint8_t *) * T);
-	uint8_t **chunk = NULL;
-	size_t nchunk = 0, chunk_cap = 0, chunk_left = 0, pool_bytes = 0;
-	uint8_t *chunk_at = NULL;
-	struct hmm_scorer sc;
-	hmm_scorer_init(&sc, set);
-
-	hmm_scorer_frame(&sc, 0, frames);
-	int lo = S, hi = -1;
-	double best = -INFINITY;
-	for (int v = 0; v < S; v++)
-		if (g->init[v] > -INFINITY) {
-			cur[v] = g->init[v] + hmm_scorer_state(&sc, g->state_hmm[v]);
-			dcur[v] = 1;
-			if (v < lo) lo = v;
-			if (v > hi) hi = v;
-			if (cur[v] > best) best = cur[v];
-		}
-	band_lo[0] = 0;
-	band_n[0] = 0;
-	band[0] = NULL;
-	bool ok = hi >= 0;
+	struct viterbi vt;
+	viterbi_init(&vt, set, g, T, beam, cap);
+	viterbi_start(&vt, frames);
+	bool ok = vt.hi >= 0;
 	for (size_t t = 1; t < T && ok; t++) {
-		hmm_scorer_frame(&sc, (long)t, frames + t * (size_t)dim);
-		int nlo = lo, nhi = g->reach[hi];
-		int width = nhi - nlo + 1;
-		if ((size_t)width > chunk_left) {
-			size_t size = (size_t)width > ((size_t)1 << 20) ? (size_t)width : (size_t)1 << 20;
-			GROW(chunk, chunk_cap, nchunk + 1);
-			chunk[nchunk++] = chunk_at = xmalloc(size);
-			chunk_left = size;
-			pool_bytes += size;
-		}
-		uint8_t *bp = chunk_at;
-		chunk_at += width;
-		chunk_left -= (size_t)width;
-		band[t] = bp;
-		band_lo[t] = nlo;
-		band_n[t] = width;
-		double fbest = -INFINITY;
-		for (int v = nlo; v <= nhi; v++) {
-			double b = -INFINITY;
-			int arg = 0;
-			/* past the cap a phone state's self-loop costs the penalty */
-			bool over = cap > 0 && dcur[v] >= cap && g->slots[g->state_slot[v]].kind == SLOT_PHONE;
-			/* cur is -inf outside [lo, hi]: no range test needed */
-			for (int p = g->pred_start[v], k = 0; p < g->pred_start[v + 1]; p++, k++) {
-				double s = cur[g->pred[p].u] + g->pred[p].lp;
-				if (over && g->pred[p].u == v) s -= ALIGN_DURATION_PENALTY;
-				if (s > b) { b = s; arg = k; }
-			}
-			bp[v - nlo] = (uint8_t)arg;
-			dnxt[v] = b > -INFINITY && g->pred[g->pred_start[v] + arg].u == v ? dcur[v] + 1 : 1;
-			if (b > -INFINITY && b >= best - beam) {
-				b += hmm_scorer_state(&sc, g->state_hmm[v]);
-				if (b > fbest) fbest = b;
-			} else {
-				b = -INFINITY;
-			}
-			nxt[v] = b;
-		}
-		for (int v = lo; v <= hi; v++)
-			cur[v] = -INFINITY;
-		lo = S;
-		hi = -1;
-		double floor_ = fbest - beam;
-		for (int v = nlo; v <= nhi; v++) {
-			if (nxt[v] >= floor_ && nxt[v] > -INFINITY) {
-				cur[v] = nxt[v];
-				dcur[v] = dnxt[v];
-				if (v < lo) lo = v;
-				hi = v;
-			}
-			nxt[v] = -INFINITY;
-		}
-		for (int v = lo; v <= hi; v++)
-			if (!(cur[v] >= floor_)) cur[v] = -INFINITY;
-		best = fbest;
-		ok = hi >= 0;
+		hmm_scorer_frame(&vt.sc, (long)t, frames + t * (size_t)set->dim);
+		int nlo = vt.lo, nhi = g->reach[vt.hi];
+		double fbest = viterbi_expand(&vt, t, nlo, nhi);
+		ok = viterbi_prune(&vt, nlo, nhi, fbest);
 	}
-	int end = -1;
-	if (ok) {
-		double b = -INFINITY;
-		for (int v = lo; v <= hi; v++)
-			if (g->final[v] > -INFINITY && cur[v] + g->final[v] > b) {
-				b = cur[v] + g->final[v];
-				end = v;
-			}
-		ok = end >= 0;
-	}
-	if (ok) {
-		int u = end;
-		for (size_t t = T; t-- > 0;) {
-			path[t] = u;
-			if (t == 0) break;
-			int k = band[t][u - band_lo[t]];
-			u = g->pred[g->pred_start[u] + k].u;
-		}
-	}
-	*peak = pool_bytes + sizeof(double) * 2 * (size_t)S + (sizeof(int) * 2 + sizeof(uint8_t *)) * T;
-	hmm_scorer_free(&sc);
-	free(cur);
-	free(nxt);
-	free(dcur);
-	free(dnxt);
-	free(band_lo);
-	free(band_n);
-	for (size_t i = 0; i < nchunk; i++)
-		free(chunk[i]);
-	free(chunk);
-	free(band);
+	ok = ok && viterbi_backtrace(&vt, T, path);
+	*peak = vt.pool.bytes + sizeof(double) * 2 * (size_t)vt.S + (sizeof(int) * 2 + sizeof(uint8_t *)) * T;
+	viterbi_free(&vt);
 	return ok;
 }
 
