@@ -40,6 +40,20 @@
 #       CLEAN is its reference at the same scale (segmental SNR, the
 #       denoiser's ceilings); --noise-out FILE also writes the noise as it
 #       was added (OUT minus CLEAN).
+#   bench_hall_noise
+#       Prints the path of the hall noise of the single-noise benchmarks
+#       (bench-align, bench-denoise, bench-free, bench-mouth), making it the
+#       first time: 60 s, 16 kHz, of a busy hall from the noise corpus
+#       (scripts/noise-corpus, built into $BENCH_CORPUS, default
+#       build/noise-corpus, when absent): game music, game sound effects, a crowd and three talkers
+#       (English, Italian, French) at once, each from its own offset, mixed
+#       by sox at fixed levels and normalised, the same bytes on every
+#       machine with the same packages.  It replaces
+#       ../shared/data/noise/arcade-dev.wav, which was mixed partly from
+#       chromium-bsu-data and pocketsphinx-testdata (material reserved for
+#       an independent evaluation).  bench-noise is the benchmark that
+#       predicts unseen noise; this one keeps the older benchmarks'
+#       single-file design.
 #   bench_tools NAME...
 #       Stops the script, saying to run `make bench-tools`, unless every C
 #       helper NAME is built; then run it as "$TOOLS/NAME".
@@ -87,6 +101,27 @@ bench_mix() {
 	local clean=$1 noise=$2 snr=$3 offset=$4 out=$5
 	shift 5
 	"$BIN/iface-mixnoise" -n "$noise" -s "$snr" --offset "$offset" "$@" -o "$out" "$clean"
+}
+
+bench_hall_noise() {
+	local corpus=${BENCH_CORPUS:-build/noise-corpus} out f
+	out=$corpus/hall-mix.wav
+	if [ ! -s "$out" ]; then
+		ls "$corpus"/talker-*.wav >/dev/null 2>&1 || scripts/noise-corpus "$corpus" >&2 || exit 1
+		for f in music-lincity sfx-pingus crowd-etw talker-allison-en talker-carlo-it talker-june-fr; do
+			[ -f "$corpus/$f.wav" ] || { echo "$BENCH_NAME: $corpus/$f.wav missing: rerun scripts/noise-corpus" >&2; exit 1; }
+		done
+		# each source from its own offset, 60 s; music and effects loudest, as in a game hall
+		sox -R -m \
+			-v 0.36 "|sox -R $corpus/music-lincity.wav -p trim 20 60" \
+			-v 0.32 "|sox -R $corpus/sfx-pingus.wav -p trim 10 60" \
+			-v 0.24 "|sox -R $corpus/crowd-etw.wav -p trim 30 60" \
+			-v 0.2 "|sox -R $corpus/talker-allison-en.wav -p trim 5 60" \
+			-v 0.2 "|sox -R $corpus/talker-carlo-it.wav -p trim 40 60" \
+			-v 0.2 "|sox -R $corpus/talker-june-fr.wav -p trim 70 60" \
+			-b 16 "$out.part.wav" norm -1 && mv "$out.part.wav" "$out" || { echo "$BENCH_NAME: cannot make $out" >&2; exit 1; }
+	fi
+	echo "$out"
 }
 
 bench_tools() {
