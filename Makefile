@@ -82,11 +82,22 @@ ESPEAKLIBS  := $(shell pkg-config --libs espeak-ng 2>/dev/null)
 BENCH_SRC   := $(filter-out $(if $(ESPEAKLIBS),,scripts/espeak-ref.c),$(wildcard scripts/*.c))
 BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 
+# The acoustic models' compiled images (iface-mkmodel, lib/asr/hmmimage.h),
+# beside the models: iface-align maps one at start-up instead of parsing its
+# .binhmm and logicalTri (the triphone model: ~2 ms instead of ~35).  Made
+# with the programs and by `make models`; build outputs, not committed.
+SEGKIT := acoustic-models/julius-segkit
+MODEL_IMAGES := $(SEGKIT)/hmmdefs_ptm_gid.ifhmm $(SEGKIT)/hmmdefs_monof_mix16_gid.ifhmm
+
 .PHONY: all check bench bench-tools install models characters contact-sheets clean gmm bigram
 # keep the programs' object files: make would delete them as intermediates,
 # and every build would then recompile cmd/*.c
 .SECONDARY:
-all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR) $(IMAGEIO_PLUGIN)
+all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR) $(IMAGEIO_PLUGIN) $(MODEL_IMAGES)
+
+$(SEGKIT)/hmmdefs_ptm_gid.ifhmm: $(SEGKIT)/logicalTri
+$(SEGKIT)/%.ifhmm: $(SEGKIT)/%.binhmm $(BIN)/iface-mkmodel
+	$(BIN)/iface-mkmodel -o $@ $<
 
 $(SCRIPT_PROGS): $(BIN)/%: scripts/% Makefile
 	@mkdir -p $(@D)
@@ -238,8 +249,9 @@ install: all
 	install -m 644 scripts/booth-lines.ja.txt $(DESTDIR)$(PREFIX)/share/iface/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
+	# (-p: the models' times, that their compiled images were made from, kept)
 	for d in shaders acoustic-models; do \
-	  [ -d $$d ] && cp -R $$d $(DESTDIR)$(PREFIX)/share/iface/ || true; \
+	  [ -d $$d ] && cp -Rp $$d $(DESTDIR)$(PREFIX)/share/iface/ || true; \
 	done
 	# the characters and viseme tables, not the generator's sources
 	install -d $(DESTDIR)$(PREFIX)/share/iface/characters
@@ -248,8 +260,11 @@ install: all
 	  [ -f $$d/character.conf ] && cp -R $${d%/} $(DESTDIR)$(PREFIX)/share/iface/characters/ || true; \
 	done
 
-models:
+# the models installed, their images compiled and checked against them
+models: $(BIN)/iface-mkmodel
 	scripts/install-models
+	$(MAKE) $(MODEL_IMAGES)
+	$(BIN)/iface-mkmodel --check $(MODEL_IMAGES)
 
 clean:
 	rm -rf build bin

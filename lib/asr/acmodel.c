@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "asr/binhmm.h"
+#include "asr/hmmimage.h"
 #include "asr/htkmmf.h"
 #include "asr/sphinxmodel.h"
 #include "util/die.h"
@@ -57,6 +58,46 @@ static bool has_contexts(const struct hmm_set *set)
 	return false;
 }
 
+/* The compiled image of path (hmmimage_path_for), when there is one: the
+ * same model without parsing it (refused when it was compiled from
+ * another).  Its messages name path, the model the user named. */
+static bool load_image_beside(struct hmm_set *set, const char *path)
+{
+	char *image = hmmimage_path_for(path);
+	bool found = strcmp(image, path) != 0 && access(image, R_OK) == 0;
+	if (found) {
+		hmmimage_read(set, image);
+		hmmimage_verify_sources(set, image, path);
+		free(set->source);
+		set->source = xstrdup(path);
+	}
+	free(image);
+	return found;
+}
+
+char *acmodel_load_source(struct hmm_set *set, const char *path, const char *list)
+{
+	if (binhmm_sniff(path))
+		binhmm_read(set, path);
+	else
+		htkmmf_read(set, path);
+	char *used = list ? xstrdup(list) : NULL;
+	if (!list && has_contexts(set)) {
+		const char *slash = strrchr(path, '/');
+		size_t dir = slash ? (size_t)(slash - path + 1) : 0;
+		char *auto_list = xmalloc(dir + 16);
+		memcpy(auto_list, path, dir);
+		strcpy(auto_list + dir, "logicalTri");
+		if (access(auto_list, R_OK) == 0)
+			used = auto_list;
+		else
+			free(auto_list);
+	}
+	if (used)
+		acmodel_read_list(set, used);
+	return used;
+}
+
 void acmodel_load(struct hmm_set *set, const char *path, const char *list)
 {
 	if (sphinx_model_is_dir(path)) {   /* a CMU Sphinx model directory */
@@ -67,21 +108,15 @@ void acmodel_load(struct hmm_set *set, const char *path, const char *list)
 	if (!f)
 		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
 	fclose(f);
-	if (binhmm_sniff(path))
-		binhmm_read(set, path);
-	else
-		htkmmf_read(set, path);
-	char *auto_list = NULL;
-	if (!list && has_contexts(set)) {
-		const char *slash = strrchr(path, '/');
-		size_t dir = slash ? (size_t)(slash - path + 1) : 0;
-		auto_list = xmalloc(dir + 16);
-		memcpy(auto_list, path, dir);
-		strcpy(auto_list + dir, "logicalTri");
-		if (access(auto_list, R_OK) == 0)
-			list = auto_list;
+	if (hmmimage_sniff(path)) {
+		if (list)
+			die_usage("%s: a compiled model image has its logical list in it (--hmmlist is for the model it was"
+			          " compiled from)", path);
+		hmmimage_read(set, path);
+		hmmimage_verify_sources(set, path, NULL);
+		return;
 	}
-	if (list)
-		acmodel_read_list(set, list);
-	free(auto_list);
+	if (!list && load_image_beside(set, path))
+		return;
+	free(acmodel_load_source(set, path, list));
 }

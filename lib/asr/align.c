@@ -75,11 +75,11 @@ static int any_with_centre(const struct hmm_set *set, const char *p, char *name)
 {
 	size_t len = strlen(p);
 	for (size_t k = 0; k < set->nlogical; k++) {
-		const char *ln = set->logical[k].name, *c = strchr(ln, '-');
+		const char *ln = hmm_logical_name(set, k), *c = strchr(ln, '-');
 		c = c ? c + 1 : ln;
 		if (strncmp(c, p, len) == 0 && (c[len] == 0 || c[len] == '+')) {
 			snprintf(name, 32, "%.31s", ln);
-			return set->logical[k].model;
+			return hmm_logical_model(set, k);
 		}
 	}
 	return -1;
@@ -94,6 +94,40 @@ void align_check_phones(const struct hmm_set *set, const char *const *phones, si
 			die_input(set->source, 0, "the model has no HMM for the phone '%s'", phones[i]);
 	if (!first_known(set, pause_names))
 		die_input(set->source, 0, "the model has no silence or pause HMM (silB, silE, sp or sil)");
+}
+
+size_t align_missing_contexts(const struct hmm_set *set, const char *const *phones, size_t n, char *missing,
+                              char *used)
+{
+	bool triphones = false;
+	for (size_t i = 0; i < set->nmodels && !triphones && !set->hooks; i++)
+		triphones = strpbrk(set->models[i].name, "+-") != NULL;
+	size_t count = 0;
+	for (size_t i = 0; i < n && triphones; i++) {
+		if (is_pause(phones[i]))
+			continue;
+		const char *l = NULL, *r = NULL;
+		for (size_t k = i; k-- > 0 && !l;)
+			l = is_pause(phones[k]) ? NULL : phones[k];
+		for (size_t k = i + 1; k < n && !r; k++)
+			r = is_pause(phones[k]) ? NULL : phones[k];
+		char full[64], name[32];
+		if (l && r)
+			snprintf(full, sizeof full, "%.15s-%.15s+%.15s", l, phones[i], r);
+		else if (l || r)
+			snprintf(full, sizeof full, "%.15s%s%.15s", l ? l : phones[i], l ? "-" : "+", l ? phones[i] : r);
+		else
+			continue;
+		if (hmm_find(set, full) >= 0)
+			continue;
+		if (count++ == 0) {
+			if (context_model(set, l, phones[i], r, name) < 0 && any_with_centre(set, phones[i], name) < 0)
+				name[0] = 0;
+			snprintf(missing, 32, "%.31s", full);
+			snprintf(used, 32, "%s", name);
+		}
+	}
+	return count;
 }
 
 static void add_slot(struct slot **slots, size_t *n, size_t *cap, enum slot_kind kind, const char *name)

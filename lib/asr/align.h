@@ -81,6 +81,14 @@ long align_min_frames(const struct hmm_set *set, const char *const *phones, size
 /* Check that every phone of the sequence has an HMM in set; dies (exit 2)
  * naming the first that has none. */
 void align_check_phones(const struct hmm_set *set, const char *const *phones, size_t n);
+/* With a context-dependent set (triphones): how many phones of the
+ * sequence have a context that its logical list lacks (l-p+r, or p+r and
+ * l-p at the ends; the context skips pauses), each aligned with the first
+ * of p+r, l-p, p and any HMM with centre p that the set has instead.  The
+ * first such context and its stand-in into missing and used (32 bytes
+ * each).  0 for a monophone set. */
+size_t align_missing_contexts(const struct hmm_set *set, const char *const *phones, size_t n, char *missing,
+                              char *used);
 
 /* Align nframes frames of set->dim values to phones ("|" = optional pause).
  * energy (per frame log energy, may be NULL) guides the fallback. */

@@ -23,7 +23,18 @@
 /* a phone this far (natural log per frame) below the median phone is reported */
 #define ALIGN_BAD_MARGIN 15.0
 #define DEFAULT_BIGRAM "acoustic-models/mora-bigram.txt"
-#define DEFAULT_MODEL "acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm"
+/* The installed Julius models by the names -m takes (when no file has
+ * that name), the default first: the triphone model (PTM, logicalTri),
+ * whose vowel onsets are right more often than the monophone's on real
+ * speech (92.4 against 85.1 %, issue 17; doc/benchmarks.md) at the same
+ * start-up from its compiled image (make models). */
+static const struct installed_model {
+	const char *name, *path;
+} installed_models[] = {
+	{ "tri", "acoustic-models/julius-segkit/hmmdefs_ptm_gid.binhmm" },
+	{ "mono", "acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm" },
+};
+#define DEFAULT_MODEL (installed_models[0].path)
 
 void align_request_init(struct align_request *req)
 {
@@ -61,6 +72,18 @@ void align_request_warps(struct align_request *req, const char *option, const ch
 	req->nwarps = (int)cli_number_list(option, list, 0.5, 2.0, req->warps, ALIGN_MAX_WARPS);
 }
 
+/* A model named "tri" or "mono" (and no file of that name): the
+ * installed one's path (kept in req, freed with it). */
+static const char *installed_path(struct align_request *req, const char *arg)
+{
+	for (size_t k = 0; k < sizeof installed_models / sizeof installed_models[0]; k++)
+		if (strcmp(arg, installed_models[k].name) == 0 && access(arg, F_OK) != 0) {
+			GROW(req->owned_paths, req->owned_cap, req->nowned + 1);
+			return req->owned_paths[req->nowned++] = data_path_or_die(installed_models[k].path);
+		}
+	return arg;
+}
+
 void align_request_load_models(struct align_request *req)
 {
 	if (req->loaded)
@@ -77,8 +100,10 @@ void align_request_load_models(struct align_request *req)
 			align_request_model(req, req->default_model ? req->default_model : data_path_or_die(DEFAULT_MODEL));
 	}
 	req->models = xcalloc(req->nmodels, sizeof *req->models);
-	for (size_t i = 0; i < req->nmodels; i++)
+	for (size_t i = 0; i < req->nmodels; i++) {
+		req->model_paths[i] = installed_path(req, req->model_paths[i]);
 		acmodel_load(&req->models[i], req->model_paths[i], req->hmmlist);
+	}
 	req->loaded = true;
 	req->load_seconds = cpu_seconds() - t0;
 }
@@ -509,6 +534,13 @@ static void prepare_phones(struct align_request *req, struct align_work *w)
 		mapped |= map;
 		model_phones_for(&w->pron, map, &w->mp[m]);
 		align_check_phones(&req->models[m], (const char *const *)w->mp[m].phones, w->mp[m].n);
+		char missing[32], used[32];
+		size_t nmissing = align_missing_contexts(&req->models[m], (const char *const *)w->mp[m].phones,
+		                                         w->mp[m].n, missing, used);
+		if (nmissing && !req->quiet)
+			warn("%zu phone%s in a context that %s does not list (first %s): aligned with the nearest it has"
+			     " (%s; p+r, l-p or p, see iface-align(1))", nmissing, nmissing == 1 ? "" : "s",
+			     base_name(req->models[m].source), missing, used);
 	}
 	if (mapped) {
 		const char *env = getenv("IFACE_DATADIR");
@@ -765,5 +797,8 @@ void align_request_free(struct align_request *req)
 	free(req->models);
 	free(req->model_paths);
 	free(req->default_model);
+	for (size_t i = 0; i < req->nowned; i++)
+		free(req->owned_paths[i]);
+	free(req->owned_paths);
 	memset(req, 0, sizeof *req);
 }

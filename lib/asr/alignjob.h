@@ -70,6 +70,8 @@ struct align_request {
 	struct noise_adapt_options noise_opt;
 
 	char *default_model;          /* the installed model's path, when none was named */
+	char **owned_paths;           /* the installed models' paths that -m named (tri, mono) */
+	size_t nowned, owned_cap;
 	bool japanese_missing;        /* no model named, the Japanese default not found: English fallback */
 	struct hmm_set *models;       /* loaded */
 	bool loaded;

@@ -90,16 +90,7 @@ static uint32_t rd_id(struct rd *r, uint32_t limit, bool none_ok)
 	return id;
 }
 
-bool binhmm_sniff(const char *path)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return false;
-	char head[8] = { 0 };
-	size_t n = fread(head, 1, sizeof head, f);
-	fclose(f);
-	return n == sizeof head && memcmp(head, "JBINHMM", 7) == 0;
-}
+bool binhmm_sniff(const char *path) { return file_has_magic(path, "JBINHMM", 7); }
 
 /* What binhmm_read keeps between the sections of one file. */
 struct reader {

@@ -92,8 +92,11 @@ void free_options_default(struct free_options *opt)
 
 static bool context_dependent(const struct hmm_set *set)
 {
+	for (size_t i = 0; i < set->nmodels; i++)   /* a physical name with a context, or a listed one */
+		if (strpbrk(set->models[i].name, "+-"))
+			return true;
 	for (size_t i = 0; i < set->nlogical; i++)
-		if (strchr(set->logical[i].name, '+') || strchr(set->logical[i].name, '-'))
+		if (strpbrk(hmm_logical_name(set, i), "+-"))
 			return true;
 	return false;
 }

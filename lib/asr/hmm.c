@@ -10,6 +10,7 @@
 
 #include "util/cpu.h"
 #include "util/die.h"
+#include "util/mapfile.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -26,6 +27,16 @@ void hmm_init(struct hmm_set *set, const char *source)
 
 void hmm_free(struct hmm_set *set)
 {
+	if (set->image) {   /* everything but these three lies in the image */
+		free(set->states);
+		free(set->trans);
+		free(set->models);
+		mapfile_close(set->image);
+		free(set->image);
+		free(set->source);
+		memset(set, 0, sizeof *set);
+		return;
+	}
 	for (size_t i = 0; i < set->nstates; i++) {
 		free(set->states[i].name);
 		free(set->states[i].gauss);
@@ -261,6 +272,9 @@ static void index_codebooks(struct hmm_set *set)
 
 void hmm_finish(struct hmm_set *set)
 {
+	if (set->image)
+		die_usage("%s: a compiled model image cannot take another logical list (compile the list into it: iface-mkmodel)",
+		          set->source);
 	if (set->dim <= 0 || set->nmodels == 0)
 		die_input(set->source, 0, "acoustic model has no HMMs");
 	bool own_scores = set->hooks && set->hooks->state_loglik;
@@ -319,8 +333,37 @@ void hmm_finish(struct hmm_set *set)
 	set->nlogical = k;
 }
 
+static int cmp_ltab(const void *key, const void *entry, void *pool)
+{
+	return strcmp(key, (const char *)pool + ((const struct hmm_ltab *)entry)->name);
+}
+
+const char *hmm_logical_name(const struct hmm_set *set, size_t i)
+{
+	return set->ltab ? set->ltab_pool + set->ltab[i].name : set->logical[i].name;
+}
+
+int hmm_logical_model(const struct hmm_set *set, size_t i)
+{
+	return set->ltab ? set->ltab[i].model : set->logical[i].model;
+}
+
 int hmm_find(const struct hmm_set *set, const char *logical)
 {
+	if (set->ltab) {
+		size_t lo = 0, hi = set->nlogical;
+		while (lo < hi) {
+			size_t mid = lo + (hi - lo) / 2;
+			int c = cmp_ltab(logical, &set->ltab[mid], (void *)set->ltab_pool);
+			if (c == 0)
+				return set->ltab[mid].model;
+			if (c < 0)
+				hi = mid;
+			else
+				lo = mid + 1;
+		}
+		return -1;
+	}
 	struct hmm_logical key = { (char *)logical, 0 };
 	const struct hmm_logical *l = set->nlogical
 		? bsearch(&key, set->logical, set->nlogical, sizeof key, cmp_logical) : NULL;

@@ -36,6 +36,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #define HMM_BLOCK 8   /* hmm_block_loglik is written for 8 (two 4-wide vectors) */
 /* Gaussians a tied state scores, the likeliest of its codebook (Julius'
@@ -104,6 +105,14 @@ struct hmm_logical {
 	char *name;
 	int model;
 };
+
+/* A compiled image's logical names (hmmimage.h): a name's offset in the
+ * image's name pool, its model; sorted by name. */
+struct hmm_ltab {
+	uint32_t name;
+	int32_t model;
+};
+struct mapfile;
 
 /* For readers whose models do not reduce to the arrays below without
  * great cost (CMU Sphinx: three feature streams whose mixtures multiply,
@@ -176,6 +185,13 @@ struct hmm_set {
 	size_t nlogical, logical_cap;
 	struct hmm_logical *logical;   /* sorted by name after hmm_finish */
 	struct hmm_hooks *hooks;       /* NULL for plain models */
+	/* a set mapped from a compiled image (hmmimage.h): its arrays point
+	 * into the image (only states, trans and models are its own), its
+	 * logical names are the image's table (ltab, names in ltab_pool;
+	 * logical is NULL), and it cannot be added to */
+	struct mapfile *image;
+	const struct hmm_ltab *ltab;
+	const char *ltab_pool;
 };
 
 void hmm_init(struct hmm_set *set, const char *source);
@@ -216,6 +232,9 @@ int hmm_find_physical(const struct hmm_set *set, const char *name);
 /* Model index of a logical name (binary search after hmm_finish, then
  * hooks->resolve), or -1. */
 int hmm_find(const struct hmm_set *set, const char *logical);
+/* The i-th logical name (in name order) and its model, i < set->nlogical. */
+const char *hmm_logical_name(const struct hmm_set *set, size_t i);
+int hmm_logical_model(const struct hmm_set *set, size_t i);
 
 /* Dimension i of gaussian g's mean and inverse variance. */
 float hmm_gauss_mean(const struct hmm_set *set, int g, int i);

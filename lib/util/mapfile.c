@@ -2,6 +2,7 @@
 #include "util/mapfile.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -61,4 +62,15 @@ void mapfile_close(struct mapfile *m)
 	else
 		free((void *)m->data);
 	memset(m, 0, sizeof *m);
+}
+
+bool file_has_magic(const char *path, const char *magic, size_t n)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return false;
+	char head[16] = { 0 };
+	size_t got = n <= sizeof head ? fread(head, 1, n, f) : 0;
+	fclose(f);
+	return n <= sizeof head && got == n && memcmp(head, magic, n) == 0;
 }

@@ -22,5 +22,8 @@ bool mapfile_open(struct mapfile *m, const char *path);
  * dictionary): a mapped file's pages are read only when touched. */
 bool mapfile_open_sparse(struct mapfile *m, const char *path);
 void mapfile_close(struct mapfile *m);
+/* Whether the file at path begins with the n bytes of magic (false when
+ * it cannot be read): how the model readers recognise their files. */
+bool file_has_magic(const char *path, const char *magic, size_t n);
 
 #endif

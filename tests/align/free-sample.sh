@@ -2,8 +2,8 @@
 # transcript: the recognised phones (silences and pauses left out) must be
 # close to the transcript's "ky o: w a i i t e N k i d a".  Phone accuracy
 # (N - S - D - I)/N by minimum edit distance, with the monophone model
-# (measured 84.6%: "ky o: w a r i e N k i d a"; asserted >= 75%) and the
-# triphone model, contexts across morae exact (the default) and by
+# (-m; measured 84.6%: "ky o: w a r i e N k i d a"; asserted >= 75%) and the
+# triphone model (the default, and the shared copy named), contexts across morae exact (the default) and by
 # pseudo-phones (both 84.6%: "ky o: w a r i g e N k i d a"; asserted
 # >= 84%), with --adapt, free mode's default (without it the same, but
 # 92.3% with pseudo-phones: "ky o: w a i q t e N k i d a").  Decoded with both models
@@ -34,13 +34,15 @@ check() {  # min-accuracy expected-meta args...
 		exit acc < min
 	}'
 }
-check 75 "lm_weight=4.00"
+mono=$SHARED/acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm
+check 75 "lm_weight=4.00" -m "$mono"
 grep -q '^# model=hmmdefs_monof_mix16_gid.binhmm warp=1.00 ' "$TMP/out"
+check 84 "lm_weight=6.00 penalty=0.00 contexts=exact beam=80"
+grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
 [ -f "$ptm" ] || exit 0
 check 84 "lm_weight=6.00 penalty=0.00 contexts=exact beam=80" -m "$ptm"
 grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
 check 84 "contexts=pseudo beam=150" -m "$ptm" --pseudo-contexts
-mono=$SHARED/acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm
 check 84 "lm_weight=6.00" -m "$mono" -m "$ptm"
 grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
 grep -q '^# candidate=hmmdefs_monof_mix16_gid.binhmm .* compared=' "$TMP/out"

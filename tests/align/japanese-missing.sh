@@ -10,7 +10,7 @@ mkdir -p "$TMP/empty"
 wav=$SHARED/data/speech/ja/segkit-sample.wav
 IFACE_DATADIR=$TMP/empty "$BIN/iface-align" --text "きょうはいいてんきだ" "$wav" >"$TMP/out" 2>"$TMP/err"
 grep -q '^# model=en-us ' "$TMP/out"
-grep -q "no Japanese model (acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm in $TMP/empty; 'make models' installs it)" "$TMP/err"
+grep -q "no Japanese model (acoustic-models/julius-segkit/hmmdefs_ptm_gid.binhmm in $TMP/empty; 'make models' installs it)" "$TMP/err"
 [ "$(grep -c warning "$TMP/err")" = 1 ]
 "$BIN/iface-align" -q -m /usr/share/pocketsphinx/model/en-us/en-us --text "きょうはいいてんきだ" "$wav" >"$TMP/out" 2>"$TMP/err"
 grep -q 'aligning Japanese with the English model' "$TMP/err"

@@ -11,6 +11,8 @@
 # adapted; clean speech keeps its vowels where they were (the kit's sample,
 # every vowel within 20 ms); bad input (all noise, all silence, speech from
 # the first sample) gives one line or a valid stream, never a crash.
+# The monophone model shows it (-m mono): the triphone model, the default,
+# finds the line in this take even unadapted, and is checked adapted.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 command -v espeak-ng >/dev/null && command -v sox >/dev/null || { echo "needs espeak-ng and sox"; exit 77; }
 set -e
@@ -36,19 +38,21 @@ d=$(soxi -D "$TMP/line.wav")
 sox "$TMP/babble.wav" "$TMP/noise.wav" trim 0.5 "$d"
 v=$(awk -v s="$(rms "$TMP/line.wav" 1.43 1.37)" -v n="$(rms "$TMP/noise.wav" 1.43 1.37)" 'BEGIN { printf "%.4f", 10 ^ ((s - n - 5) / 20) }')
 sox -m -v 1 "$TMP/line.wav" -v "$v" "$TMP/noise.wav" -b 16 "$TMP/take.wav"
-"$BIN/iface-align" -q --no-noise-adapt -p "$ph" "$wav" >"$TMP/clean"
+"$BIN/iface-align" -q -m mono --no-noise-adapt -p "$ph" "$wav" >"$TMP/clean"
 awk '/^#/ { print; next } { printf "%.3f %.3f %s\n", ($1 == 0 ? 0 : $1 + 1.2), $2 + 1.2, $3 }' "$TMP/clean" >"$TMP/ref"
 first_error() { "$BIN/iface-syncscore" -d "$TMP/ref" "$1" | awk 'NR == 1 { print $3 + 0 }'; }
 earliest() { "$BIN/iface-syncscore" -d "$TMP/ref" "$1" | awk '$2 != "-" && (m == "" || $2 < m) { m = $2 } END { print m }'; }
-"$BIN/iface-align" -q -p "$ph" "$TMP/take.wav" >"$TMP/adapted"
-"$BIN/iface-align" -q --no-noise-adapt -p "$ph" "$TMP/take.wav" >"$TMP/plain"
+"$BIN/iface-align" -q -m mono -p "$ph" "$TMP/take.wav" >"$TMP/adapted"
+"$BIN/iface-align" -q -m mono --no-noise-adapt -p "$ph" "$TMP/take.wav" >"$TMP/plain"
+"$BIN/iface-align" -q -p "$ph" "$TMP/take.wav" >"$TMP/adapted-tri"
 echo "first vowel: $(first_error "$TMP/adapted") ms adapted, $(first_error "$TMP/plain") ms without; earliest vowel $(earliest "$TMP/adapted") s"
 awk -v e="$(first_error "$TMP/adapted")" -v t="$(earliest "$TMP/adapted")" 'BEGIN { exit !(e >= -125 && e <= 45 && t >= 1.2) }'
 awk -v e="$(first_error "$TMP/plain")" 'BEGIN { exit !(e < -250) }'
+awk -v e="$(first_error "$TMP/adapted-tri")" -v t="$(earliest "$TMP/adapted-tri")" 'BEGIN { exit !(e >= -125 && e <= 45 && t >= 1.2) }'
 grep -q '^# noise_adapt=silence+energy rounds=2 frames=[0-9]* components=4 weight=0.50 energy=1.00$' "$TMP/adapted"
 ! grep -q '^# noise_adapt=' "$TMP/plain"
 # clean speech: the vowels stay
-"$BIN/iface-align" -q -p "$ph" "$wav" >"$TMP/clean-adapted"
+"$BIN/iface-align" -q -m mono -p "$ph" "$wav" >"$TMP/clean-adapted"
 "$BIN/iface-syncscore" -d "$TMP/clean" "$TMP/clean-adapted" | awk 'NF == 4 { e = $3 < 0 ? -$3 : $3; if ($3 == "-" || e > 20) bad = 1 } END { exit bad }'
 # free mode: off by default, on when asked
 ! "$BIN/iface-align" --free "$wav" | grep -q '^# noise_adapt='

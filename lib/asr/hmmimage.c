@@ -1,0 +1,574 @@
+/* hmmimage.c - compiled model images, written and mapped (see hmmimage.h). */
+#include "asr/hmmimage.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <sys/stat.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "util/die.h"
+#include "util/mapfile.h"
+#include "util/output.h"
+#include "util/path.h"
+
+#define IMAGE_MAGIC "IFACEHMM"
+#define IMAGE_VERSION 1
+#define IMAGE_BYTE_ORDER 0x01020304u
+#define IMAGE_ALIGN 64
+#define NO_NAME 0xffffffffu
+
+enum {
+	SEC_GCONST, SEC_BMEAN, SEC_BIVAR, SEC_STATE, SEC_COMP_GAUSS, SEC_COMP_LOGW,
+	SEC_CB_AT, SEC_CB_GAUSS, SEC_CB_BLOCK_AT, SEC_CB_BLOCK, SEC_CB_DENSE, SEC_ST_BLOCK_AT, SEC_ST_BLOCK,
+	SEC_TRANS, SEC_TRANS_P, SEC_MODEL, SEC_MODEL_STATE, SEC_LOGICAL, SEC_POOL, NSEC
+};
+static const char *const sec_name[NSEC] = {
+	"gconst", "means", "variances", "states", "components", "weights",
+	"codebooks", "codebook gaussians", "codebook blocks", "codebook block list", "codebook flags",
+	"state blocks", "state block list", "transitions", "transition values", "HMMs", "HMM states",
+	"logical names", "names",
+};
+
+struct image_source {
+	uint64_t size, hash;
+	int64_t mtime_sec, mtime_nsec;   /* when it was compiled: the same size and time need no hash */
+	uint32_t name;       /* pool offset of its name (relative to the image's folder when beside it) */
+	uint32_t pad;
+};
+
+struct image_header {
+	char magic[8];
+	uint32_t version, byte_order;
+	uint8_t size_of_size_t, size_of_int, size_of_bool, size_of_float;
+	uint32_t flags;      /* IMG_* */
+	int32_t dim, tmix;
+	uint32_t param_kind, pad;
+	char frontend[16];
+	struct hmm_analysis analysis;
+	uint64_t ngauss, gauss_cap, nstates, ncodebooks, ntrans, nmodels, nlogical;
+	uint64_t sec_off[NSEC], sec_len[NSEC];
+	struct image_source source[2];   /* the model, the logical list (size 0, NO_NAME: none) */
+	/* hashes of the file after the header: the gaussians' parameters
+	 * (gconst, means, variances), the rest (the table of states, HMMs and
+	 * names), so that a message can say which is damaged */
+	uint64_t param_hash, table_hash;
+	uint64_t header_hash;            /* of the header with this field 0 */
+};
+enum { IMG_ANALYSIS = 1, IMG_TIED = 2 };
+
+struct image_state { uint32_t name; int32_t codebook, ncomp; uint32_t comp_at; uint32_t ascending, pad; };
+struct image_trans { uint32_t name; int32_t n; uint32_t p_at, pad; };
+struct image_model { uint32_t name; int32_t n; uint32_t state_at; int32_t trans; };
+struct image_logical { uint32_t name; int32_t model; };
+
+static uint64_t hash_round(uint64_t acc, uint64_t w)
+{
+	acc += w * 14029467366897019727ull;
+	acc = acc << 31 | acc >> 33;
+	return acc * 11400714785074694791ull;
+}
+
+uint64_t hmmimage_hash(const void *data, size_t n)
+{
+	const unsigned char *p = data;
+	uint64_t a = 1, b = 2, c = 3, d = 4;
+	size_t i = 0;
+	for (; i + 32 <= n; i += 32) {   /* four independent lanes: the multiplies overlap */
+		uint64_t w[4];
+		memcpy(w, p + i, sizeof w);
+		a = hash_round(a, w[0]);
+		b = hash_round(b, w[1]);
+		c = hash_round(c, w[2]);
+		d = hash_round(d, w[3]);
+	}
+	uint64_t h = hash_round(hash_round(hash_round(hash_round(n, a), b), c), d);
+	for (; i < n; i++)
+		h = hash_round(h, p[i]);
+	return h ^ h >> 29;
+}
+
+bool hmmimage_sniff(const char *path) { return file_has_magic(path, IMAGE_MAGIC, 8); }
+
+char *hmmimage_path_for(const char *model_path)
+{
+	const char *slash = strrchr(model_path, '/'), *dot = strrchr(model_path, '.');
+	size_t stem = dot && (!slash || dot > slash + 1) ? (size_t)(dot - model_path) : strlen(model_path);
+	char *out = xmalloc(stem + sizeof HMMIMAGE_SUFFIX);
+	memcpy(out, model_path, stem);
+	memcpy(out + stem, HMMIMAGE_SUFFIX, sizeof HMMIMAGE_SUFFIX);
+	return out;
+}
+
+/* ---- writing ---- */
+
+struct pool {
+	char *d;
+	size_t n, cap;
+};
+
+static uint32_t pool_add(struct pool *p, const char *s)
+{
+	if (!s)
+		return NO_NAME;
+	size_t len = strlen(s) + 1;
+	GROW(p->d, p->cap, p->n + len);
+	memcpy(p->d + p->n, s, len);
+	uint32_t at = (uint32_t)p->n;
+	p->n += len;
+	return at;
+}
+
+struct section {
+	const void *data;
+	size_t len;
+	void *own;           /* made here: freed after writing */
+};
+
+static void source_of(struct image_source *src, struct pool *pool, const char *path, const char *out)
+{
+	memset(src, 0, sizeof *src);
+	src->name = NO_NAME;
+	if (!path)
+		return;
+	struct mapfile m;
+	if (!mapfile_open(&m, path))
+		die_input(path, 0, "cannot read: %s", strerror(errno));
+	src->size = m.size;
+	src->hash = hmmimage_hash(m.data, m.size);
+	mapfile_close(&m);
+	struct stat st;
+	if (stat(path, &st) == 0) {
+		src->mtime_sec = (int64_t)st.st_mtim.tv_sec;
+		src->mtime_nsec = (int64_t)st.st_mtim.tv_nsec;
+	}
+	/* beside the image: its base name, else as given */
+	char *dir_src = path_dirname(path), *dir_out = path_dirname(out);
+	const char *slash = strrchr(path, '/');
+	src->name = pool_add(pool, strcmp(dir_src, dir_out) == 0 ? (slash ? slash + 1 : path) : path);
+	free(dir_src);
+	free(dir_out);
+}
+
+static int cmp_logical_names(const void *a, const void *b, void *pool)
+{
+	const struct image_logical *x = a, *y = b;
+	return strcmp((const char *)pool + x->name, (const char *)pool + y->name);
+}
+
+void hmmimage_write(const struct hmm_set *set, const char *model_path, const char *list_path, const char *out)
+{
+	if (set->hooks)
+		die_usage("%s: only Julius and HTK models can be compiled (not a CMU Sphinx model)", set->source);
+	struct image_header h;
+	memset(&h, 0, sizeof h);
+	memcpy(h.magic, IMAGE_MAGIC, 8);
+	h.version = IMAGE_VERSION;
+	h.byte_order = IMAGE_BYTE_ORDER;
+	h.size_of_size_t = sizeof(size_t);
+	h.size_of_int = sizeof(int);
+	h.size_of_bool = sizeof(bool);
+	h.size_of_float = sizeof(float);
+	h.flags = (set->has_analysis ? IMG_ANALYSIS : 0) | (set->tied_mixture ? IMG_TIED : 0);
+	h.dim = set->dim;
+	h.tmix = set->tmix;
+	h.param_kind = set->param_kind;
+	memcpy(h.frontend, set->frontend, sizeof h.frontend);
+	h.analysis = set->analysis;
+	size_t gcap = (set->ngauss + HMM_BLOCK - 1) / HMM_BLOCK * HMM_BLOCK, dim = (size_t)set->dim;
+	h.ngauss = set->ngauss;
+	h.gauss_cap = gcap;
+	h.nstates = set->nstates;
+	h.ncodebooks = set->ncodebooks;
+	h.ntrans = set->ntrans;
+	h.nmodels = set->nmodels;
+	h.nlogical = set->nlogical;
+
+	struct pool pool = { 0 };
+	pool_add(&pool, "");   /* offset 0: the empty name */
+	struct section sec[NSEC] = { 0 };
+	sec[SEC_GCONST] = (struct section){ set->gconst, sizeof(float) * gcap, NULL };
+	sec[SEC_BMEAN] = (struct section){ set->bmean, sizeof(float) * gcap * dim, NULL };
+	sec[SEC_BIVAR] = (struct section){ set->bivar, sizeof(float) * gcap * dim, NULL };
+	size_t ncomp = 0;
+	for (size_t i = 0; i < set->nstates; i++)
+		ncomp += (size_t)set->states[i].ncomp;
+	struct image_state *st = xcalloc(set->nstates + 1, sizeof *st);
+	int *cg = xmalloc(sizeof(int) * (ncomp + 1));
+	float *cw = xmalloc(sizeof(float) * (ncomp + 1));
+	for (size_t i = 0, at = 0; i < set->nstates; i++) {
+		const struct hmm_state *s = &set->states[i];
+		st[i] = (struct image_state){ pool_add(&pool, s->name), s->codebook, s->ncomp, (uint32_t)at, s->ascending, 0 };
+		memcpy(cg + at, s->gauss, sizeof(int) * (size_t)s->ncomp);
+		memcpy(cw + at, s->logw, sizeof(float) * (size_t)s->ncomp);
+		at += (size_t)s->ncomp;
+	}
+	sec[SEC_STATE] = (struct section){ st, sizeof *st * set->nstates, st };
+	sec[SEC_COMP_GAUSS] = (struct section){ cg, sizeof(int) * ncomp, cg };
+	sec[SEC_COMP_LOGW] = (struct section){ cw, sizeof(float) * ncomp, cw };
+	size_t ncb = set->ncodebooks;
+	sec[SEC_CB_AT] = (struct section){ set->codebook_at, ncb ? sizeof(size_t) * (ncb + 1) : 0, NULL };
+	sec[SEC_CB_GAUSS] = (struct section){ set->codebook_gauss, ncb ? sizeof(int) * set->codebook_at[ncb] : 0, NULL };
+	sec[SEC_CB_BLOCK_AT] = (struct section){ set->codebook_block_at, sizeof(size_t) * (ncb + 1), NULL };
+	sec[SEC_CB_BLOCK] = (struct section){ set->codebook_block, sizeof(size_t) * set->codebook_block_at[ncb], NULL };
+	sec[SEC_CB_DENSE] = (struct section){ set->codebook_dense, sizeof(bool) * ncb, NULL };
+	sec[SEC_ST_BLOCK_AT] = (struct section){ set->state_block_at, sizeof(size_t) * (set->nstates + 1), NULL };
+	sec[SEC_ST_BLOCK] = (struct section){ set->state_block, sizeof(size_t) * set->state_block_at[set->nstates], NULL };
+	size_t np = 0;
+	for (size_t i = 0; i < set->ntrans; i++)
+		np += (size_t)set->trans[i].n * (size_t)set->trans[i].n;
+	struct image_trans *tr = xcalloc(set->ntrans + 1, sizeof *tr);
+	float *tp = xmalloc(sizeof(float) * (np + 1));
+	for (size_t i = 0, at = 0; i < set->ntrans; i++) {
+		const struct hmm_trans *t = &set->trans[i];
+		tr[i] = (struct image_trans){ pool_add(&pool, t->name), t->n, (uint32_t)at, 0 };
+		memcpy(tp + at, t->logp, sizeof(float) * (size_t)t->n * (size_t)t->n);
+		at += (size_t)t->n * (size_t)t->n;
+	}
+	sec[SEC_TRANS] = (struct section){ tr, sizeof *tr * set->ntrans, tr };
+	sec[SEC_TRANS_P] = (struct section){ tp, sizeof(float) * np, tp };
+	size_t nms = 0;
+	for (size_t i = 0; i < set->nmodels; i++)
+		nms += (size_t)set->models[i].n - 2;
+	struct image_model *mo = xcalloc(set->nmodels + 1, sizeof *mo);
+	int *ms = xmalloc(sizeof(int) * (nms + 1));
+	for (size_t i = 0, at = 0; i < set->nmodels; i++) {
+		const struct hmm_model *m = &set->models[i];
+		mo[i] = (struct image_model){ pool_add(&pool, m->name), m->n, (uint32_t)at, m->trans };
+		memcpy(ms + at, m->state, sizeof(int) * (size_t)(m->n - 2));
+		at += (size_t)m->n - 2;
+	}
+	sec[SEC_MODEL] = (struct section){ mo, sizeof *mo * set->nmodels, mo };
+	sec[SEC_MODEL_STATE] = (struct section){ ms, sizeof(int) * nms, ms };
+	struct image_logical *lg = xcalloc(set->nlogical + 1, sizeof *lg);
+	for (size_t i = 0; i < set->nlogical; i++)
+		lg[i] = (struct image_logical){ pool_add(&pool, hmm_logical_name(set, i)), hmm_logical_model(set, i) };
+	qsort_r(lg, set->nlogical, sizeof *lg, cmp_logical_names, pool.d);
+	sec[SEC_LOGICAL] = (struct section){ lg, sizeof *lg * set->nlogical, lg };
+	source_of(&h.source[0], &pool, model_path, out);
+	source_of(&h.source[1], &pool, list_path, out);
+	sec[SEC_POOL] = (struct section){ pool.d, pool.n, NULL };
+
+	/* lay the sections out after the header, each aligned */
+	size_t at = (sizeof h + IMAGE_ALIGN - 1) / IMAGE_ALIGN * IMAGE_ALIGN;
+	for (int k = 0; k < NSEC; k++) {
+		h.sec_off[k] = at;
+		h.sec_len[k] = sec[k].len;
+		at = (at + sec[k].len + IMAGE_ALIGN - 1) / IMAGE_ALIGN * IMAGE_ALIGN;
+	}
+	size_t total = at;
+	unsigned char *img = xcalloc(total, 1);
+	for (int k = 0; k < NSEC; k++)
+		if (sec[k].len)
+			memcpy(img + h.sec_off[k], sec[k].data, sec[k].len);
+	size_t hsize = (size_t)h.sec_off[0];
+	size_t tab = (size_t)h.sec_off[SEC_STATE];
+	h.param_hash = hmmimage_hash(img + hsize, tab - hsize);
+	h.table_hash = hmmimage_hash(img + tab, total - tab);
+	h.header_hash = 0;
+	h.header_hash = hmmimage_hash(&h, sizeof h);
+	memcpy(img, &h, sizeof h);
+	write_file_atomic(out, img, total);
+	free(img);
+	for (int k = 0; k < NSEC; k++)
+		free(sec[k].own);
+	free(pool.d);
+}
+
+/* ---- reading ---- */
+
+static _Noreturn void bad_image(const char *path, const char *why)
+{
+	die_input(path, 0, "corrupt or truncated model image (%s): run 'make models' or iface-mkmodel again", why);
+}
+
+/* Section k as n entries of elem bytes (the length must be that). */
+static const void *section(const struct image_header *h, const struct mapfile *m, const char *path, int k, size_t n,
+                           size_t elem)
+{
+	if (h->sec_off[k] > m->size || h->sec_len[k] > m->size - h->sec_off[k] || h->sec_off[k] % IMAGE_ALIGN)
+		bad_image(path, sec_name[k]);
+	if (elem && (n > SIZE_MAX / elem || h->sec_len[k] != n * elem)) {
+		char why[96];
+		snprintf(why, sizeof why, "the %s have the wrong length", sec_name[k]);
+		bad_image(path, why);
+	}
+	return m->data + h->sec_off[k];
+}
+
+static const char *pool_name(const char *pool, size_t pool_len, uint32_t at, const char *path)
+{
+	if (at == NO_NAME)
+		return NULL;
+	if (at >= pool_len)
+		bad_image(path, "a name outside the names");
+	return pool + at;
+}
+
+static void check_index(long v, size_t limit, const char *path, const char *what)
+{
+	if (v < 0 || (size_t)v >= limit) {
+		char why[96];
+		snprintf(why, sizeof why, "%s out of range", what);
+		bad_image(path, why);
+	}
+}
+
+/* Index list[0..n) each < limit (a negative one is a large unsigned: one
+ * comparison of the largest, a loop that vectorises). */
+static void check_indices(const int *list, size_t n, size_t limit, const char *path, const char *what)
+{
+	unsigned largest = 0;
+	for (size_t i = 0; i < n; i++)
+		largest = (unsigned)list[i] > largest ? (unsigned)list[i] : largest;
+	if (n)
+		check_index((long)largest > INT32_MAX ? -1 : (long)largest, limit, path, what);
+}
+
+/* The same for size_t indices. */
+static void check_sizes(const size_t *list, size_t n, size_t limit, const char *path, const char *what)
+{
+	size_t largest = 0;
+	for (size_t i = 0; i < n; i++)
+		largest = list[i] > largest ? list[i] : largest;
+	if (n && largest >= limit)
+		check_index(-1, limit, path, what);
+}
+
+/* Offsets at[0..n] ascending from 0 to total. */
+static void check_offsets(const size_t *at, size_t n, size_t total, const char *path, const char *what)
+{
+	if (at[0] != 0 || at[n] != total)
+		bad_image(path, what);
+	for (size_t i = 0; i < n; i++)
+		if (at[i + 1] < at[i])
+			bad_image(path, what);
+}
+
+void hmmimage_read(struct hmm_set *set, const char *path)
+{
+	struct mapfile *m = xmalloc(sizeof *m);
+	if (!mapfile_open(m, path))
+		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
+	struct image_header h;
+	if (m->size < sizeof h || memcmp(m->data, IMAGE_MAGIC, 8) != 0)
+		bad_image(path, "no image header");
+	memcpy(&h, m->data, sizeof h);
+	uint64_t hh = h.header_hash;
+	h.header_hash = 0;
+	if (hmmimage_hash(&h, sizeof h) != hh)
+		bad_image(path, "its header does not match its hash");
+	if (h.version != IMAGE_VERSION)
+		die_input(path, 0, "model image version %u (this iface-align reads version %d): run 'make models' or iface-mkmodel again",
+		          h.version, IMAGE_VERSION);
+	if (h.byte_order != IMAGE_BYTE_ORDER || h.size_of_size_t != sizeof(size_t) || h.size_of_int != sizeof(int)
+	    || h.size_of_bool != sizeof(bool) || h.size_of_float != sizeof(float))
+		die_input(path, 0, "the model image was compiled on another kind of machine: compile it here (iface-mkmodel)");
+	size_t hsize = (size_t)h.sec_off[0];
+	uint64_t end = h.sec_off[NSEC - 1] + h.sec_len[NSEC - 1];
+	if (end < h.sec_off[NSEC - 1] || end > m->size)
+		bad_image(path, "the file ends before its last section: truncated");
+	size_t tab = (size_t)h.sec_off[SEC_STATE];
+	if (hsize < sizeof h || tab < hsize || tab > m->size || hmmimage_hash(m->data + tab, m->size - tab) != h.table_hash)
+		bad_image(path, "its table does not match its hash");
+	if (hmmimage_hash(m->data + hsize, tab - hsize) != h.param_hash)
+		bad_image(path, "its gaussians do not match their hash");
+	size_t dim = (size_t)h.dim, gcap = (size_t)h.gauss_cap;
+	if (h.dim <= 0 || h.dim > 1024 || gcap % HMM_BLOCK || h.ngauss > gcap || h.tmix < 0 || h.tmix > HMM_TMIX_MAX
+	    || h.nmodels == 0 || h.nstates > UINT32_MAX || h.nmodels > UINT32_MAX || h.nlogical > UINT32_MAX
+	    || h.ntrans > UINT32_MAX || h.ncodebooks > UINT32_MAX || gcap > UINT32_MAX)
+		bad_image(path, "impossible counts");
+
+	hmm_init(set, path);
+	set->image = m;
+	memcpy(set->frontend, h.frontend, sizeof set->frontend);
+	set->frontend[sizeof set->frontend - 1] = 0;
+	set->param_kind = h.param_kind;
+	set->dim = h.dim;
+	set->has_analysis = h.flags & IMG_ANALYSIS;
+	set->analysis = h.analysis;
+	set->tied_mixture = h.flags & IMG_TIED;
+	set->tmix = h.tmix;
+	set->ngauss = (size_t)h.ngauss;
+	set->gauss_cap = gcap;
+	set->gconst = (float *)section(&h, m, path, SEC_GCONST, gcap, sizeof(float));
+	set->bmean = (float *)section(&h, m, path, SEC_BMEAN, gcap * dim, sizeof(float));
+	set->bivar = (float *)section(&h, m, path, SEC_BIVAR, gcap * dim, sizeof(float));
+	const char *pool = section(&h, m, path, SEC_POOL, 0, 0);
+	size_t pool_len = (size_t)h.sec_len[SEC_POOL];
+	if (pool_len == 0 || pool[pool_len - 1] != 0)
+		bad_image(path, "the names do not end");
+
+	size_t ns = (size_t)h.nstates;
+	const struct image_state *st = section(&h, m, path, SEC_STATE, ns, sizeof *st);
+	size_t ncomp = (size_t)h.sec_len[SEC_COMP_GAUSS] / sizeof(int);
+	const int *cg = section(&h, m, path, SEC_COMP_GAUSS, ncomp, sizeof(int));
+	const float *cw = section(&h, m, path, SEC_COMP_LOGW, ncomp, sizeof(float));
+	check_indices(cg, ncomp, set->ngauss, path, "a component's gaussian");
+	set->nstates = set->states_cap = ns;
+	set->states = xcalloc(ns + 1, sizeof *set->states);
+	for (size_t i = 0; i < ns; i++) {
+		if (st[i].ncomp <= 0 || st[i].comp_at > ncomp || (size_t)st[i].ncomp > ncomp - st[i].comp_at)
+			bad_image(path, "a state's components out of range");
+		if (st[i].codebook >= 0 && (size_t)st[i].codebook >= h.ncodebooks)
+			bad_image(path, "a state's codebook out of range");
+		set->states[i] = (struct hmm_state){ (char *)pool_name(pool, pool_len, st[i].name, path), st[i].codebook,
+		                                      st[i].ascending != 0, st[i].ncomp, (int *)cg + st[i].comp_at,
+		                                      (float *)cw + st[i].comp_at };
+	}
+
+	size_t ncb = (size_t)h.ncodebooks;
+	set->ncodebooks = set->codebooks_cap = ncb;
+	if (ncb) {
+		set->codebook_at = (size_t *)section(&h, m, path, SEC_CB_AT, ncb + 1, sizeof(size_t));
+		size_t ncg = (size_t)h.sec_len[SEC_CB_GAUSS] / sizeof(int);
+		set->codebook_gauss = (int *)section(&h, m, path, SEC_CB_GAUSS, ncg, sizeof(int));
+		check_offsets(set->codebook_at, ncb, ncg, path, "the codebooks' offsets");
+		check_indices(set->codebook_gauss, ncg, set->ngauss, path, "a codebook's gaussian");
+	}
+	set->codebook_block_at = (size_t *)section(&h, m, path, SEC_CB_BLOCK_AT, ncb + 1, sizeof(size_t));
+	size_t ncbb = (size_t)h.sec_len[SEC_CB_BLOCK] / sizeof(size_t);
+	set->codebook_block = (size_t *)section(&h, m, path, SEC_CB_BLOCK, ncbb, sizeof(size_t));
+	check_offsets(set->codebook_block_at, ncb, ncbb, path, "the codebooks' blocks");
+	set->codebook_dense = (bool *)section(&h, m, path, SEC_CB_DENSE, ncb, sizeof(bool));
+	set->state_block_at = (size_t *)section(&h, m, path, SEC_ST_BLOCK_AT, ns + 1, sizeof(size_t));
+	size_t nsb = (size_t)h.sec_len[SEC_ST_BLOCK] / sizeof(size_t);
+	set->state_block = (size_t *)section(&h, m, path, SEC_ST_BLOCK, nsb, sizeof(size_t));
+	check_offsets(set->state_block_at, ns, nsb, path, "the states' blocks");
+	check_sizes(set->state_block, nsb, gcap / HMM_BLOCK, path, "a state's block");
+	check_sizes(set->codebook_block, ncbb, gcap / HMM_BLOCK, path, "a codebook's block");
+	for (size_t i = 0; i < ncb; i++)   /* a dense codebook is read by blocks: they must be its own */
+		if (set->codebook_dense[i] && (set->codebook_at[i + 1] - set->codebook_at[i]) % HMM_BLOCK)
+			bad_image(path, "a codebook's flag");
+
+	size_t nt = (size_t)h.ntrans, np = (size_t)h.sec_len[SEC_TRANS_P] / sizeof(float);
+	const struct image_trans *tr = section(&h, m, path, SEC_TRANS, nt, sizeof *tr);
+	const float *tp = section(&h, m, path, SEC_TRANS_P, np, sizeof(float));
+	set->ntrans = set->trans_cap = nt;
+	set->trans = xcalloc(nt + 1, sizeof *set->trans);
+	for (size_t i = 0; i < nt; i++) {
+		if (tr[i].n < 3 || tr[i].n > 64 || tr[i].p_at > np || (size_t)tr[i].n * (size_t)tr[i].n > np - tr[i].p_at)
+			bad_image(path, "a transition matrix out of range");
+		set->trans[i] = (struct hmm_trans){ (char *)pool_name(pool, pool_len, tr[i].name, path), tr[i].n,
+		                                     (float *)tp + tr[i].p_at };
+	}
+
+	size_t nm = (size_t)h.nmodels, nms = (size_t)h.sec_len[SEC_MODEL_STATE] / sizeof(int);
+	const struct image_model *mo = section(&h, m, path, SEC_MODEL, nm, sizeof *mo);
+	const int *ms = section(&h, m, path, SEC_MODEL_STATE, nms, sizeof(int));
+	check_indices(ms, nms, ns, path, "an HMM's state");
+	set->nmodels = set->models_cap = nm;
+	set->models = xcalloc(nm + 1, sizeof *set->models);
+	for (size_t i = 0; i < nm; i++) {
+		if (mo[i].n < 3 || mo[i].n > 64 || mo[i].state_at > nms || (size_t)mo[i].n - 2 > nms - mo[i].state_at)
+			bad_image(path, "an HMM's states out of range");
+		check_index(mo[i].trans, nt, path, "an HMM's transitions");
+		if (set->trans[mo[i].trans].n != mo[i].n)
+			bad_image(path, "an HMM's transition matrix of the wrong size");
+		const char *name = pool_name(pool, pool_len, mo[i].name, path);
+		if (!name)
+			bad_image(path, "an HMM without a name");
+		set->models[i] = (struct hmm_model){ (char *)name, mo[i].n, (int *)ms + mo[i].state_at, mo[i].trans };
+	}
+
+	size_t nl = (size_t)h.nlogical;
+	const struct image_logical *lg = section(&h, m, path, SEC_LOGICAL, nl, sizeof *lg);
+	for (size_t i = 0; i < nl; i++) {
+		check_index(lg[i].model, nm, path, "a logical name's HMM");
+		if (!pool_name(pool, pool_len, lg[i].name, path))
+			bad_image(path, "a logical name without a name");
+	}
+	set->ltab = (const struct hmm_ltab *)lg;
+	set->ltab_pool = pool;
+	set->nlogical = nl;
+}
+
+/* How source k recorded in the image compares with the file at full: 0
+ * the same, 1 another file, -1 unreadable (errno set).  Without thorough,
+ * a file of the recorded size and modification time is taken as the same
+ * (no hash: start-up stays short); otherwise its bytes are hashed. */
+static int source_differs(const struct image_source *src, const char *full, bool thorough)
+{
+	struct stat st;
+	if (stat(full, &st) != 0)
+		return -1;
+	if ((uint64_t)st.st_size != src->size)
+		return 1;
+	if (!thorough && (int64_t)st.st_mtim.tv_sec == src->mtime_sec && (int64_t)st.st_mtim.tv_nsec == src->mtime_nsec)
+		return 0;
+	struct mapfile mf;
+	if (!mapfile_open(&mf, full))
+		return -1;
+	int differs = hmmimage_hash(mf.data, mf.size) != src->hash;
+	mapfile_close(&mf);
+	return differs;
+}
+
+/* Source k's recorded name, as a path from here (beside the image or as recorded). */
+static char *source_path(const struct hmm_set *set, const struct image_source *src, const char *image_path)
+{
+	const char *name = set->ltab_pool + src->name;
+	if (name[0] == '/')
+		return xstrdup(name);
+	char *dir = path_dirname(image_path), *full = path_join(dir, name);
+	free(dir);
+	return full;
+}
+
+static const char *const source_kind[2] = { "model", "logical list" };
+
+/* The image's header as written (the set maps it). */
+static const struct image_header *header_of(const struct hmm_set *set)
+{
+	return (const struct image_header *)set->image->data;
+}
+
+void hmmimage_verify_sources(const struct hmm_set *set, const char *path, const char *want_model)
+{
+	const struct image_header *h = header_of(set);
+	if (want_model) {   /* the image beside the model named: it must be that model's */
+		const char *base = strrchr(want_model, '/');
+		base = base ? base + 1 : want_model;
+		const char *rec = h->source[0].name == NO_NAME ? "" : set->ltab_pool + h->source[0].name;
+		const char *rec_base = strrchr(rec, '/');
+		rec_base = rec_base ? rec_base + 1 : rec;
+		if (strcmp(base, rec_base) != 0)
+			die_input(path, 0, "this model image was compiled from another model (%s), not %s: run 'make models' or iface-mkmodel again",
+			          rec[0] ? rec : "unknown", want_model);
+	}
+	for (int k = 0; k < 2; k++) {
+		const struct image_source *src = &h->source[k];
+		if (src->name == NO_NAME)
+			continue;
+		char *full = source_path(set, src, path);
+		int d = source_differs(src, full, false);
+		if (d > 0)
+			die_input(path, 0, "this model image was compiled from another %s than %s: run 'make models' or iface-mkmodel again",
+			          source_kind[k], full);
+		free(full);   /* an unreadable source: the image alone (an installed copy) */
+	}
+}
+
+bool hmmimage_check(const char *path, char *msg, size_t msg_size)
+{
+	struct hmm_set set;
+	hmmimage_read(&set, path);
+	const struct image_header *h = header_of(&set);
+	bool ok = true;
+	for (int k = 0; k < 2 && ok; k++) {
+		const struct image_source *src = &h->source[k];
+		if (src->name == NO_NAME)
+			continue;
+		char *full = source_path(&set, src, path);
+		int d = source_differs(src, full, true);
+		if (d < 0)
+			snprintf(msg, msg_size, "%s: its %s %s cannot be read (%s)", path, source_kind[k], full, strerror(errno));
+		else if (d > 0)
+			snprintf(msg, msg_size, "%s was compiled from another %s than %s (run 'make models' or iface-mkmodel again)",
+			         path, source_kind[k], full);
+		ok = d == 0;
+		free(full);
+	}
+	hmm_free(&set);
+	return ok;
+}

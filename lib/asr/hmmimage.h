@@ -1,0 +1,64 @@
+/* hmmimage.h - the compiled image of an acoustic model (iface-mkmodel):
+ * the in-memory set of hmm.h written out as it lies in memory, with its
+ * logical names already sorted, so that iface-align maps the file instead
+ * of parsing a binhmm and a text list (the segmentation kit's triphone
+ * model: ~30 ms to parse its 2.9 MB binhmm and 21,424 logicalTri lines,
+ * well under a millisecond to map; man/iface-mkmodel.1).
+ *
+ * Format ("# iface-hmm-image 1", man/iface-formats.5): a header of fixed
+ * size (magic "IFACEHMM", version, the byte order and type sizes of the
+ * machine that wrote it, the set's scalars and counts, each section's
+ * offset and length, the sources' names with their size and 64-bit hash,
+ * a hash of the gaussians' parameters and one of the rest), then the
+ * sections, each aligned
+ * to 64 bytes: the gaussians (gconst, blocked means and inverse
+ * variances), the states' components, the codebooks, the blocks each state
+ * and codebook computes, the transition matrices, the HMMs, the logical
+ * names (name offset and model, sorted by name) and a pool of
+ * NUL-terminated names.  Native byte order and type sizes: an image from a
+ * machine of another kind is refused (compile it there).
+ *
+ * Reading checks the header, every section against the file, the hashes
+ * (0.3 ms for the triphone image's 4.2 MB) and every index and name
+ * offset against its table, so that a truncated or corrupt image is
+ * refused with one line (exit 2) and never read out of bounds.  The sources' sizes, modification times and
+ * hashes are recorded: at start-up an image whose source lies where it
+ * was compiled from must still match it (size and time, the hash when the
+ * time differs), or it is refused; hmmimage_check hashes them always
+ * (iface-mkmodel --check, make models).
+ */
+#ifndef IFACE_HMMIMAGE_H
+#define IFACE_HMMIMAGE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "asr/hmm.h"
+
+#define HMMIMAGE_SUFFIX ".ifhmm"
+
+/* True when the file starts with the image's magic. */
+bool hmmimage_sniff(const char *path);
+/* Write the finished set (read from model_path, its logical names from
+ * list_path or NULL) as an image at out (atomically). */
+void hmmimage_write(const struct hmm_set *set, const char *model_path, const char *list_path, const char *out);
+/* Map an image into set (dies with one line, exit 2, on a bad one). */
+void hmmimage_read(struct hmm_set *set, const char *path);
+/* Refuse (one line, exit 2) a mapped image whose sources, where they lie,
+ * are no longer the files it was compiled from; with want_model, also one
+ * compiled from another model than that (the image found beside it). */
+void hmmimage_verify_sources(const struct hmm_set *set, const char *path, const char *want_model);
+/* path with its extension (after the last '/') replaced by
+ * HMMIMAGE_SUFFIX, malloc'd: where a model's compiled image lies. */
+char *hmmimage_path_for(const char *model_path);
+/* Whether the image's sources (found beside it, or at the names it
+ * records) are still the files it was compiled from: true, or false with
+ * why in msg (one line). */
+bool hmmimage_check(const char *path, char *msg, size_t msg_size);
+/* The 64-bit hash of the images and their sources' bytes: four
+ * interleaved lanes of 8-byte words, each a multiply, rotate and multiply
+ * (the rounds of xxHash64, 32 bytes a step), joined with the length and
+ * the tail bytes.  Detects damage, not tampering. */
+uint64_t hmmimage_hash(const void *data, size_t n);
+
+#endif
