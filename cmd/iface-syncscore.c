@@ -1,6 +1,6 @@
 /* iface-syncscore - lip-sync accuracy of phoneme streams against reference
  * ones: vowel-onset correct-% in [-125 ms, +45 ms], mean absolute error and
- * share within 20 ms (DESIGN.md "Measuring").  See man/iface-syncscore.1. */
+ * share within 20 ms (doc/design.md "Measuring").  See man/iface-syncscore.1. */
 #include <stdio.h>
 
 #include "anim/syncscore.h"

@@ -1,5 +1,5 @@
 /* pfdenoise.h - non-stationary noise suppression by particle filter
- * (after Fujimoto & Nakamura 2006; paper §3, DESIGN.md "iface-denoise").
+ * (after Fujimoto & Nakamura 2006; paper §3, doc/design.md "iface-denoise").
  *
  * Every 10 ms frame the noise log-mel spectrum n_t (24 bands) is tracked by
  * particles.  Each particle carries a noise vector n and its Polyak average
