@@ -34,114 +34,147 @@ static double nice_step(double range, int ticks)
 	return (n < 1.5 ? 1 : n < 3.5 ? 2 : n < 7.5 ? 5 : 10) * mag;
 }
 
-static void draw_panel(cairo_t *cr, const struct key_seq *keys, const char *title,
-                       double x0, double y0, double w, double h, double from, double to, double fps)
-{
-	double left = x0 + 60, right = x0 + w - 90, top = y0 + 28, bottom = y0 + h - 36;
-	double pw = right - left, ph = bottom - top;
-#define X(t) (left + ((t) - from) / (to - from) * pw)
-#define Y(v) (bottom - (v) * ph)
-	cairo_set_source_rgb(cr, 0, 0, 0);
-	cairo_set_font_size(cr, 13);
-	cairo_move_to(cr, left, y0 + 18);
-	cairo_show_text(cr, title);
+/* One panel's frame: the plotted rectangle and the time span it shows. */
+struct panel {
+	double left, right, top, bottom, pw, ph;
+	double from, to;
+};
 
-	/* pale blue bands over the silences held closed (between hold keys) */
+static double panel_x(const struct panel *p, double t) { return p->left + (t - p->from) / (p->to - p->from) * p->pw; }
+static double panel_y(const struct panel *p, double v) { return p->bottom - v * p->ph; }
+
+/* pale blue bands over the silences held closed (between hold keys) */
+static void draw_silence_bands(cairo_t *cr, const struct panel *p, const struct key_seq *keys)
+{
 	cairo_set_source_rgba(cr, 0.55, 0.75, 0.95, 0.3);
 	for (size_t k = 0; k + 1 < keys->count; k++) {
-		double a = fmax(keys->keys[k].time, from), b = fmin(keys->keys[k + 1].time, to);
+		double a = fmax(keys->keys[k].time, p->from), b = fmin(keys->keys[k + 1].time, p->to);
 		if (keys->keys[k].hold && keys->keys[k + 1].hold && b > a)
-			cairo_rectangle(cr, X(a), top, X(b) - X(a), ph);
+			cairo_rectangle(cr, panel_x(p, a), p->top, panel_x(p, b) - panel_x(p, a), p->ph);
 	}
 	cairo_fill(cr);
+}
 
-	/* grey bars at the keys (the paper's grey rectangles) */
+/* grey bars at the keys (the paper's grey rectangles) */
+static void draw_key_bars(cairo_t *cr, const struct panel *p, const struct key_seq *keys)
+{
 	cairo_set_source_rgba(cr, 0.5, 0.5, 0.5, 0.25);
 	for (size_t k = 0; k < keys->count; k++) {
 		double t = keys->keys[k].time;
-		if (t < from || t > to)
+		if (t < p->from || t > p->to)
 			continue;
-		cairo_rectangle(cr, X(t) - 2, top, 4, ph);
+		cairo_rectangle(cr, panel_x(p, t) - 2, p->top, 4, p->ph);
 	}
 	cairo_fill(cr);
+}
 
-	/* axes and grid */
+/* the weight grid with its labels, the time axis in seconds and frames,
+ * and the panel's border */
+static void draw_axes(cairo_t *cr, const struct panel *p, double fps)
+{
 	cairo_set_line_width(cr, 1);
 	cairo_set_font_size(cr, 10);
 	for (double v = 0; v <= 1.0001; v += 0.25) {
 		cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-		cairo_move_to(cr, left, Y(v));
-		cairo_line_to(cr, right, Y(v));
+		cairo_move_to(cr, p->left, panel_y(p, v));
+		cairo_line_to(cr, p->right, panel_y(p, v));
 		cairo_stroke(cr);
 		char label[16];
 		snprintf(label, sizeof label, "%.2f", v);
 		cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-		cairo_move_to(cr, left - 34, Y(v) + 4);
+		cairo_move_to(cr, p->left - 34, panel_y(p, v) + 4);
 		cairo_show_text(cr, label);
 	}
-	double step = nice_step(to - from, 10);
-	for (double t = ceil(from / step) * step; t <= to + 1e-9; t += step) {
+	double step = nice_step(p->to - p->from, 10);
+	for (double t = ceil(p->from / step) * step; t <= p->to + 1e-9; t += step) {
 		char label[48];
 		snprintf(label, sizeof label, "%.2fs / %.0f", t, t * fps);
 		cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-		cairo_move_to(cr, X(t), bottom);
-		cairo_line_to(cr, X(t), bottom + 4);
+		cairo_move_to(cr, panel_x(p, t), p->bottom);
+		cairo_line_to(cr, panel_x(p, t), p->bottom + 4);
 		cairo_stroke(cr);
-		cairo_move_to(cr, X(t) - 22, bottom + 16);
+		cairo_move_to(cr, panel_x(p, t) - 22, p->bottom + 16);
 		cairo_show_text(cr, label);
 	}
-	cairo_move_to(cr, right - 80, bottom + 30);
+	cairo_move_to(cr, p->right - 80, p->bottom + 30);
 	cairo_show_text(cr, "time (s / frame)");
-	cairo_rectangle(cr, left, top, pw, ph);
+	cairo_rectangle(cr, p->left, p->top, p->pw, p->ph);
 	cairo_stroke(cr);
+}
 
-	/* phone labels at the keys (a silence's second hold key is not
-	 * labelled again) */
+/* phone labels at the keys (a silence's second hold key is not labelled
+ * again) */
+static void draw_phone_labels(cairo_t *cr, const struct panel *p, const struct key_seq *keys)
+{
 	cairo_set_font_size(cr, 9);
 	cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
 	for (size_t k = 0; k < keys->count; k++) {
 		double t = keys->keys[k].time;
-		if (t < from || t > to)
+		if (t < p->from || t > p->to)
 			continue;
 		if (k > 0 && keys->keys[k].hold && keys->keys[k - 1].hold && !strcmp(keys->keys[k].phone, keys->keys[k - 1].phone))
 			continue;
-		cairo_move_to(cr, X(t) + 2, top + 10 + 10 * (k % 2));
+		cairo_move_to(cr, panel_x(p, t) + 2, p->top + 10 + 10 * (k % 2));
 		cairo_show_text(cr, keys->keys[k].phone);
 	}
+}
 
-	/* curves: exact, since interpolation between keys is linear */
+/* curves: exact, since interpolation between keys is linear */
+static void draw_curves(cairo_t *cr, const struct panel *p, const struct key_seq *keys)
+{
 	cairo_save(cr);
-	cairo_rectangle(cr, left, top - 2, pw, ph + 4);
+	cairo_rectangle(cr, p->left, p->top - 2, p->pw, p->ph + 4);
 	cairo_clip(cr);
 	cairo_set_line_width(cr, 2);
 	for (int s = 0; s < keys->nshapes; s++) {
 		const double *c = palette[s % NCOLOURS];
 		cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 		double w0[MAX_SHAPES];
-		keys_at(keys, from, w0);
-		cairo_move_to(cr, X(from), Y(w0[s]));
+		keys_at(keys, p->from, w0);
+		cairo_move_to(cr, panel_x(p, p->from), panel_y(p, w0[s]));
 		for (size_t k = 0; k < keys->count; k++)
-			if (keys->keys[k].time > from && keys->keys[k].time < to)
-				cairo_line_to(cr, X(keys->keys[k].time), Y(keys->keys[k].w[s]));
-		keys_at(keys, to, w0);
-		cairo_line_to(cr, X(to), Y(w0[s]));
+			if (keys->keys[k].time > p->from && keys->keys[k].time < p->to)
+				cairo_line_to(cr, panel_x(p, keys->keys[k].time), panel_y(p, keys->keys[k].w[s]));
+		keys_at(keys, p->to, w0);
+		cairo_line_to(cr, panel_x(p, p->to), panel_y(p, w0[s]));
 		cairo_stroke(cr);
 	}
 	cairo_restore(cr);
+}
 
-	/* legend */
+/* a colour swatch and the name of every shape, right of the panel */
+static void draw_legend(cairo_t *cr, const struct panel *p, const struct key_seq *keys)
+{
 	cairo_set_font_size(cr, 12);
 	for (int s = 0; s < keys->nshapes; s++) {
 		const double *c = palette[s % NCOLOURS];
 		cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-		cairo_rectangle(cr, right + 14, top + 18 * s + 2, 16, 4);
+		cairo_rectangle(cr, p->right + 14, p->top + 18 * s + 2, 16, 4);
 		cairo_fill(cr);
 		cairo_set_source_rgb(cr, 0, 0, 0);
-		cairo_move_to(cr, right + 36, top + 18 * s + 8);
+		cairo_move_to(cr, p->right + 36, p->top + 18 * s + 8);
 		cairo_show_text(cr, keys->shapes[s]);
 	}
-#undef X
-#undef Y
+}
+
+/* One stream's panel in the rectangle (x0, y0, w, h), showing [from, to]. */
+static void draw_panel(cairo_t *cr, const struct key_seq *keys, const char *title,
+                       double x0, double y0, double w, double h, double from, double to, double fps)
+{
+	struct panel p = { .left = x0 + 60, .right = x0 + w - 90, .top = y0 + 28, .bottom = y0 + h - 36,
+	                   .from = from, .to = to };
+	p.pw = p.right - p.left;
+	p.ph = p.bottom - p.top;
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	cairo_set_font_size(cr, 13);
+	cairo_move_to(cr, p.left, y0 + 18);
+	cairo_show_text(cr, title);
+	draw_silence_bands(cr, &p, keys);
+	draw_key_bars(cr, &p, keys);
+	draw_axes(cr, &p, fps);
+	draw_phone_labels(cr, &p, keys);
+	draw_curves(cr, &p, keys);
+	draw_legend(cr, &p, keys);
 }
 
 void plot_keys_png(const struct key_seq *streams, const char *const *titles, int count,

@@ -265,96 +265,150 @@ static void put_chunk(FILE *out, const char *data, size_t size, uint32_t type, c
 		fputc(pad, out);
 }
 
-void glb_write(FILE *out, const struct character *ch, const struct key_seq *keys, double duration)
-{
-	const uint32_t one = 1;
-	if (*(const unsigned char *)&one != 1)
-		die("the glTF writer needs a little-endian host");
-	int ns = keys->nshapes, shape[MAX_SHAPES];
-	for (int s = 0; s < ns; s++) {
-		shape[s] = character_shape_index(ch, keys->shapes[s]);
-		if (shape[s] < 0)
-			die_input(ch->dir, 0, "character '%s' has no shape '%s' (the key stream's shapes must all be in character.conf's 'shapes')",
-			          ch->name, keys->shapes[s]);
-	}
-	const struct obj_mesh *m = &ch->neutral;
-	size_t ncorners = 3 * m->ntriangles;
+/* The neutral mesh as glTF wants it: one vertex per distinct (position,
+ * texture coordinate, normal) corner, triangles as indices into them, and
+ * their attributes (normals unit length, v flipped to glTF's top-left
+ * origin; uv NULL when the OBJ has no texture coordinates). */
+struct glb_mesh {
+	size_t ncorners, nv;
+	uint32_t *indices;          /* ncorners */
+	struct obj_corner *verts;   /* nv, the corner each vertex stands for */
+	float *pos, *nrm, *uv;      /* 3, 3, 2 per vertex */
+};
 
-	/* unique vertices */
+static void unique_vertices(const struct obj_mesh *m, struct glb_mesh *g)
+{
+	g->ncorners = 3 * m->ntriangles;
 	struct vertex_map map = { 0 };
-	for (map.cap = 16; map.cap < 2 * ncorners; map.cap *= 2)
+	for (map.cap = 16; map.cap < 2 * g->ncorners; map.cap *= 2)
 		;
 	map.keys = xmalloc(sizeof *map.keys * map.cap);
 	map.index = xmalloc(sizeof *map.index * map.cap);
 	memset(map.index, 0xff, sizeof *map.index * map.cap);
-	uint32_t *indices = xmalloc(sizeof *indices * ncorners);
-	struct obj_corner *verts = xmalloc(sizeof *verts * ncorners);
-	size_t nv = 0;
-	for (size_t i = 0; i < ncorners; i++) {
+	g->indices = xmalloc(sizeof *g->indices * g->ncorners);
+	g->verts = xmalloc(sizeof *g->verts * g->ncorners);
+	g->nv = 0;
+	for (size_t i = 0; i < g->ncorners; i++) {
 		struct obj_corner c = m->corners[i];
 		if (m->ntexcoords == 0)
 			c.vt = -1;
 		size_t s = corner_slot(&map, c);
 		if (map.index[s] == UINT32_MAX) {
 			map.keys[s] = c;
-			map.index[s] = (uint32_t)nv;
-			verts[nv++] = c;
+			map.index[s] = (uint32_t)g->nv;
+			g->verts[g->nv++] = c;
 		}
-		indices[i] = map.index[s];
+		g->indices[i] = map.index[s];
 	}
+	free(map.keys);
+	free(map.index);
+}
+
+static void vertex_attributes(const struct obj_mesh *m, struct glb_mesh *g)
+{
+	size_t nv = g->nv;
 	float *smooth = smooth_normals(m);
-	float *pos = xmalloc(sizeof *pos * 3 * nv), *nrm = xmalloc(sizeof *nrm * 3 * nv);
-	float *uv = m->ntexcoords ? xmalloc(sizeof *uv * 2 * nv) : NULL;
+	g->pos = xmalloc(sizeof *g->pos * 3 * nv);
+	g->nrm = xmalloc(sizeof *g->nrm * 3 * nv);
+	g->uv = m->ntexcoords ? xmalloc(sizeof *g->uv * 2 * nv) : NULL;
 	for (size_t i = 0; i < nv; i++) {
-		const struct obj_corner *c = &verts[i];
-		memcpy(pos + 3 * i, m->positions + 3 * (size_t)c->v, 3 * sizeof *pos);
-		memcpy(nrm + 3 * i, c->vn >= 0 ? m->normals + 3 * (size_t)c->vn : smooth + 3 * (size_t)c->v, 3 * sizeof *nrm);
-		normalize3(nrm + 3 * i);
-		if (uv) {
-			uv[2 * i] = c->vt >= 0 ? m->texcoords[2 * (size_t)c->vt] : 0;
-			uv[2 * i + 1] = 1 - (c->vt >= 0 ? m->texcoords[2 * (size_t)c->vt + 1] : 0);
+		const struct obj_corner *c = &g->verts[i];
+		memcpy(g->pos + 3 * i, m->positions + 3 * (size_t)c->v, 3 * sizeof *g->pos);
+		memcpy(g->nrm + 3 * i, c->vn >= 0 ? m->normals + 3 * (size_t)c->vn : smooth + 3 * (size_t)c->v, 3 * sizeof *g->nrm);
+		normalize3(g->nrm + 3 * i);
+		if (g->uv) {
+			g->uv[2 * i] = c->vt >= 0 ? m->texcoords[2 * (size_t)c->vt] : 0;
+			g->uv[2 * i + 1] = 1 - (c->vt >= 0 ? m->texcoords[2 * (size_t)c->vt + 1] : 0);
 		}
 	}
+	free(smooth);
+}
 
-	struct builder b = { 0 };
-	b.bin = open_memstream(&b.data, &b.size);
-	if (!b.bin)
-		die_errno("cannot allocate the glTF buffer");
-	int a_pos = add_accessor(&b, pos, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, true);
-	int a_nrm = add_accessor(&b, nrm, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, false);
-	int a_uv = uv ? add_accessor(&b, uv, nv, 2, GL_FLOAT, GL_ARRAY_BUFFER, false) : -1;
-	int a_target[MAX_SHAPES];
-	float *delta = xmalloc(sizeof *delta * 3 * nv);
-	for (int s = 0; s < ns; s++) {
-		for (size_t i = 0; i < nv; i++)
-			memcpy(delta + 3 * i, ch->deltas[shape[s]] + 3 * (size_t)verts[i].v, 3 * sizeof *delta);
-		a_target[s] = add_target(&b, delta, nv);
+static void glb_mesh_free(struct glb_mesh *g)
+{
+	free(g->uv);
+	free(g->nrm);
+	free(g->pos);
+	free(g->verts);
+	free(g->indices);
+}
+
+/* The character's shape index of every key-stream shape (all must exist). */
+static void key_shapes(const struct character *ch, const struct key_seq *keys, int *shape)
+{
+	for (int s = 0; s < keys->nshapes; s++) {
+		shape[s] = character_shape_index(ch, keys->shapes[s]);
+		if (shape[s] < 0)
+			die_input(ch->dir, 0, "character '%s' has no shape '%s' (the key stream's shapes must all be in character.conf's 'shapes')",
+			          ch->name, keys->shapes[s]);
 	}
-	int a_idx = add_accessor(&b, indices, ncorners, 1, GL_UNSIGNED_INT, GL_ELEMENT_ARRAY_BUFFER, false);
-	struct samples smp;
-	make_samples(keys, duration, &smp);
-	int a_in = add_accessor(&b, smp.t, smp.count, 1, GL_FLOAT, 0, true);
-	int a_out = add_accessor(&b, smp.w, smp.count * (size_t)ns, 1, GL_FLOAT, 0, false);
-	if (fflush(b.bin) != 0)
+}
+
+/* The accessors of the file, in the order the BIN chunk holds their data. */
+struct glb_accessors { int pos, nrm, uv, target[MAX_SHAPES], idx, in, out; };
+
+static void build_buffer(struct builder *b, const struct character *ch, const struct key_seq *keys, const int *shape,
+                         const struct glb_mesh *g, const struct samples *smp, struct glb_accessors *a)
+{
+	size_t nv = g->nv;
+	b->bin = open_memstream(&b->data, &b->size);
+	if (!b->bin)
+		die_errno("cannot allocate the glTF buffer");
+	a->pos = add_accessor(b, g->pos, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, true);
+	a->nrm = add_accessor(b, g->nrm, nv, 3, GL_FLOAT, GL_ARRAY_BUFFER, false);
+	a->uv = g->uv ? add_accessor(b, g->uv, nv, 2, GL_FLOAT, GL_ARRAY_BUFFER, false) : -1;
+	float *delta = xmalloc(sizeof *delta * 3 * nv);
+	for (int s = 0; s < keys->nshapes; s++) {
+		for (size_t i = 0; i < nv; i++)
+			memcpy(delta + 3 * i, ch->deltas[shape[s]] + 3 * (size_t)g->verts[i].v, 3 * sizeof *delta);
+		a->target[s] = add_target(b, delta, nv);
+	}
+	free(delta);
+	a->idx = add_accessor(b, g->indices, g->ncorners, 1, GL_UNSIGNED_INT, GL_ELEMENT_ARRAY_BUFFER, false);
+	a->in = add_accessor(b, smp->t, smp->count, 1, GL_FLOAT, 0, true);
+	a->out = add_accessor(b, smp->w, smp->count * (size_t)keys->nshapes, 1, GL_FLOAT, 0, false);
+	if (fflush(b->bin) != 0)
 		die_errno("cannot build the glTF buffer");
+}
 
-	char *json;
-	size_t json_size;
-	FILE *j = open_memstream(&json, &json_size);
-	if (!j)
-		die_errno("cannot allocate the glTF JSON");
-	write_json(j, &b, ch, keys, a_pos, a_nrm, a_uv, a_target, a_idx, a_in, a_out, duration);
-	fclose(j);
-	fclose(b.bin);
-
-	size_t total = 12 + 8 + ((json_size + 3) & ~(size_t)3) + 8 + ((b.size + 3) & ~(size_t)3);
+/* The GLB container: the 12-byte header, the JSON chunk, the BIN chunk. */
+static void write_container(FILE *out, const char *json, size_t json_size, const char *bin, size_t bin_size)
+{
+	size_t total = 12 + 8 + ((json_size + 3) & ~(size_t)3) + 8 + ((bin_size + 3) & ~(size_t)3);
 	if (total > UINT32_MAX)
 		die_usage("the character is too large for one .glb file (%zu bytes)", total);
 	fwrite("glTF", 1, 4, out);
 	put_u32le(out, 2);
 	put_u32le(out, (uint32_t)total);
 	put_chunk(out, json, json_size, 0x4E4F534A, ' ');   /* "JSON" */
-	put_chunk(out, b.data, b.size, 0x004E4942, 0);      /* "BIN\0" */
+	put_chunk(out, bin, bin_size, 0x004E4942, 0);       /* "BIN\0" */
+}
+
+void glb_write(FILE *out, const struct character *ch, const struct key_seq *keys, double duration)
+{
+	const uint32_t one = 1;
+	if (*(const unsigned char *)&one != 1)
+		die("the glTF writer needs a little-endian host");
+	int shape[MAX_SHAPES];
+	key_shapes(ch, keys, shape);
+	struct glb_mesh g;
+	unique_vertices(&ch->neutral, &g);
+	vertex_attributes(&ch->neutral, &g);
+	struct samples smp;
+	make_samples(keys, duration, &smp);
+
+	struct builder b = { 0 };
+	struct glb_accessors a;
+	build_buffer(&b, ch, keys, shape, &g, &smp, &a);
+	char *json;
+	size_t json_size;
+	FILE *j = open_memstream(&json, &json_size);
+	if (!j)
+		die_errno("cannot allocate the glTF JSON");
+	write_json(j, &b, ch, keys, a.pos, a.nrm, a.uv, a.target, a.idx, a.in, a.out, duration);
+	fclose(j);
+	fclose(b.bin);
+	write_container(out, json, json_size, b.data, b.size);
 
 	free(json);
 	free(b.data);
@@ -362,13 +416,5 @@ void glb_write(FILE *out, const struct character *ch, const struct key_seq *keys
 	free(b.acc);
 	free(smp.t);
 	free(smp.w);
-	free(delta);
-	free(uv);
-	free(nrm);
-	free(pos);
-	free(smooth);
-	free(verts);
-	free(indices);
-	free(map.keys);
-	free(map.index);
+	glb_mesh_free(&g);
 }

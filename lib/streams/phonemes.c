@@ -89,95 +89,95 @@ static bool is_integer_token(const char *t)
 
 struct raw_line { double start, end; char *name; double score; bool has_score; long line; bool integers; };
 
-void phonemes_read(struct phone_seq *seq, const char *path)
-{
+/* The first pass's state: the lines as read, and what they say about the
+ * file (a native stream, a tab-separated label track, integer times). */
+struct phone_reader {
 	struct textin in;
-	textin_open(&in, path);
-	phonemes_init(seq);
-	seq->source = xstrdup(in.name);
+	bool native, first, tabs, all_integers;
+	struct raw_line *raw;
+	size_t nraw, rawcap;
+};
 
-	struct raw_line *raw = NULL;
-	size_t nraw = 0, rawcap = 0;
-	bool native = false, first = true, tabs = false, all_integers = true;
-	char *line;
-	while ((line = textin_next(&in))) {
-		if (first && !is_blank(line)) {
-			first = false;
-			if (line[0] == '#') {
-				char *t = trim(line + 1);
-				if (!strncmp(t, "iface-phonemes", 14)) {
-					if (strcmp(t, "iface-phonemes 1"))
-						die_input(in.name, in.line, "unsupported stream version '%s' (this program reads iface-phonemes 1)", t);
-					native = true;
-					continue;
-				}
-				if (!strncmp(t, "iface-", 6))
-					die_input(in.name, in.line, "'# %s' is not a phoneme stream header (expected '# iface-phonemes 1' or a label file)", t);
-			}
-		}
-		if (line[0] == '#') {
-			if (native && !strncmp(line, "# word ", 7))
-				read_word(seq, &in, line);
-			else if (native && is_meta_comment(line))
-				phonemes_add_meta(seq, "%s", trim(line + 1));
-			continue;
-		}
-		if (is_blank(line))
-			continue;
-		if (line[0] == '\\')          /* Audacity spectral-selection line */
-			continue;
-		if (strchr(line, '\t'))
-			tabs = true;
-		char *f[5];
-		int n = split_fields(line, f, 4);
-		if (n < 3)
-			die_input(in.name, in.line, "expected 'start end phone', got %d field%s", n, n == 1 ? "" : "s");
-		/* A 4th field is a score: in the native stream, and in HTK label
-		 * files ("start end name [score]"); Audacity labels may hold blanks. */
-		double score4;
-		bool label_score = !native && !tabs && n == 4 && parse_double(f[3], &score4);
-		if (n > (native ? 4 : 3) && !(tabs && !native) && !label_score)
-			die_input(in.name, in.line, "too many fields (expected 'start end phone [score]')");
-		struct raw_line r = { .line = in.line };
-		if (!parse_double(f[0], &r.start))
-			die_input(in.name, in.line, "start time '%s' is not a number", f[0]);
-		if (!parse_double(f[1], &r.end))
-			die_input(in.name, in.line, "end time '%s' is not a number", f[1]);
-		r.integers = is_integer_token(f[0]) && is_integer_token(f[1]);
-		if (!r.integers)
-			all_integers = false;
-		if (strlen(f[2]) >= PHONE_NAME_MAX)
-			die_input(in.name, in.line, "phone name '%.20s...' is too long", f[2]);
-		r.name = xstrdup(f[2]);
-		if (label_score) {
-			r.score = score4;
-			r.has_score = true;
-		} else if (native && n == 4) {
-			if (!parse_double(f[3], &r.score))
-				die_input(in.name, in.line, "score '%s' is not a number", f[3]);
-			r.has_score = true;
-		}
-		GROW(raw, rawcap, nraw + 1);
-		raw[nraw++] = r;
+/* The first non-blank line: a native header (true: the line is used up), an
+ * unknown iFACe header (an error), or the first line of a label file. */
+static bool read_header(struct phone_reader *rd, char *line)
+{
+	rd->first = false;
+	if (line[0] != '#')
+		return false;
+	char *t = trim(line + 1);
+	if (!strncmp(t, "iface-phonemes", 14)) {
+		if (strcmp(t, "iface-phonemes 1"))
+			die_input(rd->in.name, rd->in.line, "unsupported stream version '%s' (this program reads iface-phonemes 1)", t);
+		rd->native = true;
+		return true;
 	}
-	if (!nraw)
-		die_input(in.name, in.line > 0 ? in.line : 0, "empty phoneme stream (no phones)");
+	if (!strncmp(t, "iface-", 6))
+		die_input(rd->in.name, rd->in.line, "'# %s' is not a phoneme stream header (expected '# iface-phonemes 1' or a label file)", t);
+	return false;
+}
 
-	/* HTK label files count time in 100 ns units. */
-	double scale = !native && all_integers && raw[nraw - 1].end >= 10000 ? 1e-7 : 1.0;
+/* One "start end phone [score]" line into rd->raw. */
+static void read_phone_line(struct phone_reader *rd, char *line)
+{
+	const char *name = rd->in.name;
+	long ln = rd->in.line;
+	bool native = rd->native;
+	if (strchr(line, '\t'))
+		rd->tabs = true;
+	char *f[5];
+	int n = split_fields(line, f, 4);
+	if (n < 3)
+		die_input(name, ln, "expected 'start end phone', got %d field%s", n, n == 1 ? "" : "s");
+	/* A 4th field is a score: in the native stream, and in HTK label
+	 * files ("start end name [score]"); Audacity labels may hold blanks. */
+	double score4;
+	bool label_score = !native && !rd->tabs && n == 4 && parse_double(f[3], &score4);
+	if (n > (native ? 4 : 3) && !(rd->tabs && !native) && !label_score)
+		die_input(name, ln, "too many fields (expected 'start end phone [score]')");
+	struct raw_line r = { .line = ln };
+	if (!parse_double(f[0], &r.start))
+		die_input(name, ln, "start time '%s' is not a number", f[0]);
+	if (!parse_double(f[1], &r.end))
+		die_input(name, ln, "end time '%s' is not a number", f[1]);
+	r.integers = is_integer_token(f[0]) && is_integer_token(f[1]);
+	if (!r.integers)
+		rd->all_integers = false;
+	if (strlen(f[2]) >= PHONE_NAME_MAX)
+		die_input(name, ln, "phone name '%.20s...' is too long", f[2]);
+	r.name = xstrdup(f[2]);
+	if (label_score) {
+		r.score = score4;
+		r.has_score = true;
+	} else if (native && n == 4) {
+		if (!parse_double(f[3], &r.score))
+			die_input(name, ln, "score '%s' is not a number", f[3]);
+		r.has_score = true;
+	}
+	GROW(rd->raw, rd->rawcap, rd->nraw + 1);
+	rd->raw[rd->nraw++] = r;
+}
 
+/* The second pass: times in seconds (HTK label files count in 100 ns
+ * units), checked in order, gaps of label files as pauses.  Returns the
+ * last phone's end. */
+static double add_phones(struct phone_seq *seq, struct phone_reader *rd)
+{
+	const char *name = rd->in.name;
+	bool native = rd->native;
+	double scale = !native && rd->all_integers && rd->raw[rd->nraw - 1].end >= 10000 ? 1e-7 : 1.0;
 	double prev_end = 0;
-	for (size_t i = 0; i < nraw; i++) {
-		struct raw_line *r = &raw[i];
+	for (size_t i = 0; i < rd->nraw; i++) {
+		struct raw_line *r = &rd->raw[i];
 		double start = r->start * scale, end = r->end * scale;
 		if (start < 0)
-			die_input(in.name, r->line, "negative start time %.3f", start);
+			die_input(name, r->line, "negative start time %.3f", start);
 		if (end < start)
-			die_input(in.name, r->line, "end time %.3f is before start time %.3f", end, start);
+			die_input(name, r->line, "end time %.3f is before start time %.3f", end, start);
 		if (i > 0 && start < prev_end - 0.0005)
-			die_input(in.name, r->line, "start time %.3f is before the previous phone's end %.3f (times must not decrease)", start, prev_end);
+			die_input(name, r->line, "start time %.3f is before the previous phone's end %.3f (times must not decrease)", start, prev_end);
 		if (native && i > 0 && fabs(start - prev_end) > 0.0005)
-			die_input(in.name, r->line, "gap or overlap: phone starts at %.3f but the previous one ends at %.3f", start, prev_end);
+			die_input(name, r->line, "gap or overlap: phone starts at %.3f but the previous one ends at %.3f", start, prev_end);
 		if (!native && start > prev_end + 0.0005)
 			phonemes_add(seq, prev_end, start, "sp");   /* label tracks may leave gaps: a pause */
 		phonemes_add(seq, start, end, r->name);
@@ -188,11 +188,41 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		prev_end = end;
 		free(r->name);
 	}
-	free(raw);
-	if (seq->word_count && seq->words[seq->word_count - 1].end > prev_end + 0.0005)
-		die_input(in.name, seq->words[seq->word_count - 1].line, "word '%s' ends at %.3f, after the last phone (%.3f)",
-		          seq->words[seq->word_count - 1].text, seq->words[seq->word_count - 1].end, prev_end);
-	textin_close(&in);
+	return prev_end;
+}
+
+void phonemes_read(struct phone_seq *seq, const char *path)
+{
+	struct phone_reader rd = { .first = true, .all_integers = true };
+	textin_open(&rd.in, path);
+	phonemes_init(seq);
+	seq->source = xstrdup(rd.in.name);
+
+	char *line;
+	while ((line = textin_next(&rd.in))) {
+		if (rd.first && !is_blank(line) && read_header(&rd, line))
+			continue;
+		if (line[0] == '#') {
+			if (rd.native && !strncmp(line, "# word ", 7))
+				read_word(seq, &rd.in, line);
+			else if (rd.native && is_meta_comment(line))
+				phonemes_add_meta(seq, "%s", trim(line + 1));
+			continue;
+		}
+		if (is_blank(line))
+			continue;
+		if (line[0] == '\\')          /* Audacity spectral-selection line */
+			continue;
+		read_phone_line(&rd, line);
+	}
+	if (!rd.nraw)
+		die_input(rd.in.name, rd.in.line > 0 ? rd.in.line : 0, "empty phoneme stream (no phones)");
+	double last_end = add_phones(seq, &rd);
+	free(rd.raw);
+	if (seq->word_count && seq->words[seq->word_count - 1].end > last_end + 0.0005)
+		die_input(rd.in.name, seq->words[seq->word_count - 1].line, "word '%s' ends at %.3f, after the last phone (%.3f)",
+		          seq->words[seq->word_count - 1].text, seq->words[seq->word_count - 1].end, last_end);
+	textin_close(&rd.in);
 }
 
 void phonemes_write(FILE *out, const struct phone_seq *seq)
