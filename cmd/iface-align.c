@@ -96,7 +96,7 @@ int main(int argc, char **argv)
 {
 	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_HMMLIST, OPT_WARP, OPT_CHILD, OPT_BEAM, OPT_DURATION_PRIOR,
 	       OPT_FREE, OPT_BIGRAM, OPT_LM_WEIGHT, OPT_PENALTY, OPT_EXACT_CONTEXTS, OPT_PSEUDO_CONTEXTS,
-	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING, OPT_VERSION,
+	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING,
 	       OPT_NOISE_ADAPT, OPT_NO_NOISE_ADAPT, OPT_NOISE_WEIGHT, OPT_NOISE_COMPONENTS, OPT_NOISE_ROUNDS,
 	       OPT_NOISE_ENERGY, OPT_NOISE_SPLIT, OPT_NOISE_PAUSES };
 	static const struct option options[] = {
@@ -133,9 +133,7 @@ int main(int argc, char **argv)
 		{ "info", no_argument, 0, OPT_INFO },
 		{ "timing", no_argument, 0, OPT_TIMING },
 		{ "quiet", no_argument, 0, 'q' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	struct align_request req;
 	align_request_init(&req);
@@ -183,9 +181,7 @@ int main(int argc, char **argv)
 		case OPT_INFO: info = true; break;
 		case OPT_TIMING: req.timing = true; break;
 		case 'q': req.quiet = true; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (info) {

@@ -59,7 +59,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_KNOWN_SPAN = CLI_OPT_LONG, OPT_VERSION };
+	enum { OPT_KNOWN_SPAN = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "method", required_argument, 0, 'm' },
 		{ "gmm", required_argument, 0, 'g' },
@@ -76,9 +76,7 @@ int main(int argc, char **argv)
 		{ "estimates", required_argument, 0, 'E' },
 		{ "known-span", required_argument, 0, OPT_KNOWN_SPAN },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *method = "pf", *gmm_path = NULL, *out_path = "-", *noise_path = NULL, *estimates_path = NULL;
 	struct pf_options pf;
@@ -107,9 +105,7 @@ int main(int argc, char **argv)
 			known_span_given = 1;
 			break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	int use_pf = !strcmp(method, "pf");

@@ -60,7 +60,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_FPS = CLI_OPT_LONG, OPT_EXTENDED, OPT_MIN_FRAMES, OPT_PARAM, OPT_SKELETON, OPT_SLOT, OPT_ANIMATION, OPT_VERSION };
+	enum { OPT_FPS = CLI_OPT_LONG, OPT_EXTENDED, OPT_MIN_FRAMES, OPT_PARAM, OPT_SKELETON, OPT_SLOT, OPT_ANIMATION };
 	static const struct option options[] = {
 		{ "format", required_argument, 0, 'f' },
 		{ "character", required_argument, 0, 'c' },
@@ -73,9 +73,7 @@ int main(int argc, char **argv)
 		{ "slot", required_argument, 0, OPT_SLOT },
 		{ "animation", required_argument, 0, OPT_ANIMATION },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	struct export_options o = { .output = "-" };
 	cli_start(argc, argv);
@@ -92,9 +90,7 @@ int main(int argc, char **argv)
 		case OPT_SLOT: o.slot = optarg; break;
 		case OPT_ANIMATION: o.animation = optarg; break;
 		case 'o': o.output = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	o.input = cli_one_input(argc, argv);

@@ -39,7 +39,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_TIMING, OPT_VERSION };
+	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_TIMING };
 	static const struct option options[] = {
 		{ "phones", no_argument, 0, 'p' },
 		{ "lang", required_argument, 0, 'l' },
@@ -48,9 +48,7 @@ int main(int argc, char **argv)
 		{ "text", required_argument, 0, OPT_TEXT },
 		{ "output", required_argument, 0, 'o' },
 		{ "timing", no_argument, 0, OPT_TIMING },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *out_path = "-", *text = NULL, *dict_path = NULL;
 	int phones = 0, timing = 0, english = 0, lang_en = 0;
@@ -68,9 +66,7 @@ int main(int argc, char **argv)
 		case OPT_TEXT: text = optarg; break;
 		case 'o': out_path = optarg; break;
 		case OPT_TIMING: timing = 1; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	const char *in_path = cli_one_input(argc, argv);

@@ -25,7 +25,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_OFFSET = CLI_OPT_LONG, OPT_FLOAT, OPT_NOISE_OUT, OPT_VERSION };
+	enum { OPT_OFFSET = CLI_OPT_LONG, OPT_FLOAT, OPT_NOISE_OUT };
 	static const struct option options[] = {
 		{ "noise", required_argument, 0, 'n' },
 		{ "snr", required_argument, 0, 's' },
@@ -33,9 +33,7 @@ int main(int argc, char **argv)
 		{ "float", no_argument, 0, OPT_FLOAT },
 		{ "noise-out", required_argument, 0, OPT_NOISE_OUT },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *noise_path = NULL, *out_path = "-", *noise_out = NULL;
 	double snr = 0, offset = 0;
@@ -49,9 +47,7 @@ int main(int argc, char **argv)
 		case OPT_FLOAT: float_out = true; break;
 		case OPT_NOISE_OUT: noise_out = optarg; break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (!noise_path || !have_snr)

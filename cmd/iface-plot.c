@@ -29,16 +29,14 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_SIZE = CLI_OPT_LONG, OPT_FPS, OPT_FROM, OPT_TO, OPT_VERSION };
+	enum { OPT_SIZE = CLI_OPT_LONG, OPT_FPS, OPT_FROM, OPT_TO };
 	static const struct option options[] = {
 		{ "output", required_argument, 0, 'o' },
 		{ "size", required_argument, 0, OPT_SIZE },
 		{ "fps", required_argument, 0, OPT_FPS },
 		{ "from", required_argument, 0, OPT_FROM },
 		{ "to", required_argument, 0, OPT_TO },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	struct plot_options opt = { .fps = RENDER_DEFAULT_FPS };
 	const char *out_path = "-";
@@ -50,9 +48,7 @@ int main(int argc, char **argv)
 		case OPT_FPS: opt.fps = cli_number("--fps", optarg, 1, 1000); break;
 		case OPT_FROM: opt.from = cli_number("--from", optarg, 0, 1e6); break;
 		case OPT_TO: opt.to = cli_number("--to", optarg, 0, 1e6); break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	int count = argc - optind > 0 ? argc - optind : 1;

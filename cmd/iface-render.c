@@ -105,7 +105,7 @@ static void print_encoder_args(const char *preset)
 int main(int argc, char **argv)
 {
 	enum { OPT_FPS = CLI_OPT_LONG, OPT_SIZE, OPT_AUDIO, OPT_START, OPT_END, OPT_EXPR, OPT_NOBLINK,
-	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_THREADS, OPT_PRESET, OPT_ENCODER_ARGS, OPT_VERSION };
+	       OPT_TRANSPARENT, OPT_SAMPLES, OPT_THREADS, OPT_PRESET, OPT_ENCODER_ARGS };
 	static const struct option options[] = {
 		{ "character", required_argument, 0, 'c' },
 		{ "output", required_argument, 0, 'o' },
@@ -123,9 +123,7 @@ int main(int argc, char **argv)
 		{ "encoder-args", no_argument, 0, OPT_ENCODER_ARGS },
 		{ "quiet", no_argument, 0, 'q' },
 		{ "verbose", no_argument, 0, 'v' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *char_dir = NULL, *out_path = "-", *audio_path = NULL, *preset = ENCODER_DEFAULT_PRESET;
 	const char *expressions[MAX_SHAPES];
@@ -160,9 +158,7 @@ int main(int argc, char **argv)
 		case OPT_ENCODER_ARGS: encoder_args = true; break;
 		case 'q': quiet = true; break;
 		case 'v': verbose = true; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	const char *in_path = cli_one_input(argc, argv);

@@ -30,7 +30,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_CUT = CLI_OPT_LONG, OPT_POWER, OPT_DECAY, OPT_VERSION };
+	enum { OPT_CUT = CLI_OPT_LONG, OPT_POWER, OPT_DECAY };
 	static const struct option options[] = {
 		{ "cut", required_argument, 0, OPT_CUT },
 		{ "power", required_argument, 0, OPT_POWER },
@@ -38,9 +38,7 @@ int main(int argc, char **argv)
 		{ "wav", required_argument, 0, 'w' },
 		{ "character", required_argument, 0, 'c' },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	double cut = NAN, power = NAN, decay = NAN;
 	const char *wav = NULL, *char_dir = NULL, *out_path = "-";
@@ -53,9 +51,7 @@ int main(int argc, char **argv)
 		case 'w': wav = optarg; break;
 		case 'c': char_dir = optarg; break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	const char *in_path = cli_one_input(argc, argv);

@@ -23,13 +23,10 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "detail", no_argument, 0, 'd' },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *out_path = "-";
 	int detail = 0;
@@ -38,9 +35,7 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'd': detail = 1; break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	int n = argc - optind;

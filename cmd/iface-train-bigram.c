@@ -96,7 +96,6 @@ static void count_phones(struct phone_counts *pc, const char *path, double w, lo
 
 int main(int argc, char **argv)
 {
-	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "cost-factor", required_argument, 0, 'F' },
 		{ "dict-weight", required_argument, 0, 'd' },
@@ -104,9 +103,7 @@ int main(int argc, char **argv)
 		{ "phones", required_argument, 0, 'p' },
 		{ "phones-weight", required_argument, 0, 'w' },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	enum { MAX_TEXTS = 8 };
 	double factor = 2000, min_tri = 2, dweight = 1, pweight[MAX_TEXTS];
@@ -130,9 +127,7 @@ int main(int argc, char **argv)
 			pweight[ntexts - 1] = cli_number("--phones-weight", optarg, 0, 1e6);
 			break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	struct phone_counts *pc = xmalloc(sizeof *pc);

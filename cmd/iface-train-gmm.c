@@ -35,16 +35,13 @@ enum { MAX_GAINS = 16 };
 
 int main(int argc, char **argv)
 {
-	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "components", required_argument, 0, 'k' },
 		{ "iterations", required_argument, 0, 'i' },
 		{ "gains", required_argument, 0, 'g' },
 		{ "seed", required_argument, 0, 's' },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	int k = 16, iters = 30;
 	double gains_db[MAX_GAINS] = { -20, -10, 0 };
@@ -59,9 +56,7 @@ int main(int argc, char **argv)
 		case 'g': ng = cli_number_list("--gains", optarg, -60, 20, gains_db, MAX_GAINS); break;
 		case 's': seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (optind >= argc)

@@ -40,7 +40,7 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_LEAD = CLI_OPT_LONG, OPT_RELEASE, OPT_MIN_FRAMES, OPT_FPS, OPT_VERSION };
+	enum { OPT_LEAD = CLI_OPT_LONG, OPT_RELEASE, OPT_MIN_FRAMES, OPT_FPS };
 	static const struct option options[] = {
 		{ "table", required_argument, 0, 'm' },
 		{ "character", required_argument, 0, 'c' },
@@ -49,9 +49,7 @@ int main(int argc, char **argv)
 		{ "min-frames", required_argument, 0, OPT_MIN_FRAMES },
 		{ "fps", required_argument, 0, OPT_FPS },
 		{ "output", required_argument, 0, 'o' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *table_path = NULL, *char_dir = NULL, *out_path = "-";
 	double lead = NAN, release = NAN, fps = RENDER_DEFAULT_FPS;
@@ -66,9 +64,7 @@ int main(int argc, char **argv)
 		case OPT_MIN_FRAMES: min_frames = (int)cli_integer("--min-frames", optarg, 0, 10); break;
 		case OPT_FPS: fps = cli_number("--fps", optarg, 1, 240); break;
 		case 'o': out_path = optarg; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	const char *in_path = cli_one_input(argc, argv);

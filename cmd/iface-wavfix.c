@@ -20,21 +20,16 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_VERSION = CLI_OPT_LONG };
 	static const struct option options[] = {
 		{ "verbose", no_argument, 0, 'v' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	bool verbose = false;
 	cli_start(argc, argv);
 	for (int c; (c = getopt_long(argc, argv, "vh", options, NULL)) != -1;) {
 		switch (c) {
 		case 'v': verbose = true; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (optind >= argc)

@@ -28,13 +28,10 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_VERSION = 256 };
 	static const struct option options[] = {
 		{ "dry-run", no_argument, 0, 'n' },
 		{ "quiet", no_argument, 0, 'q' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	int quiet = 0, dry = 0;
 	cli_start(argc, argv);
@@ -42,9 +39,7 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'n': dry = 1; break;
 		case 'q': quiet = 1; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (argc - optind != 2)

@@ -17,9 +17,34 @@ const char *cli_version_number(void);
  * returns its letter (the getopt_long option string lists it); a long-only
  * option returns an enumerator counted from CLI_OPT_LONG, beyond every
  * character, so that no long-only option is a hidden short one:
- *     enum { OPT_FPS = CLI_OPT_LONG, OPT_SIZE, OPT_VERSION };
+ *     enum { OPT_FPS = CLI_OPT_LONG, OPT_SIZE };
  * tests/structure/options.sh checks it. */
 #define CLI_OPT_LONG 256
+/* The long-only options every program shares (--version), above any
+ * program's own enumerators. */
+#define CLI_OPT_SHARED (CLI_OPT_LONG + 1000)
+#define CLI_OPT_VERSION CLI_OPT_SHARED
+
+/* --help and --version, which every program has, written once: the end of
+ * its option table and the end of its switch (its getopt_long string lists
+ * 'h'; each of the three cases exits):
+ *     static const struct option options[] = {
+ *         { "output", required_argument, 0, 'o' },
+ *         CLI_OPTIONS_END,
+ *     };
+ *     switch (c) {
+ *     case 'o': out_path = optarg; break;
+ *     CLI_OPTIONS_CASES(usage, argv);
+ *     }
+ */
+#define CLI_OPTIONS_END \
+	{ "help", no_argument, 0, 'h' }, \
+	{ "version", no_argument, 0, CLI_OPT_VERSION }, \
+	{ 0, 0, 0, 0 }
+#define CLI_OPTIONS_CASES(usage, argv) \
+	case 'h': cli_help(usage); \
+	case CLI_OPT_VERSION: cli_version(); \
+	default: cli_bad_option(argv)
 
 /* A macro's value as a string literal, for --help texts that name a
  * default: "(default " CLI_STR(RENDER_DEFAULT_FPS) ")". */

@@ -1,7 +1,8 @@
 # One option-ID scheme across cmd/ (lib/util/cli.h): in each program's
 # getopt_long table a character value is a short option its option string
 # lists, and a long-only option has an OPT_ enumerator counted from
-# CLI_OPT_LONG; so no long-only option is also a hidden short one.
+# CLI_OPT_LONG; so no long-only option is also a hidden short one.  The
+# shared --help/--version (CLI_OPTIONS_END) need 'h' in the string.
 set -u
 status=0
 for f in "$TESTS"/../cmd/*.c; do
@@ -14,6 +15,9 @@ for f in "$TESTS"/../cmd/*.c; do
 		*) echo "$name: --$long returns '$letter', which is not in its option string \"$shorts\": give it an OPT_ enumerator from CLI_OPT_LONG"; status=1 ;;
 		esac
 	done < <(sed -n "s/.*{ \"\([a-z0-9-]*\)\", [a-z_]*_argument, 0, '\(.\)' }.*/\1 \2/p" "$f")
+	if grep -q 'CLI_OPTIONS_END' "$f"; then
+		case $shorts in *h*) ;; *) echo "$name: CLI_OPTIONS_END gives --help 'h', which is not in its option string \"$shorts\""; status=1 ;; esac
+	fi
 	other=$(grep -n 'enum { OPT_[A-Z_]* = ' "$f" | grep -v 'CLI_OPT_LONG')
 	[ -z "$other" ] || { echo "$name:$other: count the OPT_ enumerators from CLI_OPT_LONG"; status=1; }
 done
