@@ -31,14 +31,12 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
-	enum { OPT_HMMLIST = CLI_OPT_LONG, OPT_CHECK, OPT_VERSION };
+	enum { OPT_HMMLIST = CLI_OPT_LONG, OPT_CHECK };
 	static const struct option options[] = {
 		{ "hmmlist", required_argument, 0, OPT_HMMLIST },
 		{ "output", required_argument, 0, 'o' },
 		{ "check", no_argument, 0, OPT_CHECK },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	const char *list = NULL, *out = NULL;
 	bool check = false;
@@ -48,9 +46,7 @@ int main(int argc, char **argv)
 		case OPT_HMMLIST: list = optarg; break;
 		case 'o': out = optarg; break;
 		case OPT_CHECK: check = true; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (check) {
