@@ -71,10 +71,7 @@ void viseme_table_read(struct viseme_table *t, const char *path)
 	t->path = found;
 	char *line, *f[MAX_SHAPES + 3];
 	while ((line = textin_next(&in))) {
-		char *hash = strchr(line, '#');
-		if (hash)
-			*hash = '\0';
-		int n = split_fields(line, f, MAX_SHAPES + 2);
+		int n = split_fields_uncommented(line, f, MAX_SHAPES + 2);
 		if (n <= 0)
 			continue;
 		if (!t->nshapes) {

@@ -50,10 +50,7 @@ void mtl_read(struct material_set *set, const char *path)
 	struct material *m = NULL;
 	char *line, *f[16];
 	while ((line = textin_next(&in))) {
-		char *hash = strchr(line, '#');
-		if (hash)
-			*hash = '\0';
-		int n = split_fields(line, f, 15);
+		int n = split_fields_uncommented(line, f, 15);
 		if (n <= 0)
 			continue;
 		if (!strcmp(f[0], "newmtl")) {

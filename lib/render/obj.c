@@ -75,10 +75,7 @@ static void read_obj(struct obj_mesh *m, const char *path, bool faces)
 	char *f[64];
 	struct obj_corner poly[61];
 	while ((line = textin_next(&in))) {
-		char *hash = strchr(line, '#');
-		if (hash)
-			*hash = '\0';
-		int n = split_fields(line, f, 63);
+		int n = split_fields_uncommented(line, f, 63);
 		if (n <= 0)
 			continue;
 		if (!strcmp(f[0], "v")) {

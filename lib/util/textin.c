@@ -101,6 +101,14 @@ int split_fields(char *line, char **fields, int max)
 	}
 }
 
+int split_fields_uncommented(char *line, char **fields, int max)
+{
+	char *hash = strchr(line, '#');
+	if (hash)
+		*hash = '\0';
+	return split_fields(line, fields, max);
+}
+
 /* Plain decimals ("-0.0812", "3", ".5") of at most 15 digits, the numbers
  * of nearly every OBJ file: the digits make an exact integer below 2^53 and
  * the divisor an exact power of ten, so one division rounds correctly and

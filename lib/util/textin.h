@@ -26,6 +26,10 @@ void textin_close(struct textin *in);
 /* Split line in place at blanks into at most max fields; returns the count
  * (max + 1 when there are more fields than max). */
 int split_fields(char *line, char **fields, int max);
+/* The same for the part of the line before a '#' (cut off in place), for
+ * data files whose comments may follow data on a line (OBJ, MTL, viseme
+ * tables); 0 for a comment or blank line. */
+int split_fields_uncommented(char *line, char **fields, int max);
 /* Strict number parsing: the whole token must be a finite number. */
 bool parse_double(const char *token, double *out);
 bool parse_long(const char *token, long *out);
