@@ -84,7 +84,7 @@ BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 
 # The acoustic models' compiled images (iface-mkmodel, lib/asr/hmmimage.h),
 # beside the models: iface-align maps one at start-up instead of parsing its
-# .binhmm and logicalTri (the triphone model: ~2 ms instead of ~35).  Made
+# .binhmm and logicalTri (the triphone model: 2-5 ms instead of ~35).  Made
 # with the programs and by `make models`; build outputs, not committed.
 SEGKIT := acoustic-models/julius-segkit
 MODEL_IMAGES := $(SEGKIT)/hmmdefs_ptm_gid.ifhmm $(SEGKIT)/hmmdefs_monof_mix16_gid.ifhmm
