@@ -7,7 +7,10 @@
  *
  * CLEAN is read at 16 kHz; [SPEECH_FROM, SPEECH_TO) (seconds in CLEAN) is
  * where its speech is (from its clean alignment: the first phone after the
- * begin silence to the end silence).  The lead-in and tail hold CLEAN's own
+ * begin silence to the end silence).  LEAD and TAIL are measured from the
+ * speech: CLEAN's own silence before and after it is part of them (cut
+ * where it is longer; before 2026-12-18 a Common Voice clip's second of
+ * silence came on top of LEAD).  The lead-in and tail hold CLEAN's own
  * background as well (its samples before SPEECH_FROM - 50 ms, played
  * forwards and backwards in turn), when it has at least 100 ms of it, so
  * that a recording's room tone does not stop where the line was cut.  Each NOISE is read from OFFSET
@@ -15,9 +18,14 @@
  * to unit RMS over that stretch; the NOISEs are summed (babble of N
  * talkers: N files at one level).  For each SNR (dB) of the list, the noise
  * is scaled so that the speech's power over its speech span is SNR dB over
- * the noise's power over the same samples of the take, added, and the take
+ * the noise's long-term power (over the whole take; BOOTH_NOISE_LEVEL=speech:
+ * over the speech span's samples only, as before 2026-12-18; BOOTH_VERBOSE=1
+ * prints how far the two differ), added, and the take
  * written to OUT-SNR.wav (16-bit PCM; a take whose peak would pass 0.95 is
- * scaled down whole, speech and noise alike, so the SNR stays).
+ * scaled down whole, speech and noise alike, so the SNR stays).  OUT-clean.wav
+ * is the same take without the added noise (the line with its room tone
+ * before and after it): the clean reference is aligned on it, so that the
+ * reference and the noisy take have the same lead-in and length.
  */
 #include <math.h>
 #include <stdio.h>
@@ -48,12 +56,17 @@ int main(int argc, char **argv)
 	audio_read(&clean, argv[2], RATE);
 	double from = number(argv[3], "speech start"), to = number(argv[4], "speech end");
 	size_t lead = (size_t)lround(number(argv[5], "lead") * RATE), tail = (size_t)lround(number(argv[6], "tail") * RATE);
-	size_t n = lead + clean.count + tail;
 	size_t s0 = (size_t)lround(from * RATE), s1 = (size_t)lround(to * RATE);
 	if (s1 > clean.count)
 		s1 = clean.count;
 	if (s0 >= s1)
 		die_usage("booth-take: empty speech span [%g, %g)", from, to);
+	/* LEAD and TAIL are the noise before and after the speech itself: the
+	 * recording's own silence counts in them (it is cut where longer, and
+	 * room tone added where shorter).  CLEAN's samples [c0, c1) lie at
+	 * [pre, pre + c1 - c0) of the take, its speech at [lead, lead + s1 - s0). */
+	size_t c0 = s0 > lead ? s0 - lead : 0, c1 = s1 + tail < clean.count ? s1 + tail : clean.count;
+	size_t pre = lead - (s0 - c0), n = lead + (s1 - s0) + tail;
 
 	double *noise = calloc(n, sizeof *noise);
 	if (!noise)
@@ -78,11 +91,24 @@ int main(int argc, char **argv)
 			noise[i] += g * a.samples[(off + i) % a.count];
 		audio_free(&a);
 	}
-	double ps = 0, pn = 0;
+	/* the speech's power over its span; the noise's at its long-term level,
+	 * over the whole take (a hall's noise does not follow the line), or with
+	 * BOOTH_NOISE_LEVEL=speech over the same samples as the speech (what
+	 * the figures before 2026-12-18 used: a noise that happens to be quiet
+	 * under the line is then made loud everywhere else) */
+	const char *level = getenv("BOOTH_NOISE_LEVEL");
+	double ps = 0, pn_speech = 0, pn_take = 0;
 	for (size_t i = s0; i < s1; i++) {
 		ps += (double)clean.samples[i] * clean.samples[i];
-		pn += noise[lead + i] * noise[lead + i];
+		pn_speech += noise[pre - c0 + i] * noise[pre - c0 + i];
 	}
+	for (size_t i = 0; i < n; i++)
+		pn_take += noise[i] * noise[i];
+	pn_take *= (double)(s1 - s0) / (double)n;
+	double pn = level && !strcmp(level, "speech") ? pn_speech : pn_take;
+	if (getenv("BOOTH_VERBOSE") && pn_speech > 0 && pn_take > 0)
+		fprintf(stderr, "booth-take: %s: noise under the speech %+.1f dB from its level over the take\n", out,
+		        10 * log10(pn_speech / pn_take));
 	if (ps <= 0 || pn <= 0)
 		die_usage("booth-take: no speech or no noise over the speech span");
 
@@ -92,7 +118,7 @@ int main(int argc, char **argv)
 	if (!pad)
 		die("out of memory");
 	for (size_t i = 0; i < n && bg >= 1600; i++) {
-		if (i >= lead && i < lead + clean.count)
+		if (i >= pre && i < pre + (c1 - c0))
 			continue;
 		size_t k = i % (2 * bg);
 		pad[i] = clean.samples[k < bg ? k : 2 * bg - 1 - k];
@@ -101,19 +127,23 @@ int main(int argc, char **argv)
 	struct audio take = { .samples = malloc(n * sizeof(float)), .count = n, .rate = RATE };
 	if (!take.samples)
 		die("out of memory");
+	char path[4096];
+	for (size_t i = 0; i < n; i++)
+		take.samples[i] = i >= pre && i < pre + (c1 - c0) ? clean.samples[c0 + i - pre] : pad[i];
+	snprintf(path, sizeof path, "%s-clean.wav", out);
+	audio_write_wav(&take, path);
 	char *list = strdup(argv[7]);
 	for (char *tok = strtok(list, " ,"); tok; tok = strtok(NULL, " ,")) {
 		double snr = number(tok, "SNR");
 		double g = sqrt(ps / (pn * pow(10, snr / 10))), peak = 0;
 		for (size_t i = 0; i < n; i++) {
-			double v = g * noise[i] + (i >= lead && i < lead + clean.count ? clean.samples[i - lead] : pad[i]);
+			double v = g * noise[i] + (i >= pre && i < pre + (c1 - c0) ? clean.samples[c0 + i - pre] : pad[i]);
 			take.samples[i] = (float)v;
 			peak = fmax(peak, fabs(v));
 		}
 		if (peak > 0.95)
 			for (size_t i = 0; i < n; i++)
 				take.samples[i] *= (float)(0.95 / peak);
-		char path[4096];
 		snprintf(path, sizeof path, "%s-%s.wav", out, tok);
 		audio_write_wav(&take, path);
 	}
