@@ -254,7 +254,8 @@ static void check_phones(struct sphinx_model *m, const char *path)
 			die_input(path, 0, "senone id %u out of range", m->sseq[i]);
 }
 
-static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
+/* The binary mdef's header: byte order, version, the counts. */
+static void read_bin_mdef_header(struct sphinx_model *m, struct buf *b)
 {
 	b->r.pos = 0;
 	uint32_t magic = get32(b);
@@ -284,6 +285,11 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 		die_input(b->path, 0, "unsupported context size %d (only triphones)", n_ctx);
 	if (m->n_cd_tree < 4 || m->n_cd_tree > 100000000)
 		die_input(b->path, 0, "bad context tree size %d", m->n_cd_tree);
+}
+
+/* The base phones' names, NUL-terminated, padded to 4 bytes. */
+static void read_bin_mdef_names(struct sphinx_model *m, struct buf *b)
+{
 	size_t names = b->r.pos;
 	m->ciname = xcalloc((size_t)m->n_ciphone, sizeof(char *));
 	for (int i = 0; i < m->n_ciphone; i++) {
@@ -297,8 +303,13 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 		b->r.pos += (size_t)(z - s) + 1;
 	}
 	b->r.pos = names + ((b->r.pos - names + 3) & ~(size_t)3);
+}
 
-	/* context tree: nodes of int16 ctx, int16 n_down, int32 pid/down */
+/* The context tree (nodes of int16 ctx, int16 n_down, int32 pid/down) and
+ * the phone records, in place when the byte order is the host's, else a
+ * swapped copy. */
+static void read_bin_mdef_tables(struct sphinx_model *m, struct buf *b)
+{
 	size_t tree = (size_t)m->n_cd_tree * 8;
 	if (b->r.size - b->r.pos < tree)
 		truncated(b);
@@ -333,7 +344,12 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 		m->phone_rec = b->r.data + b->r.pos;
 	}
 	b->r.pos += recs;
+}
 
+/* The senone sequences (uint16), in place when aligned and in the host's
+ * byte order; nothing may follow them but padding. */
+static void read_bin_mdef_sseq(struct sphinx_model *m, struct buf *b)
+{
 	int sseq_size = geti(b);
 	if (sseq_size != m->n_sseq * m->n_emit_state)
 		die_input(b->path, 0, "senone sequence size %d is not %d x %d", sseq_size, m->n_sseq, m->n_emit_state);
@@ -354,6 +370,14 @@ static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
 	b->r.pos += bytes;
 	if (b->r.size - b->r.pos > 3)
 		die_input(b->path, 0, "%zu bytes of unexpected data at the end", b->r.size - b->r.pos);
+}
+
+static void read_bin_mdef(struct sphinx_model *m, struct buf *b)
+{
+	read_bin_mdef_header(m, b);
+	read_bin_mdef_names(m, b);
+	read_bin_mdef_tables(m, b);
+	read_bin_mdef_sseq(m, b);
 	check_phones(m, b->path);
 }
 
