@@ -4,6 +4,7 @@
 #   make SAN=1 check   the same with ASan+UBSan (objects and programs in build/san/)
 #   make bench         run the benchmarks (scripts/bench; scripts/bench-lib.sh)
 #   make bench-tools   build only the benchmarks' C helpers (scripts/*.c)
+#   make fuzz          run each libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS (60)
 #   make characters    regenerate characters/woman and characters/man
 #   make install PREFIX=/usr/local
 #
@@ -89,7 +90,7 @@ BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 SEGKIT := acoustic-models/julius-segkit
 MODEL_IMAGES := $(SEGKIT)/hmmdefs_ptm_gid.ifhmm $(SEGKIT)/hmmdefs_monof_mix16_gid.ifhmm
 
-.PHONY: all check bench bench-tools install models characters contact-sheets clean gmm bigram
+.PHONY: all check bench bench-tools install models characters contact-sheets clean gmm bigram fuzz fuzzers
 # keep the programs' object files: make would delete them as intermediates,
 # and every build would then recompile cmd/*.c
 .SECONDARY:
@@ -165,7 +166,48 @@ $(BIN)/%: $(BUILD)/cmd/%.o $(BUILD)/libiface.a
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libiface.a
 	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LDLIBS_ALL)
 
-check: all bench-tools
+# The libFuzzer harnesses (tests/fuzz/NAME.c, one reader each; see
+# tests/fuzz/fuzz.h and tests/fuzz/run): lib/ built again by clang with
+# coverage instrumentation, ASan and UBSan into build/fuzz/, whatever SAN
+# says.  The wrapped functions turn a reader's exit() into a return to the
+# harness and give back what the rejected input had taken.  make check
+# runs each for a few seconds (tests/fuzz/smoke.sh); make fuzz for
+# FUZZ_SECONDS each, FUZZ_JOBS at a time.
+FUZZ_CC      ?= clang
+FUZZ_BUILD   := build/fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_JOBS    ?= 1
+FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_CFLAGS  := -std=c11 -D_GNU_SOURCE $(WARN) -Wno-unknown-attributes -g -O1 $(FUZZ_SAN) -fsanitize=fuzzer-no-link -Ilib $(PKGCFLAGS) $(MECABCFLAGS) -MMD -MP
+FUZZ_WRAP    := exit malloc calloc realloc free strdup strndup getline __getdelim fopen fclose fflush \
+                open_memstream open close mmap munmap \
+                sf_open sf_open_virtual sf_close pthread_create
+FUZZ_LDFLAGS := $(FUZZ_SAN) -fsanitize=fuzzer $(FUZZ_WRAP:%=-Wl,--wrap=%)
+FUZZ_SRC     := $(filter-out tests/fuzz/fuzz.c,$(wildcard tests/fuzz/*.c))
+FUZZERS      := $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/%)
+FUZZ_LIB_OBJ := $(LIB_C:lib/%.c=$(FUZZ_BUILD)/lib/%.o)
+
+$(FUZZ_BUILD)/lib/%.o: lib/%.c
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -c -o $@ $<
+
+$(FUZZ_BUILD)/harness/%.o: tests/fuzz/%.c
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -c -o $@ $<
+
+$(FUZZ_BUILD)/libiface.a: $(FUZZ_LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(FUZZERS): $(FUZZ_BUILD)/%: $(FUZZ_BUILD)/harness/%.o $(FUZZ_BUILD)/harness/fuzz.o $(FUZZ_BUILD)/libiface.a
+	$(FUZZ_CC) $(FUZZ_LDFLAGS) -o $@ $^ $(PKGLIBS) $(MECABLIBS) -lstdc++ -lm -ldl -lpthread
+
+fuzzers: $(FUZZERS)
+
+fuzz: fuzzers
+	FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS)
+
+check: all bench-tools fuzzers
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	IFACE_BIN=$(BIN) IFACE_UNITS=$(BUILD)/tests tests/run
 
@@ -269,4 +311,5 @@ models: $(BIN)/iface-mkmodel
 clean:
 	rm -rf build bin
 
+-include $(FUZZ_LIB_OBJ:.o=.d) $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/harness/%.d) $(FUZZ_BUILD)/harness/fuzz.d
 -include $(BUILD)/plugins/imageio-oiio.d $(LIB_OBJ:.o=.d) $(CMD_SRC:cmd/%.c=$(BUILD)/cmd/%.d) $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%.d) $(GEN_OBJ:.o=.d) $(BENCH_TOOLS:=.d)

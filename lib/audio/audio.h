@@ -9,6 +9,18 @@
 
 #include <stddef.h>
 
+/* What audio_read accepts (man/iface-formats.5, "Audio"): a sample rate
+ * that can carry speech and that a converter handles; at most
+ * AUDIO_FRAMES_MAX frames (a take of hours, not a decompression bomb);
+ * samples, after the channels are averaged, finite and within
+ * +-AUDIO_SAMPLE_MAX (36 dB over full scale: float files may go past 1,
+ * no recording goes that far, and squares of such numbers would overflow
+ * the front ends' sums). */
+#define AUDIO_RATE_MIN 4000
+#define AUDIO_RATE_MAX 768000
+#define AUDIO_FRAMES_MAX ((size_t)1 << 29)
+#define AUDIO_SAMPLE_MAX 64.0f
+
 struct audio {
 	float *samples;      /* mono, nominally in [-1, 1] */
 	size_t count;
