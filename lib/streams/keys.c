@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "streams/fields.h"
 #include "streams/meta.h"
 #include "util/die.h"
 #include "util/textin.h"
@@ -64,6 +65,7 @@ static void read_shapes(struct key_seq *seq, struct textin *in, char *line)
 	for (int i = 0; i < seq->nshapes; i++) {
 		if (strlen(f[i + 1]) >= SHAPE_NAME_MAX)
 			die_input(in->name, in->line, "shape name '%s' is too long", f[i + 1]);
+		stream_check_text(in->name, in->line, "the shape name", f[i + 1]);
 		for (int j = 0; j < i; j++)
 			if (!strcmp(seq->shapes[j], f[i + 1]))
 				die_input(in->name, in->line, "shape '%s' is named twice", f[i + 1]);
@@ -101,8 +103,10 @@ void keys_read(struct key_seq *seq, const char *path)
 			continue;
 		}
 		if (line[0] == '#') {
-			if (is_meta_comment(line))
+			if (is_meta_comment(line)) {
+				stream_check_text(in.name, in.line, "the provenance line", line);
 				keys_add_meta(seq, "%s", trim(line + 1));
+			}
 			continue;
 		}
 		if (is_blank(line))
@@ -121,6 +125,7 @@ void keys_read(struct key_seq *seq, const char *path)
 			die_input(in.name, in.line, "time '%s' is not a number", f[0]);
 		if (t < 0)
 			die_input(in.name, in.line, "negative time %s", f[0]);
+		stream_check_time(in.name, in.line, "time", t);
 		if (seq->count && t < seq->keys[seq->count - 1].time)
 			die_input(in.name, in.line, "time %s is before the previous key's %.3f (times must not decrease)",
 			          f[0], seq->keys[seq->count - 1].time);
@@ -132,6 +137,7 @@ void keys_read(struct key_seq *seq, const char *path)
 		}
 		if (strlen(f[want - 1]) >= PHONE_NAME_MAX)
 			die_input(in.name, in.line, "phone name '%.20s...' is too long", f[want - 1]);
+		stream_check_text(in.name, in.line, "the phone name", f[want - 1]);
 		struct key *k = keys_add(seq, t, w, f[want - 1]);
 		k->line = in.line;
 		k->hold = hold;

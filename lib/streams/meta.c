@@ -9,10 +9,18 @@
 
 void meta_vadd(char ***lines, size_t *count, size_t *cap, const char *fmt, va_list ap)
 {
-	char buf[1024];
-	vsnprintf(buf, sizeof buf, fmt, ap);
+	/* the whole line, however long: a cut one could end inside a UTF-8
+	 * character, and the stream written with it would not read back */
+	va_list again;
+	va_copy(again, ap);
+	int n = vsnprintf(NULL, 0, fmt, ap);
+	if (n < 0)
+		die("cannot format a provenance line");
+	char *line = xmalloc((size_t)n + 1);
+	vsnprintf(line, (size_t)n + 1, fmt, again);
+	va_end(again);
 	GROW(*lines, *cap, *count + 1);
-	(*lines)[(*count)++] = xstrdup(buf);
+	(*lines)[(*count)++] = line;
 }
 
 void meta_free(char **lines, size_t count)

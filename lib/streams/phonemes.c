@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "streams/fields.h"
 #include "streams/meta.h"
 #include "util/die.h"
 #include "util/textin.h"
@@ -52,14 +53,22 @@ static void read_word(struct phone_seq *seq, struct textin *in, char *line)
 	char *text = trim(p);
 	if (!*text)
 		die_input(in->name, in->line, "expected '# word START END TEXT'");
+	stream_check_text(in->name, in->line, "the word", text);
 	double start, end;
 	if (!parse_double(f[0], &start) || !parse_double(f[1], &end))
 		die_input(in->name, in->line, "word times '%s %s' are not numbers", f[0], f[1]);
 	if (start < 0 || end < start)
 		die_input(in->name, in->line, "word '%s' from %.3f to %.3f: times must be >= 0 and in order", text, start, end);
+	stream_check_time(in->name, in->line, "word end", end);
 	if (seq->word_count && start < seq->words[seq->word_count - 1].end - 0.0005)
 		die_input(in->name, in->line, "word '%s' starts at %.3f, before the previous word ends (%.3f)", text, start,
 		          seq->words[seq->word_count - 1].end);
+	/* within the 0.5 ms the stream allows, a word starts where the one
+	 * before ends: written to the millisecond, they stay in order */
+	if (seq->word_count && start < seq->words[seq->word_count - 1].end)
+		start = seq->words[seq->word_count - 1].end;
+	if (end < start)
+		end = start;
 	phonemes_add_word(seq, start, end, text);
 	seq->words[seq->word_count - 1].line = in->line;
 }
@@ -145,6 +154,7 @@ static void read_phone_line(struct phone_reader *rd, char *line)
 		rd->all_integers = false;
 	if (strlen(f[2]) >= PHONE_NAME_MAX)
 		die_input(name, ln, "phone name '%.20s...' is too long", f[2]);
+	stream_check_text(name, ln, "the phone name", f[2]);
 	r.name = xstrdup(f[2]);
 	if (label_score) {
 		r.score = score4;
@@ -174,12 +184,21 @@ static double add_phones(struct phone_seq *seq, struct phone_reader *rd)
 			die_input(name, r->line, "negative start time %.3f", start);
 		if (end < start)
 			die_input(name, r->line, "end time %.3f is before start time %.3f", end, start);
+		stream_check_time(name, r->line, "end time", end);
 		if (i > 0 && start < prev_end - 0.0005)
 			die_input(name, r->line, "start time %.3f is before the previous phone's end %.3f (times must not decrease)", start, prev_end);
 		if (native && i > 0 && fabs(start - prev_end) > 0.0005)
 			die_input(name, r->line, "gap or overlap: phone starts at %.3f but the previous one ends at %.3f", start, prev_end);
 		if (!native && start > prev_end + 0.0005)
 			phonemes_add(seq, prev_end, start, "sp");   /* label tracks may leave gaps: a pause */
+		else if (i > 0) {
+			/* within the 0.5 ms allowed, a phone starts where the one
+			 * before ends, so that the stream written back (to the
+			 * millisecond) joins exactly too */
+			start = prev_end;
+			if (end < start)
+				end = start;
+		}
 		phonemes_add(seq, start, end, r->name);
 		struct phone *p = &seq->phones[seq->count - 1];
 		p->score = r->score;
@@ -205,8 +224,10 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		if (line[0] == '#') {
 			if (rd.native && !strncmp(line, "# word ", 7))
 				read_word(seq, &rd.in, line);
-			else if (rd.native && is_meta_comment(line))
+			else if (rd.native && is_meta_comment(line)) {
+				stream_check_text(rd.in.name, rd.in.line, "the provenance line", line);
 				phonemes_add_meta(seq, "%s", trim(line + 1));
+			}
 			continue;
 		}
 		if (is_blank(line))
@@ -219,9 +240,16 @@ void phonemes_read(struct phone_seq *seq, const char *path)
 		die_input(rd.in.name, rd.in.line > 0 ? rd.in.line : 0, "empty phoneme stream (no phones)");
 	double last_end = add_phones(seq, &rd);
 	free(rd.raw);
-	if (seq->word_count && seq->words[seq->word_count - 1].end > last_end + 0.0005)
-		die_input(rd.in.name, seq->words[seq->word_count - 1].line, "word '%s' ends at %.3f, after the last phone (%.3f)",
-		          seq->words[seq->word_count - 1].text, seq->words[seq->word_count - 1].end, last_end);
+	struct word *last = seq->word_count ? &seq->words[seq->word_count - 1] : NULL;
+	if (last && last->end > last_end + 0.0005)
+		die_input(rd.in.name, last->line, "word '%s' ends at %.3f, after the last phone (%.3f)", last->text, last->end,
+		          last_end);
+	for (size_t i = 0; i < seq->word_count; i++) {   /* (within the 0.5 ms allowed) */
+		if (seq->words[i].end > last_end)
+			seq->words[i].end = last_end;
+		if (seq->words[i].start > seq->words[i].end)
+			seq->words[i].start = seq->words[i].end;
+	}
 	textin_close(&rd.in);
 }
 
