@@ -27,6 +27,10 @@ int material_find(const struct material_set *set, const char *name)
 	return -1;
 }
 
+/* the most fields a statement may have: map_Kd takes options before its
+ * file name (-s U V W -o U V W -bm B -clamp on ...) */
+enum { MTL_FIELDS_MAX = 64 };
+
 static float number(struct textin *in, const char *key, const char *tok, double min, double max)
 {
 	double v;
@@ -48,11 +52,14 @@ void mtl_read(struct material_set *set, const char *path)
 	else
 		strcpy(dir, ".");
 	struct material *m = NULL;
-	char *line, *f[16];
+	char *line, *f[MTL_FIELDS_MAX];
 	while ((line = textin_next(&in))) {
-		int n = split_fields_uncommented(line, f, 15);
+		int n = split_fields_uncommented(line, f, MTL_FIELDS_MAX);
 		if (n <= 0)
 			continue;
+		/* (more than the array holds: f[n - 1] below must be a field) */
+		if (n > MTL_FIELDS_MAX)
+			die_input(in.name, in.line, "more than %d fields", MTL_FIELDS_MAX);
 		if (!strcmp(f[0], "newmtl")) {
 			if (n < 2)
 				die_input(in.name, in.line, "'newmtl' names no material");

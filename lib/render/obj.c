@@ -1,6 +1,7 @@
 /* obj.c - Wavefront OBJ reader (see obj.h). */
 #include "render/obj.h"
 
+#include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,6 +17,8 @@ static void read_floats(struct textin *in, char **f, int n, int want, int option
 		double d;
 		if (!parse_double(f[i + 1], &d))
 			die_input(in->name, in->line, "'%s' has a bad number '%s'", what, f[i + 1]);
+		if (!(fabs(d) <= MESH_COORD_MAX))
+			die_input(in->name, in->line, "'%s': %s is beyond the largest coordinate, %g", what, f[i + 1], MESH_COORD_MAX);
 		out[i] = (float)d;
 	}
 }

@@ -10,6 +10,11 @@
 
 #include <stddef.h>
 
+/* The largest coordinate (in magnitude) a mesh may have, here and in
+ * glTF files: products of two coordinates (the renderer's normals and
+ * areas) stay finite in single precision. */
+#define MESH_COORD_MAX 1e9
+
 struct obj_corner { int v, vt, vn; };      /* 0-based; -1 when absent */
 
 struct obj_mesh {
@@ -25,7 +30,8 @@ struct obj_mesh {
 	size_t cap_p, cap_t, cap_n, cap_c, cap_m, cap_mat;
 };
 
-/* Read an OBJ file; dies with file:line on malformed lines or indices. */
+/* Read an OBJ file; dies with file:line on malformed lines or indices, and
+ * on numbers beyond MESH_COORD_MAX. */
 void obj_read(struct obj_mesh *m, const char *path);
 /* The same without the faces: "f" lines are only counted (ntriangles is
  * the number of triangles they make; corners and tri_material stay NULL).

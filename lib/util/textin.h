@@ -23,8 +23,10 @@ void textin_open(struct textin *in, const char *path);
 char *textin_next(struct textin *in);
 void textin_close(struct textin *in);
 
-/* Split line in place at blanks into at most max fields; returns the count
- * (max + 1 when there are more fields than max). */
+/* Split line in place at blanks into at most max fields; returns the count,
+ * or max + 1 when there are more fields than max: then only fields[0..max)
+ * are set, and a caller that indexes by the count (fields[n - 1]) must
+ * reject n > max first. */
 int split_fields(char *line, char **fields, int max);
 /* The same for the part of the line before a '#' (cut off in place), for
  * data files whose comments may follow data on a line (OBJ, MTL, viseme

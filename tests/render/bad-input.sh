@@ -44,6 +44,10 @@ expect "--size" -c "$F" -o "$out/x.png" --size 64x48junk
 expect "not a whole number" -c "$F" -o "$out/x.png" --fps 29.97
 expect "not a whole number" -c "$F" -o "$out/x.png" --samples 1.5
 expect "no expression 'wink'" -c "$F" -o "$out/x.png" --expression wink
+copy far; sed -i '0,/^v /s/^v .*/v 1e39 0 0/' "$TMP/far/neutral.obj"
+expect "beyond the largest coordinate" -c "$TMP/far" -o "$out/x.png" --end 0
+copy fields; printf 'newmtl many\nd%s 1\n' "$(printf ' 0%.0s' $(seq 70))" >>"$TMP/fields/face.mtl"
+expect "more than 64 fields" -c "$TMP/fields" -o "$out/x.png" --end 0
 expect "no mouth shape for the vowel O" -c "$TESTS/fixtures/gltf/quad-no-oh.gltf" -o "$out/x.png" --end 0
 
 # a missing texture: a warning, and the picture in the material colour
@@ -52,6 +56,18 @@ copy tex; rm "$TMP/tex/skin.png"
 st=$?
 if [ $st != 0 ] || ! grep -q "warning: .*skin.png" "$TMP/stderr" || [ ! -f "$out/t.png" ]; then
 	echo "FAIL missing texture: exit $st: $(cat "$TMP/stderr")"; status=1
+fi
+
+# map_Kd's options before the file name, 16 fields and more: the last one
+# is the texture (it was read from past the fields split), the picture the
+# same as with a plain map_Kd line
+copy options; sed -i 's/^map_Kd skin.png$/map_Kd -s 1 1 1 -o 0 0 0 -bm 1 -clamp on -blendu on -blendv on skin.png/' "$TMP/options/face.mtl"
+grep -q 'blendv on skin.png' "$TMP/options/face.mtl" || { echo "FAIL: face.mtl has no 'map_Kd skin.png' line"; status=1; }
+"$BIN/iface-render" -q --size 32x24 -c "$TMP/options" -o "$out/o.png" --end 0 <"$K" 2>"$TMP/stderr"
+st=$?
+"$BIN/iface-render" -q --size 32x24 -c "$F" -o "$out/p.png" --end 0 <"$K" 2>/dev/null
+if [ $st != 0 ] || [ -s "$TMP/stderr" ] || ! cmp -s "$out/o.png" "$out/p.png"; then
+	echo "FAIL map_Kd with options: exit $st: $(cat "$TMP/stderr")"; status=1
 fi
 
 # Ctrl-C in the middle of an .mp4: nothing left
