@@ -1,18 +1,41 @@
 /* gltf.c - glTF 2.0 / VRM characters (see gltf.h): our own reading of the
  * container (.glb chunks, .gltf with data: URIs or files), accessors, the
- * node tree, morph targets and VRM expression binds. */
+ * node tree, morph targets and VRM expression binds.
+ *
+ * Every number of the JSON that becomes a size, an offset or an index goes
+ * through jp_whole (a whole number within its range, or an error naming
+ * it), every range of bytes is checked against what holds it before it is
+ * read, and the node graph is walked once per node: a file from anywhere
+ * can make this reader refuse it, not read outside its buffers or run out
+ * of time or memory.  The limits are in man/iface-formats.5.
+ *
+ * The loading, in steps: open the file (the JSON and its buffers), walk
+ * the scene's node tree into instances (a mesh with its world matrix),
+ * read the materials, append every triangle primitive of every instance to
+ * the neutral mesh, then each shape as the neutral plus its morph targets'
+ * weighted differences. */
 #include "render/gltf.h"
 
+#include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "render/character.h"
 #include "util/die.h"
 #include "util/jsonparse.h"
 #include "util/path.h"
+
+/* The most elements one accessor may have, and vertices and triangles the
+ * whole character: a VRoid character has ~100,000 vertices. */
+#define GLTF_COUNT_MAX (1 << 24)
+#define GLTF_MESH_MAX (1 << 24)
+/* the deepest node tree walked (a VRM's bones nest some 30 deep) */
+#define GLTF_DEPTH_MAX 256
 
 struct blob { unsigned char *data; size_t size; };
 
@@ -25,11 +48,77 @@ struct gltf {
 	struct blob glb_bin;
 };
 
+static const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+/* ---- numbers and references ----------------------------------------- */
+
+/* The number of v for a message: "-1", "1e+30", or what v is instead. */
+static const char *shown(const struct jp_value *v, char *buf, size_t len)
+{
+	if (!v)
+		return "nothing";
+	if (v->type != JP_NUMBER)
+		return v->type == JP_STRING ? "a string" : v->type == JP_ARRAY ? "an array" : v->type == JP_OBJECT ? "an object" : "not a number";
+	snprintf(buf, len, "%.17g", v->number);
+	return buf;
+}
+
+/* Member key of object o (which where names) as a whole number in
+ * [0, max]; fallback when it is absent (SIZE_MAX: it is required). */
+static size_t whole(const struct gltf *g, const struct jp_value *o, const char *where, const char *key, size_t fallback,
+                    size_t max)
+{
+	const struct jp_value *v = jp_get(o, key);
+	if (!v && fallback != SIZE_MAX)
+		return fallback;
+	size_t n;
+	if (!jp_whole(v, (double)max, &n)) {
+		char buf[32];
+		die_input(g->path, 0, "%s.%s: %s is not a whole number in [0, %zu]", where, key, shown(v, buf, sizeof buf), max);
+	}
+	return n;
+}
+
+/* The element of the document's array named by ref (found at where);
+ * *index gets its index. */
+static const struct jp_value *item_at(const struct gltf *g, const char *array, const struct jp_value *ref,
+                                      const char *where, size_t *index)
+{
+	const struct jp_value *list = jp_get(g->root, array);
+	size_t n = list && list->type == JP_ARRAY ? list->count : 0, i;
+	if (!n || !jp_whole(ref, (double)(n - 1), &i)) {
+		char buf[32];
+		die_input(g->path, 0, "%s names %s[%s], which does not exist (there are %zu)", where, array,
+		          shown(ref, buf, sizeof buf), n);
+	}
+	if (index)
+		*index = i;
+	return &list->items[i];
+}
+
+static const struct jp_value *item(const struct gltf *g, const char *array, const struct jp_value *ref,
+                                   const char *where)
+{
+	return item_at(g, array, ref, where, NULL);
+}
+
+static size_t count_of(const struct gltf *g, const char *array)
+{
+	const struct jp_value *list = jp_get(g->root, array);
+	return list && list->type == JP_ARRAY ? list->count : 0;
+}
+
+/* ---- the file and its buffers ---------------------------------------- */
+
+/* A whole regular file (a device or a pipe would never end). */
 static unsigned char *read_all(const char *path, size_t *size, const char *what, const char *from)
 {
 	FILE *f = fopen(path, "rb");
+	struct stat st;
 	if (!f)
 		die_input(from, 0, "cannot read %s %s", what, path);
+	if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode))
+		die_input(from, 0, "cannot read %s %s: not a regular file", what, path);
 	unsigned char *data = NULL;
 	size_t n = 0, cap = 0;
 	for (;;) {
@@ -42,6 +131,8 @@ static unsigned char *read_all(const char *path, size_t *size, const char *what,
 		if (!got)
 			break;
 	}
+	if (ferror(f))
+		die_input(from, 0, "cannot read %s %s", what, path);
 	fclose(f);
 	*size = n;
 	return data;
@@ -82,7 +173,7 @@ static struct blob decode_base64(const char *s)
 }
 
 /* A buffer's or image's uri: data: URI or a file beside the .gltf. */
-static struct blob load_uri(struct gltf *g, const char *uri)
+static struct blob load_uri(const struct gltf *g, const char *uri)
 {
 	if (!strncmp(uri, "data:", 5)) {
 		const char *comma = strchr(uri, ',');
@@ -97,208 +188,52 @@ static struct blob load_uri(struct gltf *g, const char *uri)
 	return b;
 }
 
-static const struct jp_value *item(struct gltf *g, const char *array, double index)
+/* The JSON chunk (and the binary one kept) of a .glb. */
+static void glb_chunks(struct gltf *g, const unsigned char *file, size_t size, const char **json, size_t *json_len)
 {
-	const struct jp_value *v = jp_at(jp_get(g->root, array), (size_t)index);
-	if (!v || index < 0)
-		die_input(g->path, 0, "%s[%g] does not exist", array, index);
-	return v;
-}
-
-/* The bytes of bufferView i and its stride. */
-static const unsigned char *view_bytes(struct gltf *g, double i, size_t *size, size_t *stride)
-{
-	const struct jp_value *bv = item(g, "bufferViews", i);
-	double b = jp_number(jp_get(bv, "buffer"), -1);
-	if (b < 0 || (size_t)b >= g->nbuffers)
-		die_input(g->path, 0, "bufferViews[%g] refers to a missing buffer", i);
-	size_t off = (size_t)jp_number(jp_get(bv, "byteOffset"), 0), len = (size_t)jp_number(jp_get(bv, "byteLength"), 0);
-	if (off + len > g->buffers[(size_t)b].size)
-		die_input(g->path, 0, "bufferViews[%g] lies outside its buffer", i);
-	*size = len;
-	*stride = (size_t)jp_number(jp_get(bv, "byteStride"), 0);
-	return g->buffers[(size_t)b].data + off;
-}
-
-static int components(const char *type)
-{
-	static const char *const names[] = { "SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4" };
-	static const int counts[] = { 1, 2, 3, 4, 4, 9, 16 };
-	for (int i = 0; i < 7; i++)
-		if (type && !strcmp(type, names[i]))
-			return counts[i];
-	return 0;
-}
-
-/* Accessor a as floats (want components each; normalised integers scaled
- * to [0,1]); returns the count.  Sparse accessors are read too. */
-static float *read_accessor(struct gltf *g, double a, int want, size_t *count)
-{
-	const struct jp_value *acc = item(g, "accessors", a);
-	int nc = components(jp_string(jp_get(acc, "type")));
-	int ct = (int)jp_number(jp_get(acc, "componentType"), 0);
-	size_t n = (size_t)jp_number(jp_get(acc, "count"), 0);
-	bool normalized = jp_get(acc, "normalized") && jp_get(acc, "normalized")->type == JP_TRUE;
-	int csize = ct == 5126 || ct == 5125 ? 4 : ct == 5123 || ct == 5122 ? 2 : ct == 5121 || ct == 5120 ? 1 : 0;
-	if (!nc || !csize || nc < want)
-		die_input(g->path, 0, "accessors[%g]: unsupported type or component type %d", a, ct);
-	float *out = xcalloc(n * (size_t)want + 1, sizeof(float));
-	const struct jp_value *view = jp_get(acc, "bufferView");
-	if (view) {
-		size_t size, stride;
-		const unsigned char *base = view_bytes(g, jp_number(view, 0), &size, &stride);
-		size_t off = (size_t)jp_number(jp_get(acc, "byteOffset"), 0);
-		if (!stride)
-			stride = (size_t)(nc * csize);
-		if (n && off + (n - 1) * stride + (size_t)(nc * csize) > size)
-			die_input(g->path, 0, "accessors[%g] lies outside its buffer view", a);
-		for (size_t i = 0; i < n; i++)
-			for (int c = 0; c < want; c++) {
-				const unsigned char *p = base + off + i * stride + (size_t)(c * csize);
-				float v;
-				switch (ct) {
-				case 5126: { uint32_t u = le32(p); memcpy(&v, &u, 4); break; }
-				case 5125: v = (float)le32(p); break;
-				case 5123: v = (float)(p[0] | p[1] << 8); if (normalized) v /= 65535.0f; break;
-				case 5122: v = (float)(int16_t)(p[0] | p[1] << 8); if (normalized) v = fmaxf(v / 32767.0f, -1); break;
-				case 5121: v = p[0]; if (normalized) v /= 255.0f; break;
-				default: v = (float)(int8_t)p[0]; if (normalized) v = fmaxf(v / 127.0f, -1); break;
-				}
-				out[i * (size_t)want + (size_t)c] = v;
-			}
-	}
-	const struct jp_value *sparse = jp_get(acc, "sparse");
-	if (sparse) {
-		size_t k = (size_t)jp_number(jp_get(sparse, "count"), 0), isz, istr, vsz, vstr;
-		const struct jp_value *ix = jp_get(sparse, "indices"), *vx = jp_get(sparse, "values");
-		const unsigned char *ib = view_bytes(g, jp_number(jp_get(ix, "bufferView"), -1), &isz, &istr);
-		const unsigned char *vb = view_bytes(g, jp_number(jp_get(vx, "bufferView"), -1), &vsz, &vstr);
-		ib += (size_t)jp_number(jp_get(ix, "byteOffset"), 0);
-		vb += (size_t)jp_number(jp_get(vx, "byteOffset"), 0);
-		int ict = (int)jp_number(jp_get(ix, "componentType"), 5125);
-		if (ct != 5126)
-			die_input(g->path, 0, "accessors[%g]: sparse values must be floats", a);
-		for (size_t j = 0; j < k; j++) {
-			size_t at = ict == 5125 ? le32(ib + 4 * j) : ict == 5123 ? (size_t)(ib[2 * j] | ib[2 * j + 1] << 8) : ib[j];
-			if (at >= n)
-				die_input(g->path, 0, "accessors[%g]: a sparse index is out of range", a);
-			for (int c = 0; c < want; c++) {
-				uint32_t u = le32(vb + (j * (size_t)nc + (size_t)c) * 4);
-				memcpy(&out[at * (size_t)want + (size_t)c], &u, 4);
-			}
+	if (le32(file + 4) != 2)
+		die_input(g->path, 0, "glTF version %u, only 2 is supported", le32(file + 4));
+	size_t at = 12;
+	*json = NULL;
+	while (size - at >= 8) {
+		size_t len = le32(file + at);
+		uint32_t type = le32(file + at + 4);
+		if (len > size - at - 8)
+			die_input(g->path, 0, "a .glb chunk runs past the end of the file");
+		if (type == 0x4E4F534A && !*json) {
+			*json = (const char *)file + at + 8;
+			*json_len = len;
+		} else if (type == 0x004E4942 && !g->glb_bin.data) {
+			g->glb_bin.data = xmalloc(len + 1);
+			memcpy(g->glb_bin.data, file + at + 8, len);
+			g->glb_bin.size = len;
 		}
+		size_t padded = (len + 3) & ~(size_t)3;
+		if (padded > size - at - 8)
+			break;
+		at += 8 + padded;
 	}
-	*count = n;
-	return out;
-}
-
-static void mat_mul(const double *a, const double *b, double *out)
-{
-	double r[16];
-	for (int c = 0; c < 4; c++)
-		for (int row = 0; row < 4; row++) {
-			double s = 0;
-			for (int k = 0; k < 4; k++)
-				s += a[4 * k + row] * b[4 * c + k];
-			r[4 * c + row] = s;
-		}
-	memcpy(out, r, sizeof r);
-}
-
-static void node_matrix(const struct jp_value *node, double *m)
-{
-	const struct jp_value *mat = jp_get(node, "matrix");
-	static const double id[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-	memcpy(m, id, sizeof id);
-	if (mat) {
-		for (int i = 0; i < 16; i++)
-			m[i] = jp_number(jp_at(mat, (size_t)i), id[i]);
-		return;
-	}
-	const struct jp_value *t = jp_get(node, "translation"), *r = jp_get(node, "rotation"), *s = jp_get(node, "scale");
-	double x = jp_number(jp_at(r, 0), 0), y = jp_number(jp_at(r, 1), 0), z = jp_number(jp_at(r, 2), 0), w = jp_number(jp_at(r, 3), 1);
-	double sc[3] = { jp_number(jp_at(s, 0), 1), jp_number(jp_at(s, 1), 1), jp_number(jp_at(s, 2), 1) };
-	double R[9] = { 1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),
-	                2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
-	                2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y) };
-	for (int c = 0; c < 3; c++)
-		for (int row = 0; row < 3; row++)
-			m[4 * c + row] = R[3 * c + row] * sc[c];
-	for (int i = 0; i < 3; i++)
-		m[12 + i] = jp_number(jp_at(t, (size_t)i), 0);
-}
-
-/* One drawn mesh: a node's mesh with its world matrix. */
-struct instance { int mesh, node; double m[16]; size_t first_vertex; };
-
-struct walk { struct gltf *g; struct instance *inst; size_t count, cap; };
-
-static void visit(struct walk *w, double index, const double *parent, int depth)
-{
-	if (depth > 64)
-		die_input(w->g->path, 0, "the node tree is too deep (a cycle?)");
-	const struct jp_value *node = item(w->g, "nodes", index);
-	double local[16], world[16];
-	node_matrix(node, local);
-	mat_mul(parent, local, world);
-	const struct jp_value *mesh = jp_get(node, "mesh");
-	if (mesh) {
-		GROW(w->inst, w->cap, w->count + 1);
-		struct instance *in = &w->inst[w->count++];
-		in->mesh = (int)jp_number(mesh, -1);
-		in->node = (int)index;
-		/* a skinned mesh is drawn in its bind pose: the node transform does not apply */
-		static const double id[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-		memcpy(in->m, jp_get(node, "skin") ? id : world, sizeof in->m);
-	}
-	const struct jp_value *children = jp_get(node, "children");
-	for (size_t i = 0; children && i < children->count; i++)
-		visit(w, jp_number(jp_at(children, i), -1), world, depth + 1);
+	if (!*json)
+		die_input(g->path, 0, "a .glb without a JSON chunk");
 }
 
 static void open_gltf(struct gltf *g, const char *path)
 {
 	memset(g, 0, sizeof *g);
 	g->path = path;
-	g->dir = xstrdup(path);
-	char *slash = strrchr(g->dir, '/');
-	if (slash)
-		*slash = '\0';
-	else
-		strcpy(g->dir, ".");
+	g->dir = path_dirname(path);
 	size_t size;
 	unsigned char *file = read_all(path, &size, "the model", path);
 	const char *json = (const char *)file;
 	size_t json_len = size;
-	if (size >= 12 && !memcmp(file, "glTF", 4)) {
-		if (le32(file + 4) != 2)
-			die_input(path, 0, "glTF version %u, only 2 is supported", le32(file + 4));
-		size_t at = 12;
-		json = NULL;
-		while (at + 8 <= size) {
-			size_t len = le32(file + at);
-			uint32_t type = le32(file + at + 4);
-			if (at + 8 + len > size)
-				die_input(path, 0, "a .glb chunk runs past the end of the file");
-			if (type == 0x4E4F534A && !json) {
-				json = (const char *)file + at + 8;
-				json_len = len;
-			} else if (type == 0x004E4942 && !g->glb_bin.data) {
-				g->glb_bin.data = xmalloc(len + 1);
-				memcpy(g->glb_bin.data, file + at + 8, len);
-				g->glb_bin.size = len;
-			}
-			at += 8 + ((len + 3) & ~(size_t)3);
-		}
-		if (!json)
-			die_input(path, 0, "a .glb without a JSON chunk");
-	}
+	if (size >= 12 && !memcmp(file, "glTF", 4))
+		glb_chunks(g, file, size, &json, &json_len);
 	char err[256];
 	g->root = jp_parse(json, json_len, err, sizeof err);
 	if (!g->root || g->root->type != JP_OBJECT)
 		die_input(path, 0, "not a glTF file: %s", g->root ? "the JSON is not an object" : err);
 	const struct jp_value *buffers = jp_get(g->root, "buffers");
-	g->nbuffers = buffers ? buffers->count : 0;
+	g->nbuffers = count_of(g, "buffers");
 	g->buffers = xcalloc(g->nbuffers + 1, sizeof *g->buffers);
 	for (size_t i = 0; i < g->nbuffers; i++) {
 		const char *uri = jp_string(jp_get(jp_at(buffers, i), "uri"));
@@ -323,19 +258,256 @@ static void close_gltf(struct gltf *g)
 	free(g->dir);
 }
 
+/* ---- buffer views and accessors -------------------------------------- */
+
+/* The bytes of the bufferView that ref names (at where), and its stride. */
+static const unsigned char *view_bytes(const struct gltf *g, const struct jp_value *ref, const char *where,
+                                       size_t *size, size_t *stride)
+{
+	size_t i;
+	const struct jp_value *bv = item_at(g, "bufferViews", ref, where, &i);
+	char at[48];
+	snprintf(at, sizeof at, "bufferViews[%zu]", i);
+	if (!g->nbuffers)
+		die_input(g->path, 0, "%s: the file has no buffers", at);
+	const struct blob *b = &g->buffers[whole(g, bv, at, "buffer", SIZE_MAX, g->nbuffers - 1)];
+	size_t off = whole(g, bv, at, "byteOffset", 0, b->size);
+	*size = whole(g, bv, at, "byteLength", SIZE_MAX, b->size - off);
+	*stride = whole(g, bv, at, "byteStride", 0, 252);
+	return b->data + off;
+}
+
+static int components(const char *type)
+{
+	static const char *const names[] = { "SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4" };
+	static const int counts[] = { 1, 2, 3, 4, 4, 9, 16 };
+	for (int i = 0; i < 7; i++)
+		if (type && !strcmp(type, names[i]))
+			return counts[i];
+	return 0;
+}
+
+static size_t component_size(size_t ct)
+{
+	switch (ct) {
+	case 5126: case 5125: return 4;
+	case 5123: case 5122: return 2;
+	case 5121: case 5120: return 1;
+	default: return 0;
+	}
+}
+
+static double component(const unsigned char *p, size_t ct, bool normalized)
+{
+	switch (ct) {
+	case 5126: { uint32_t u = le32(p); float f; memcpy(&f, &u, 4); return f; }
+	case 5125: return le32(p);
+	case 5123: { unsigned v = (unsigned)(p[0] | p[1] << 8); return normalized ? v / 65535.0 : v; }
+	case 5122: { int v = (int16_t)(p[0] | p[1] << 8); return normalized ? fmax(v / 32767.0, -1) : v; }
+	case 5121: return normalized ? p[0] / 255.0 : p[0];
+	default: { int v = (int8_t)p[0]; return normalized ? fmax(v / 127.0, -1) : v; }
+	}
+}
+
+/* A range of count elements of elem bytes every stride bytes from off,
+ * inside size bytes? (count >= 1, stride >= 1; no product can wrap) */
+static bool fits(size_t size, size_t off, size_t count, size_t elem, size_t stride)
+{
+	return off <= size && elem <= size - off && count - 1 <= (size - off - elem) / stride;
+}
+
+/* Accessor ref (at where) as want components per element (doubles:
+ * integers, normalised integers scaled, floats that must be finite);
+ * integers only when integers is set (indices); sparse accessors too.
+ * Returns the elements, *count of them. */
+static double *read_accessor(const struct gltf *g, const struct jp_value *ref, const char *where, int want,
+                             bool integers, size_t *count)
+{
+	size_t a;
+	const struct jp_value *acc = item_at(g, "accessors", ref, where, &a);
+	char at[48];
+	snprintf(at, sizeof at, "accessors[%zu]", a);
+	int nc = components(jp_string(jp_get(acc, "type")));
+	size_t ct = whole(g, acc, at, "componentType", SIZE_MAX, 5126), csize = component_size(ct);
+	if (!nc || !csize || nc < want || (integers && (ct == 5126 || nc != 1)))
+		die_input(g->path, 0, "%s: unsupported type %s or component type %zu here", at,
+		          jp_string(jp_get(acc, "type")) ? jp_string(jp_get(acc, "type")) : "(none)", ct);
+	size_t n = whole(g, acc, at, "count", SIZE_MAX, GLTF_COUNT_MAX);
+	bool normalized = jp_get(acc, "normalized") && jp_get(acc, "normalized")->type == JP_TRUE;
+	double *out = xcalloc(n * (size_t)want + 1, sizeof *out);
+	const struct jp_value *view = jp_get(acc, "bufferView");
+	size_t elem = (size_t)nc * csize;
+	if (view && n) {
+		size_t size, stride;
+		const unsigned char *base = view_bytes(g, view, at, &size, &stride);
+		size_t off = whole(g, acc, at, "byteOffset", 0, size);
+		if (!stride)
+			stride = elem;
+		if (!fits(size, off, n, elem, stride))
+			die_input(g->path, 0, "%s lies outside its buffer view", at);
+		for (size_t i = 0; i < n; i++)
+			for (int c = 0; c < want; c++)
+				out[i * (size_t)want + (size_t)c] = component(base + off + i * stride + (size_t)c * csize, ct, normalized);
+	}
+	const struct jp_value *sparse = jp_get(acc, "sparse");
+	if (sparse) {
+		char sat[64];
+		snprintf(sat, sizeof sat, "%s.sparse", at);
+		size_t k = whole(g, sparse, sat, "count", SIZE_MAX, n);
+		const struct jp_value *ix = jp_get(sparse, "indices"), *vx = jp_get(sparse, "values");
+		size_t isz, istr, vsz, vstr;
+		const unsigned char *ib = view_bytes(g, jp_get(ix, "bufferView"), sat, &isz, &istr);
+		const unsigned char *vb = view_bytes(g, jp_get(vx, "bufferView"), sat, &vsz, &vstr);
+		size_t ioff = whole(g, ix, sat, "byteOffset", 0, isz), voff = whole(g, vx, sat, "byteOffset", 0, vsz);
+		size_t ict = whole(g, ix, sat, "componentType", SIZE_MAX, 5125);
+		if (ict != 5121 && ict != 5123 && ict != 5125)
+			die_input(g->path, 0, "%s: indices of component type %zu (not an unsigned integer)", sat, ict);
+		size_t isize = component_size(ict);
+		if (k && (!fits(isz, ioff, k, isize, isize) || !fits(vsz, voff, k, elem, elem)))
+			die_input(g->path, 0, "%s lies outside its buffer views", sat);
+		for (size_t j = 0; j < k; j++) {
+			size_t i = (size_t)component(ib + ioff + j * isize, ict, false);
+			if (i >= n)
+				die_input(g->path, 0, "%s: index %zu is beyond the %zu elements", sat, i, n);
+			for (int c = 0; c < want; c++)
+				out[i * (size_t)want + (size_t)c] = component(vb + voff + j * elem + (size_t)c * csize, ct, normalized);
+		}
+	}
+	for (size_t i = 0; i < n * (size_t)want; i++)
+		if (!isfinite(out[i]))
+			die_input(g->path, 0, "%s holds a number that is not finite", at);
+	*count = n;
+	return out;
+}
+
+/* ---- the node tree ---------------------------------------------------- */
+
+static void mat_mul(const double *a, const double *b, double *out)
+{
+	double r[16];
+	for (int c = 0; c < 4; c++)
+		for (int row = 0; row < 4; row++) {
+			double s = 0;
+			for (int k = 0; k < 4; k++)
+				s += a[4 * k + row] * b[4 * c + k];
+			r[4 * c + row] = s;
+		}
+	memcpy(out, r, sizeof r);
+}
+
+static void node_matrix(const struct jp_value *node, double *m)
+{
+	const struct jp_value *mat = jp_get(node, "matrix");
+	memcpy(m, identity, sizeof identity);
+	if (mat) {
+		for (int i = 0; i < 16; i++)
+			m[i] = jp_number(jp_at(mat, (size_t)i), identity[i]);
+		return;
+	}
+	const struct jp_value *t = jp_get(node, "translation"), *r = jp_get(node, "rotation"), *s = jp_get(node, "scale");
+	double x = jp_number(jp_at(r, 0), 0), y = jp_number(jp_at(r, 1), 0), z = jp_number(jp_at(r, 2), 0), w = jp_number(jp_at(r, 3), 1);
+	double sc[3] = { jp_number(jp_at(s, 0), 1), jp_number(jp_at(s, 1), 1), jp_number(jp_at(s, 2), 1) };
+	double R[9] = { 1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),
+	                2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
+	                2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y) };
+	for (int c = 0; c < 3; c++)
+		for (int row = 0; row < 3; row++)
+			m[4 * c + row] = R[3 * c + row] * sc[c];
+	for (int i = 0; i < 3; i++)
+		m[12 + i] = jp_number(jp_at(t, (size_t)i), 0);
+}
+
+/* One drawn mesh: a node's mesh with its world matrix. */
+struct instance { size_t mesh; double m[16]; };
+
+struct walk {
+	const struct gltf *g;
+	struct instance *inst;
+	size_t count, cap;
+	bool *seen;               /* per node: walked already */
+};
+
+static void visit(struct walk *w, const struct jp_value *ref, const char *where, const double *parent, int depth)
+{
+	size_t index;
+	const struct jp_value *node = item_at(w->g, "nodes", ref, where, &index);
+	if (w->seen[index])
+		die_input(w->g->path, 0, "nodes[%zu] is reached twice (a node has one parent at most, and a scene lists roots)", index);
+	w->seen[index] = true;
+	if (depth > GLTF_DEPTH_MAX)
+		die_input(w->g->path, 0, "the node tree is deeper than %d", GLTF_DEPTH_MAX);
+	double local[16], world[16];
+	node_matrix(node, local);
+	mat_mul(parent, local, world);
+	for (int i = 0; i < 16; i++)
+		if (!isfinite(world[i]))
+			die_input(w->g->path, 0, "nodes[%zu]: its transform is not finite", index);
+	char at[48];
+	snprintf(at, sizeof at, "nodes[%zu]", index);
+	const struct jp_value *mesh = jp_get(node, "mesh");
+	if (mesh) {
+		GROW(w->inst, w->cap, w->count + 1);
+		struct instance *in = &w->inst[w->count++];
+		item_at(w->g, "meshes", mesh, at, &in->mesh);
+		/* a skinned mesh is drawn in its bind pose: the node transform does not apply */
+		memcpy(in->m, jp_get(node, "skin") ? identity : world, sizeof in->m);
+	}
+	const struct jp_value *children = jp_get(node, "children");
+	for (size_t i = 0; children && i < children->count; i++)
+		visit(w, &children->items[i], at, world, depth + 1);
+}
+
+/* The instances of the scene (the default one), or every mesh once,
+ * untransformed, when the file has no scene or its scene no nodes. */
+static void collect_instances(const struct gltf *g, struct walk *w)
+{
+	memset(w, 0, sizeof *w);
+	w->g = g;
+	w->seen = xcalloc(count_of(g, "nodes") + 1, sizeof *w->seen);
+	const struct jp_value *roots = NULL;
+	if (count_of(g, "scenes")) {
+		const struct jp_value *index = jp_get(g->root, "scene"), zero = { .type = JP_NUMBER, .number = 0 };
+		roots = jp_get(item(g, "scenes", index ? index : &zero, "the document's scene"), "nodes");
+	}
+	if (roots) {
+		for (size_t i = 0; i < roots->count; i++)
+			visit(w, &roots->items[i], "the scene", identity, 0);
+		return;
+	}
+	for (size_t i = 0; i < count_of(g, "meshes"); i++) {
+		GROW(w->inst, w->cap, w->count + 1);
+		w->inst[w->count].mesh = i;
+		memcpy(w->inst[w->count++].m, identity, sizeof identity);
+	}
+}
+
+/* ---- materials -------------------------------------------------------- */
+
 static float srgb(double linear)
 {
 	return (float)(linear <= 0.0031308 ? 12.92 * linear : 1.055 * pow(linear, 1 / 2.4) - 0.055);
 }
 
-static void load_materials(struct gltf *g, struct character *ch)
+/* A colour factor: a number in [0, 1] (fallback when absent). */
+static double factor(const struct gltf *g, const struct jp_value *f, size_t i, size_t material)
+{
+	const struct jp_value *v = jp_at(f, i);
+	if (!v)
+		return 1;
+	if (v->type != JP_NUMBER || !(v->number >= 0 && v->number <= 1))
+		die_input(g->path, 0, "materials[%zu]: a baseColorFactor outside [0, 1]", material);
+	return v->number;
+}
+
+static void load_materials(const struct gltf *g, struct character *ch)
 {
 	const struct jp_value *mats = jp_get(g->root, "materials");
-	size_t n = mats ? mats->count : 0;
+	size_t n = count_of(g, "materials");
 	for (size_t i = 0; i <= n; i++) {
 		const struct jp_value *m = i < n ? jp_at(mats, i) : NULL;
-		char fallback[32];
+		char fallback[32], at[48];
 		snprintf(fallback, sizeof fallback, i < n ? "material%zu" : "default", i);
+		snprintf(at, sizeof at, "materials[%zu]", i);
 		const char *name = jp_string(jp_get(m, "name"));
 		struct material *mt = material_add(&ch->materials, name ? name : fallback);
 		if (!m)
@@ -343,18 +515,18 @@ static void load_materials(struct gltf *g, struct character *ch)
 		const struct jp_value *pbr = jp_get(m, "pbrMetallicRoughness");
 		const struct jp_value *f = jp_get(pbr, "baseColorFactor");
 		for (int c = 0; c < 3; c++)
-			mt->kd[c] = srgb(jp_number(jp_at(f, (size_t)c), 1));
+			mt->kd[c] = srgb(factor(g, f, (size_t)c, i));
 		const char *mode = jp_string(jp_get(m, "alphaMode"));
 		if (mode && !strcmp(mode, "BLEND"))
-			mt->d = (float)jp_number(jp_at(f, 3), 1);
+			mt->d = (float)factor(g, f, 3, i);
 		mt->unlit = jp_get(jp_get(m, "extensions"), "KHR_materials_unlit") != NULL;
 		const struct jp_value *tex = jp_get(jp_get(pbr, "baseColorTexture"), "index");
 		if (!tex)
 			continue;
-		const struct jp_value *source = jp_get(item(g, "textures", jp_number(tex, -1)), "source");
+		const struct jp_value *source = jp_get(item(g, "textures", tex, at), "source");
 		if (!source)
 			continue;
-		const struct jp_value *img = item(g, "images", jp_number(source, -1));
+		const struct jp_value *img = item(g, "images", source, at);
 		const char *uri = jp_string(jp_get(img, "uri"));
 		const char *mime = jp_string(jp_get(img, "mimeType"));
 		if (uri && strncmp(uri, "data:", 5)) {
@@ -366,7 +538,7 @@ static void load_materials(struct gltf *g, struct character *ch)
 			b = load_uri(g, uri);
 		else {
 			size_t size, stride;
-			const unsigned char *p = view_bytes(g, jp_number(jp_get(img, "bufferView"), -1), &size, &stride);
+			const unsigned char *p = view_bytes(g, jp_get(img, "bufferView"), at, &size, &stride);
 			b.data = xmalloc(size + 1);
 			memcpy(b.data, p, size);
 			b.size = size;
@@ -378,22 +550,143 @@ static void load_materials(struct gltf *g, struct character *ch)
 	}
 }
 
+/* ---- the neutral mesh ------------------------------------------------- */
+
+/* Where a primitive of an instance lies in the neutral's vertices. */
+struct piece { size_t instance, prim, first, count; };
+struct pieces { struct piece *items; size_t count, cap; bool all_normals; };
+
+/* A point or direction of the file through matrix m (w 1 or 0) as floats:
+ * a point within MESH_COORD_MAX, a direction finite. */
+static void transform(const struct gltf *g, const double *m, const double *x, double w, float *out, size_t mesh)
+{
+	for (int r = 0; r < 3; r++) {
+		double v = m[r] * x[0] + m[4 + r] * x[1] + m[8 + r] * x[2] + m[12 + r] * w;
+		if (!(fabs(v) <= (w ? MESH_COORD_MAX : FLT_MAX)))
+			die_input(g->path, 0, "meshes[%zu]: a %s beyond %g once its node's transform applies", mesh,
+			          w ? "vertex" : "normal", w ? MESH_COORD_MAX : FLT_MAX);
+		out[r] = (float)v;
+	}
+}
+
+/* Append primitive p of instance k (a triangle list with POSITION) to the
+ * neutral, with its normals, texture coordinates and triangles. */
+static void append_primitive(const struct gltf *g, struct character *ch, const struct walk *w, size_t k,
+                             size_t p, struct pieces *pc, size_t default_material)
+{
+	const struct instance *in = &w->inst[k];
+	const struct jp_value *prim = jp_at(jp_get(jp_at(jp_get(g->root, "meshes"), in->mesh), "primitives"), p);
+	const struct jp_value *attr = jp_get(prim, "attributes");
+	char at[64];
+	snprintf(at, sizeof at, "meshes[%zu].primitives[%zu]", in->mesh, p);
+	struct obj_mesh *mesh = &ch->neutral;
+	size_t n, nn = 0, nt = 0, ni;
+	double *pos = read_accessor(g, jp_get(attr, "POSITION"), at, 3, false, &n);
+	double *nrm = jp_get(attr, "NORMAL") ? read_accessor(g, jp_get(attr, "NORMAL"), at, 3, false, &nn) : NULL;
+	double *uv = jp_get(attr, "TEXCOORD_0") ? read_accessor(g, jp_get(attr, "TEXCOORD_0"), at, 2, false, &nt) : NULL;
+	double *idx = jp_get(prim, "indices") ? read_accessor(g, jp_get(prim, "indices"), at, 1, true, &ni) : NULL;
+	if (!idx)
+		ni = n;
+	pc->all_normals &= nrm && nn == n;
+	size_t base = mesh->npositions;
+	if (n > GLTF_MESH_MAX - base || ni / 3 > GLTF_MESH_MAX - mesh->ntriangles)
+		die_input(g->path, 0, "more than %d vertices or triangles in all", GLTF_MESH_MAX);
+	GROW(mesh->positions, mesh->cap_p, 3 * (base + n));
+	GROW(mesh->normals, mesh->cap_n, 3 * (base + n));
+	GROW(mesh->texcoords, mesh->cap_t, 2 * (base + n));
+	for (size_t v = 0; v < n; v++) {
+		transform(g, in->m, pos + 3 * v, 1, mesh->positions + 3 * (base + v), in->mesh);
+		/* normals: the linear part (uniform scale assumed), renormalised later */
+		if (nrm && v < nn)
+			transform(g, in->m, nrm + 3 * v, 0, mesh->normals + 3 * (base + v), in->mesh);
+		else
+			memset(mesh->normals + 3 * (base + v), 0, 3 * sizeof(float));
+		mesh->texcoords[2 * (base + v)] = uv && v < nt ? (float)uv[2 * v] : 0;
+		mesh->texcoords[2 * (base + v) + 1] = uv && v < nt ? (float)(1 - uv[2 * v + 1]) : 0;
+	}
+	mesh->npositions = mesh->nnormals = mesh->ntexcoords = base + n;
+	size_t material = default_material;
+	if (jp_get(prim, "material"))
+		item_at(g, "materials", jp_get(prim, "material"), at, &material);
+	for (size_t t = 0; t + 2 < ni; t += 3) {
+		GROW(mesh->corners, mesh->cap_c, 3 * (mesh->ntriangles + 1));
+		GROW(mesh->tri_material, mesh->cap_m, mesh->ntriangles + 1);
+		for (int c = 0; c < 3; c++) {
+			size_t v = idx ? (size_t)idx[t + (size_t)c] : t + (size_t)c;
+			if (v >= n)
+				die_input(g->path, 0, "%s: an index (%zu) beyond its %zu vertices", at, v, n);
+			int vi = (int)(base + v);
+			mesh->corners[3 * mesh->ntriangles + (size_t)c] = (struct obj_corner){ vi, vi, vi };
+		}
+		mesh->tri_material[mesh->ntriangles++] = (int)material;
+	}
+	GROW(pc->items, pc->cap, pc->count + 1);
+	pc->items[pc->count++] = (struct piece){ k, p, base, n };
+	free(pos); free(nrm); free(uv); free(idx);
+}
+
+static bool is_drawn(const struct jp_value *prim)
+{
+	return jp_number(jp_get(prim, "mode"), 4) == 4 && jp_get(jp_get(prim, "attributes"), "POSITION");
+}
+
+/* The neutral: every triangle primitive of every instance; its materials
+ * and normals per corner (the file's when every vertex has one, else
+ * smooth ones). */
+static void build_neutral(const struct gltf *g, const struct walk *w, struct character *ch, struct pieces *pc)
+{
+	struct obj_mesh *mesh = &ch->neutral;
+	memset(mesh, 0, sizeof *mesh);
+	mesh->path = xstrdup(g->path);
+	memset(pc, 0, sizeof *pc);
+	pc->all_normals = true;
+	size_t default_material = ch->materials.count - 1;
+	for (size_t k = 0; k < w->count; k++) {
+		const struct jp_value *prims = jp_get(jp_at(jp_get(g->root, "meshes"), w->inst[k].mesh), "primitives");
+		for (size_t p = 0; prims && p < prims->count; p++)
+			if (is_drawn(&prims->items[p]))
+				append_primitive(g, ch, w, k, p, pc, default_material);
+	}
+	if (!mesh->npositions || !mesh->ntriangles)
+		die_input(g->path, 0, "empty mesh: %zu vertices, %zu triangles", mesh->npositions, mesh->ntriangles);
+	mesh->nmaterials = ch->materials.count;
+	mesh->materials = xmalloc(sizeof(char *) * mesh->nmaterials);
+	ch->material_of = xmalloc(sizeof(int) * mesh->nmaterials);
+	for (size_t i = 0; i < mesh->nmaterials; i++) {
+		mesh->materials[i] = xstrdup(ch->materials.items[i].name);
+		ch->material_of[i] = (int)i;
+	}
+	if (pc->all_normals) {
+		ch->corner_normals = xmalloc(sizeof(float) * 9 * mesh->ntriangles);
+		for (size_t c = 0; c < 3 * mesh->ntriangles; c++) {
+			float *o = ch->corner_normals + 3 * c;
+			const float *n = mesh->normals + 3 * mesh->corners[c].v;
+			double len = sqrt((double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2]);
+			for (int i = 0; i < 3; i++)
+				o[i] = len > 0 ? (float)(n[i] / len) : (i == 2);
+		}
+	} else
+		ch->corner_normals = mesh_smooth_corner_normals(mesh, mesh->positions);
+}
+
+/* ---- the shapes ------------------------------------------------------- */
+
 /* One shape: (mesh, target, weight) binds. */
-struct bind { int mesh, target; double weight; };
+struct bind { size_t mesh, target; double weight; };
 struct shape_binds { struct bind b[64]; int n; };
 
-static void add_bind(struct shape_binds *s, int mesh, int target, double weight)
+static void add_bind(struct shape_binds *s, size_t mesh, size_t target, double weight)
 {
-	if (s->n < 64 && mesh >= 0 && target >= 0)
+	if (s->n < 64)
 		s->b[s->n++] = (struct bind){ mesh, target, weight };
 }
 
 /* Targets named name in any mesh (extras.targetNames of the mesh or its
  * first primitive). */
-static void binds_by_target_name(struct gltf *g, const char *name, struct shape_binds *s)
+static void binds_by_target_name(const struct gltf *g, const char *name, struct shape_binds *s)
 {
 	const struct jp_value *meshes = jp_get(g->root, "meshes");
-	for (size_t m = 0; meshes && m < meshes->count; m++) {
+	for (size_t m = 0; m < count_of(g, "meshes"); m++) {
 		const struct jp_value *mesh = jp_at(meshes, m);
 		const struct jp_value *names = jp_get(jp_get(mesh, "extras"), "targetNames");
 		if (!names)
@@ -401,21 +694,34 @@ static void binds_by_target_name(struct gltf *g, const char *name, struct shape_
 		for (size_t t = 0; names && t < names->count; t++) {
 			const char *tn = jp_string(jp_at(names, t));
 			if (tn && !strcmp(tn, name))
-				add_bind(s, (int)m, (int)t, 1);
+				add_bind(s, m, t, 1);
 		}
 	}
 }
 
+/* A bind's weight: a number (fallback when absent). */
+static double bind_weight(const struct gltf *g, const struct jp_value *b, double fallback, const char *where)
+{
+	const struct jp_value *v = jp_get(b, "weight");
+	if (v && v->type != JP_NUMBER)
+		die_input(g->path, 0, "%s: a weight that is not a number", where);
+	return v ? v->number : fallback;
+}
+
 /* VRM 1.0 expressions.preset.NAME / VRM 0.x blendShapeGroups presetName. */
-static void binds_by_vrm(struct gltf *g, const char *vrm1, const char *vrm0, struct shape_binds *s)
+static void binds_by_vrm(const struct gltf *g, const char *vrm1, const char *vrm0, struct shape_binds *s)
 {
 	const struct jp_value *ext = jp_get(g->root, "extensions");
 	const struct jp_value *e1 = jp_get(jp_get(jp_get(jp_get(ext, "VRMC_vrm"), "expressions"), "preset"), vrm1);
 	const struct jp_value *binds = jp_get(e1, "morphTargetBinds");
+	char at[96];
 	for (size_t i = 0; binds && i < binds->count; i++) {
 		const struct jp_value *b = jp_at(binds, i);
-		const struct jp_value *node = jp_get(item(g, "nodes", jp_number(jp_get(b, "node"), -1)), "mesh");
-		add_bind(s, (int)jp_number(node, -1), (int)jp_number(jp_get(b, "index"), -1), jp_number(jp_get(b, "weight"), 1));
+		snprintf(at, sizeof at, "the VRM expression %s", vrm1);
+		const struct jp_value *node = item(g, "nodes", jp_get(b, "node"), at);
+		size_t mesh;
+		item_at(g, "meshes", jp_get(node, "mesh"), at, &mesh);
+		add_bind(s, mesh, whole(g, b, at, "index", SIZE_MAX, INT_MAX), bind_weight(g, b, 1, at));
 	}
 	const struct jp_value *groups = jp_get(jp_get(jp_get(ext, "VRM"), "blendShapeMaster"), "blendShapeGroups");
 	for (size_t i = 0; vrm0 && groups && i < groups->count; i++) {
@@ -423,11 +729,13 @@ static void binds_by_vrm(struct gltf *g, const char *vrm1, const char *vrm0, str
 		const char *preset = jp_string(jp_get(grp, "presetName"));
 		if (!preset || strcmp(preset, vrm0))
 			continue;
+		snprintf(at, sizeof at, "the VRM blend shape group %s", vrm0);
 		const struct jp_value *bl = jp_get(grp, "binds");
 		for (size_t k = 0; bl && k < bl->count; k++) {
 			const struct jp_value *b = jp_at(bl, k);
-			add_bind(s, (int)jp_number(jp_get(b, "mesh"), -1), (int)jp_number(jp_get(b, "index"), -1),
-			         jp_number(jp_get(b, "weight"), 100) / 100);
+			size_t mesh;
+			item_at(g, "meshes", jp_get(b, "mesh"), at, &mesh);
+			add_bind(s, mesh, whole(g, b, at, "index", SIZE_MAX, INT_MAX), bind_weight(g, b, 100, at) / 100);
 		}
 	}
 }
@@ -448,116 +756,63 @@ static const struct shape_name shape_names[] = {
 	{ "blink", "blink", "blink", { "blink", "\xE3\x81\xBE\xE3\x81\xB0\xE3\x81\x9F\xE3\x81\x8D", NULL }, false },
 };
 
-void gltf_load_character(struct character *ch, const char *path)
+/* Add bind b's target to the shape's positions pos and normal
+ * differences vn, over the pieces of its mesh; false when some target
+ * lacks normals. */
+static bool apply_bind(const struct gltf *g, const struct walk *w, const struct pieces *pc, const struct bind *b,
+                       float *pos, float *vn)
 {
-	struct gltf g;
-	open_gltf(&g, path);
-	struct walk w = { &g, NULL, 0, 0 };
-	static const double id[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-	const struct jp_value *scenes = jp_get(g.root, "scenes");
-	const struct jp_value *scene = jp_at(scenes, (size_t)jp_number(jp_get(g.root, "scene"), 0));
-	const struct jp_value *roots = jp_get(scene, "nodes");
-	if (roots)
-		for (size_t i = 0; i < roots->count; i++)
-			visit(&w, jp_number(jp_at(roots, i), -1), id, 0);
-	else   /* no scene: every mesh once, untransformed */
-		for (size_t i = 0; jp_get(g.root, "meshes") && i < jp_get(g.root, "meshes")->count; i++) {
-			GROW(w.inst, w.cap, w.count + 1);
-			w.inst[w.count] = (struct instance){ (int)i, -1, { 0 }, 0 };
-			memcpy(w.inst[w.count++].m, id, sizeof id);
-		}
-	load_materials(&g, ch);
-	size_t default_material = ch->materials.count - 1;
-
-	/* the neutral: every triangle primitive of every instance */
-	struct obj_mesh *mesh = &ch->neutral;
-	memset(mesh, 0, sizeof *mesh);
-	mesh->path = xstrdup(path);
-	bool all_normals = true;
-	for (size_t k = 0; k < w.count; k++) {
-		struct instance *in = &w.inst[k];
-		in->first_vertex = mesh->npositions;
-		const struct jp_value *prims = jp_get(item(&g, "meshes", in->mesh), "primitives");
-		for (size_t p = 0; prims && p < prims->count; p++) {
-			const struct jp_value *prim = jp_at(prims, p), *attr = jp_get(prim, "attributes");
-			if (jp_number(jp_get(prim, "mode"), 4) != 4 || !jp_get(attr, "POSITION"))
-				continue;
-			size_t n, nn = 0, nt = 0, ni;
-			float *pos = read_accessor(&g, jp_number(jp_get(attr, "POSITION"), -1), 3, &n);
-			float *nrm = jp_get(attr, "NORMAL") ? read_accessor(&g, jp_number(jp_get(attr, "NORMAL"), -1), 3, &nn) : NULL;
-			float *uv = jp_get(attr, "TEXCOORD_0") ? read_accessor(&g, jp_number(jp_get(attr, "TEXCOORD_0"), -1), 2, &nt) : NULL;
-			float *idx = jp_get(prim, "indices") ? read_accessor(&g, jp_number(jp_get(prim, "indices"), -1), 1, &ni) : NULL;
-			if (!idx)
-				ni = n;
-			all_normals &= nrm && nn == n;
-			size_t base = mesh->npositions;
-			GROW(mesh->positions, mesh->cap_p, 3 * (base + n));
-			GROW(mesh->normals, mesh->cap_n, 3 * (base + n));
-			GROW(mesh->texcoords, mesh->cap_t, 2 * (base + n));
-			for (size_t v = 0; v < n; v++) {
-				const double *m = in->m;
-				const float *x = pos + 3 * v;
-				for (int r = 0; r < 3; r++) {
-					mesh->positions[3 * (base + v) + r] = (float)(m[r] * x[0] + m[4 + r] * x[1] + m[8 + r] * x[2] + m[12 + r]);
-					/* normals: the linear part (uniform scale assumed), renormalised later */
-					mesh->normals[3 * (base + v) + r] = nrm && v < nn
-						? (float)(m[r] * nrm[3 * v] + m[4 + r] * nrm[3 * v + 1] + m[8 + r] * nrm[3 * v + 2]) : 0;
+	bool have_normals = true;
+	for (size_t k = 0; k < pc->count; k++) {
+		const struct piece *pi = &pc->items[k];
+		const struct instance *in = &w->inst[pi->instance];
+		if (in->mesh != b->mesh)
+			continue;
+		const struct jp_value *prim = jp_at(jp_get(jp_at(jp_get(g->root, "meshes"), in->mesh), "primitives"), pi->prim);
+		const struct jp_value *target = jp_at(jp_get(prim, "targets"), b->target);
+		if (!target || !jp_get(target, "POSITION"))
+			continue;
+		char at[96];
+		snprintf(at, sizeof at, "meshes[%zu].primitives[%zu].targets[%zu]", in->mesh, pi->prim, b->target);
+		size_t dn, dnn = 0;
+		double *d = read_accessor(g, jp_get(target, "POSITION"), at, 3, false, &dn);
+		double *dnrm = jp_get(target, "NORMAL") ? read_accessor(g, jp_get(target, "NORMAL"), at, 3, false, &dnn) : NULL;
+		have_normals &= dnrm != NULL;
+		const double *m = in->m;
+		for (size_t v = 0; v < pi->count && v < dn; v++)
+			for (int r = 0; r < 3; r++) {
+				const double *x = d + 3 * v;
+				pos[3 * (pi->first + v) + r] += (float)(b->weight * (m[r] * x[0] + m[4 + r] * x[1] + m[8 + r] * x[2]));
+				if (dnrm && v < dnn) {
+					const double *y = dnrm + 3 * v;
+					vn[3 * (pi->first + v) + r] += (float)(b->weight * (m[r] * y[0] + m[4 + r] * y[1] + m[8 + r] * y[2]));
 				}
-				mesh->texcoords[2 * (base + v)] = uv && v < nt ? uv[2 * v] : 0;
-				mesh->texcoords[2 * (base + v) + 1] = uv && v < nt ? 1 - uv[2 * v + 1] : 0;
 			}
-			mesh->npositions = mesh->nnormals = mesh->ntexcoords = base + n;
-			double mat = jp_number(jp_get(prim, "material"), -1);
-			int material = mat >= 0 && mat < (double)default_material ? (int)mat : (int)default_material;
-			for (size_t t = 0; t + 2 < ni; t += 3) {
-				GROW(mesh->corners, mesh->cap_c, 3 * (mesh->ntriangles + 1));
-				GROW(mesh->tri_material, mesh->cap_m, mesh->ntriangles + 1);
-				for (int c = 0; c < 3; c++) {
-					size_t v = idx ? (size_t)idx[t + (size_t)c] : t + (size_t)c;
-					if (v >= n)
-						die_input(path, 0, "meshes[%d]: an index (%zu) beyond its %zu vertices", in->mesh, v, n);
-					int vi = (int)(base + v);
-					mesh->corners[3 * mesh->ntriangles + (size_t)c] = (struct obj_corner){ vi, vi, vi };
-				}
-				mesh->tri_material[mesh->ntriangles++] = material;
-			}
-			free(pos); free(nrm); free(uv); free(idx);
-		}
+		free(d);
+		free(dnrm);
 	}
-	if (!mesh->npositions || !mesh->ntriangles)
-		die_input(path, 0, "empty mesh: %zu vertices, %zu triangles", mesh->npositions, mesh->ntriangles);
-	mesh->nmaterials = ch->materials.count;
-	mesh->materials = xmalloc(sizeof(char *) * mesh->nmaterials);
-	ch->material_of = xmalloc(sizeof(int) * mesh->nmaterials);
-	for (size_t i = 0; i < mesh->nmaterials; i++) {
-		mesh->materials[i] = xstrdup(ch->materials.items[i].name);
-		ch->material_of[i] = (int)i;
-	}
-	if (all_normals) {
-		ch->corner_normals = xmalloc(sizeof(float) * 9 * mesh->ntriangles);
-		for (size_t c = 0; c < 3 * mesh->ntriangles; c++) {
-			float *o = ch->corner_normals + 3 * c;
-			const float *n = mesh->normals + 3 * mesh->corners[c].v;
-			float len = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-			for (int i = 0; i < 3; i++)
-				o[i] = len > 0 ? n[i] / len : (i == 2);
-		}
-	} else
-		ch->corner_normals = mesh_smooth_corner_normals(mesh, mesh->positions);
+	return have_normals;
+}
 
-	/* the shapes: binds summed over the instances of their meshes */
+/* Every shape that the file binds: the neutral plus its binds' weighted
+ * differences, with the file's normal differences when it has them all
+ * and the neutral's normals came from the file too, else smooth normals
+ * of the shape.  A missing vowel is an error naming it. */
+static void load_shapes(const struct gltf *g, const struct walk *w, const struct pieces *pc, struct character *ch)
+{
+	const struct obj_mesh *mesh = &ch->neutral;
 	size_t nv = mesh->npositions;
 	float *pos = xmalloc(sizeof(float) * 3 * nv), *vn = xmalloc(sizeof(float) * 3 * nv);
 	float *cn = xmalloc(sizeof(float) * 9 * mesh->ntriangles);
 	for (size_t s = 0; s < sizeof shape_names / sizeof shape_names[0]; s++) {
 		const struct shape_name *sn = &shape_names[s];
 		struct shape_binds b = { .n = 0 };
-		binds_by_vrm(&g, sn->vrm1, sn->vrm0, &b);
+		binds_by_vrm(g, sn->vrm1, sn->vrm0, &b);
 		for (int k = 0; !b.n && sn->names[k]; k++)
-			binds_by_target_name(&g, sn->names[k], &b);
+			binds_by_target_name(g, sn->names[k], &b);
 		if (!b.n) {
 			if (sn->required)
-				die_input(path, 0, "no mouth shape for the vowel %s (a morph target or VRM expression named %s, %s or %s)",
+				die_input(g->path, 0, "no mouth shape for the vowel %s (a morph target or VRM expression named %s, %s or %s)",
 				          sn->ours, sn->vrm1, sn->names[1], sn->ours);
 			continue;
 		}
@@ -565,52 +820,39 @@ void gltf_load_character(struct character *ch, const char *path)
 		memset(vn, 0, sizeof(float) * 3 * nv);
 		bool have_normals = true;
 		for (int j = 0; j < b.n; j++)
-			for (size_t k = 0; k < w.count; k++) {
-				struct instance *in = &w.inst[k];
-				if (in->mesh != b.b[j].mesh)
-					continue;
-				const struct jp_value *prims = jp_get(item(&g, "meshes", in->mesh), "primitives");
-				size_t base = in->first_vertex;
-				for (size_t p = 0; prims && p < prims->count; p++) {
-					const struct jp_value *prim = jp_at(prims, p);
-					if (jp_number(jp_get(prim, "mode"), 4) != 4 || !jp_get(jp_get(prim, "attributes"), "POSITION"))
-						continue;
-					size_t n, dn = 0;
-					float *x = read_accessor(&g, jp_number(jp_get(jp_get(prim, "attributes"), "POSITION"), -1), 3, &n);
-					free(x);
-					const struct jp_value *target = jp_at(jp_get(prim, "targets"), (size_t)b.b[j].target);
-					if (target && jp_get(target, "POSITION")) {
-						float *d = read_accessor(&g, jp_number(jp_get(target, "POSITION"), -1), 3, &dn);
-						float *dnrm = jp_get(target, "NORMAL") ? read_accessor(&g, jp_number(jp_get(target, "NORMAL"), -1), 3, &dn) : NULL;
-						have_normals &= dnrm != NULL;
-						const double *m = in->m;
-						float wt = (float)b.b[j].weight;
-						for (size_t v = 0; v < n && v < dn; v++)
-							for (int r = 0; r < 3; r++) {
-								pos[3 * (base + v) + r] += wt * (float)(m[r] * d[3 * v] + m[4 + r] * d[3 * v + 1] + m[8 + r] * d[3 * v + 2]);
-								if (dnrm)
-									vn[3 * (base + v) + r] += wt * (float)(m[r] * dnrm[3 * v] + m[4 + r] * dnrm[3 * v + 1] + m[8 + r] * dnrm[3 * v + 2]);
-							}
-						free(d);
-						free(dnrm);
-					}
-					base += n;
-				}
-			}
-		/* normals: the file's differences when it has them and the neutral's
-		 * normals came from the file too, else smooth normals of the shape */
-		const float *corner = all_normals ? ch->corner_normals : NULL;   /* unchanged normals */
-		if (all_normals && have_normals) {
+			have_normals &= apply_bind(g, w, pc, &b.b[j], pos, vn);
+		for (size_t i = 0; i < 3 * nv; i++)
+			if (!(fabsf(pos[i]) <= MESH_COORD_MAX) || !(fabsf(vn[i]) <= MESH_COORD_MAX))
+				die_input(g->path, 0, "the shape %s puts a vertex beyond %g (or a normal at infinity)", sn->ours,
+				          MESH_COORD_MAX);
+		const float *corner = pc->all_normals ? ch->corner_normals : NULL;   /* unchanged normals */
+		if (pc->all_normals && have_normals) {
 			for (size_t c = 0; c < 3 * mesh->ntriangles; c++)
 				for (int i = 0; i < 3; i++)
 					cn[3 * c + i] = ch->corner_normals[3 * c + i] + vn[3 * mesh->corners[c].v + i];
 			corner = cn;
 		}
-		character_add_shape(ch, sn->ours, path, pos, nv, corner);
+		character_add_shape(ch, sn->ours, g->path, pos, nv, corner);
 		if (sn->required)
 			ch->nmouth = ch->nshapes;
 	}
-	free(pos); free(vn); free(cn);
+	free(pos);
+	free(vn);
+	free(cn);
+}
+
+void gltf_load_character(struct character *ch, const char *path)
+{
+	struct gltf g;
+	open_gltf(&g, path);
+	struct walk w;
+	collect_instances(&g, &w);
+	load_materials(&g, ch);
+	struct pieces pc;
+	build_neutral(&g, &w, ch, &pc);
+	load_shapes(&g, &w, &pc, ch);
+	free(pc.items);
 	free(w.inst);
+	free(w.seen);
 	close_gltf(&g);
 }

@@ -1,6 +1,7 @@
 /* jsonparse.c - a recursive-descent JSON reader (see jsonparse.h). */
 #include "util/jsonparse.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,9 +95,13 @@ static char *parse_string(struct parser *p)
 			if (u >= 0xD800 && u < 0xDC00 && p->s + 1 < q && p->s[0] == '\\' && p->s[1] == 'u') {
 				p->s += 2;
 				unsigned lo = hex4(p);
+				if (lo < 0xDC00 || lo > 0xDFFF)
+					fail(p, "a \\u surrogate pair without its low half");
 				u = 0x10000 + ((u - 0xD800) << 10) + (lo - 0xDC00);
-			}
-			put_utf8(&o, u);
+			} else if (u >= 0xD800 && u <= 0xDFFF)
+				fail(p, "a lone \\u surrogate (not a character)");
+			if (!p->failed)
+				put_utf8(&o, u);
 			break;
 		}
 		default: fail(p, "bad escape"); break;
@@ -200,6 +205,8 @@ static void parse_value(struct parser *p, struct jp_value *v)
 		v->number = strtod(buf, &e);
 		if (*e)
 			fail(p, "bad number");
+		else if (!isfinite(v->number))
+			fail(p, "a number too large for a double");
 	} else if (p->end - p->s >= 4 && !memcmp(p->s, "true", 4)) {
 		v->type = JP_TRUE;
 		p->s += 4;
@@ -268,6 +275,14 @@ const struct jp_value *jp_at(const struct jp_value *v, size_t i)
 double jp_number(const struct jp_value *v, double fallback)
 {
 	return v && v->type == JP_NUMBER ? v->number : fallback;
+}
+
+bool jp_whole(const struct jp_value *v, double max, size_t *out)
+{
+	if (!v || v->type != JP_NUMBER || !(v->number >= 0 && v->number <= max) || v->number != floor(v->number))
+		return false;
+	*out = (size_t)v->number;
+	return true;
 }
 
 const char *jp_string(const struct jp_value *v)

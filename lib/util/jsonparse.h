@@ -18,7 +18,8 @@ struct jp_value {
 	char **keys;             /* member names (JP_OBJECT) */
 };
 
-/* Parse text[0..len); NULL with err filled on a syntax error. */
+/* Parse text[0..len); NULL with err filled on a syntax error.  Numbers
+ * are finite (1e999 is an error, not infinity) and strings valid UTF-8. */
 struct jp_value *jp_parse(const char *text, size_t len, char *err, size_t errlen);
 void jp_free(struct jp_value *v);
 /* Member key of an object, or NULL (also when v is NULL or not an object). */
@@ -27,6 +28,11 @@ const struct jp_value *jp_get(const struct jp_value *v, const char *key);
 const struct jp_value *jp_at(const struct jp_value *v, size_t i);
 /* The number, or fallback when v is not a number. */
 double jp_number(const struct jp_value *v, double fallback);
+/* v as an index, count, offset or size: true, with *out set, when v is a
+ * whole number in [0, max] (max at most 2^53); false when it is absent,
+ * not a number, negative, fractional or above max.  The one conversion of
+ * a JSON number to size_t: a cast of -1 or 1e300 would be undefined. */
+bool jp_whole(const struct jp_value *v, double max, size_t *out);
 /* The string, or NULL. */
 const char *jp_string(const struct jp_value *v);
 
