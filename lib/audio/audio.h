@@ -30,8 +30,10 @@ struct audio {
 };
 
 /* Read path ("-" is standard input) as mono at rate Hz (0 keeps the file's
- * rate).  Unreadable or non-audio input dies with "prog: path: why" (exit 2).
- * Samples that are NaN or infinite are an error too. */
+ * rate).  Unreadable or non-audio input dies with "prog: path: why" (exit 2),
+ * and so does what the limits above refuse, and a WAV cut off in its data
+ * (one whose data chunk promises more than the file holds, unless the
+ * length is a recorder's stand-in for "unknown": see audio.c). */
 void audio_read(struct audio *a, const char *path, int rate);
 /* Convert a to a new rate in place (libsoxr, high quality). */
 void audio_resample(struct audio *a, int rate);
