@@ -20,6 +20,7 @@
 
 struct cmudict {
 	struct mapfile file;    /* the dictionary, mapped: a lookup touches a few pages */
+	char *path;             /* for messages */
 	const char *data;
 	size_t size;
 	double load_seconds;
@@ -39,6 +40,7 @@ struct cmudict *cmudict_load(const char *path)
 		          errno == ENOENT ? " (Debian: apt-get install pocketsphinx-en-us)" : "");
 	if (d->file.size == 0)
 		die_input(path, 0, "not a pronouncing dictionary (empty or not a file)");
+	d->path = xstrdup(path);
 	d->data = (const char *)d->file.data;
 	d->size = d->file.size;
 	d->sorted = -1;
@@ -51,6 +53,7 @@ void cmudict_free(struct cmudict *d)
 	if (!d)
 		return;
 	mapfile_close(&d->file);
+	free(d->path);
 	free(d);
 }
 
@@ -162,17 +165,23 @@ const char *cmudict_lookup(const struct cmudict *d, const char *word, size_t len
 
 /* ---- text ---------------------------------------------------------------- */
 
-static void add_phones(struct pron *out, const char *p, size_t n)
+/* The phones of word w's entry p[0..n), each checked: a phone that is not
+ * ARPAbet would only fail later, as a model the aligner lacks. */
+static void add_phones(const struct cmudict *d, struct pron *out, const char *w, size_t wlen, const char *p,
+                       size_t n)
 {
 	char one[16];
 	for (size_t i = 0; i < n;) {
-		size_t k = 0;
+		size_t k = 0, start = i;
 		while (i < n && p[i] != ' ' && p[i] != '\t') {
 			if (k < sizeof one - 1 && !(p[i] >= '0' && p[i] <= '9'))
 				one[k++] = p[i];   /* stress digits dropped */
 			i++;
 		}
 		one[k] = '\0';
+		if (k && (i - start >= sizeof one || !phone_valid(one, PHONESET_ARPABET)))
+			die_input(d->path, 0, "the entry of '%.*s' holds '%.*s', which is not an ARPAbet phone", (int)wlen, w,
+			          (int)(i - start < 40 ? i - start : 40), p + start);
 		if (k)
 			pron_add(out, one);
 		i++;
@@ -184,7 +193,7 @@ static bool add_word(const struct cmudict *d, struct pron *out, const char *w, s
 	size_t plen;
 	const char *p = cmudict_lookup(d, w, n, &plen);
 	if (p)
-		add_phones(out, p, plen);
+		add_phones(d, out, w, n, p, plen);
 	return p != NULL;
 }
 
