@@ -203,11 +203,13 @@ $(FUZZERS): $(FUZZ_BUILD)/%: $(FUZZ_BUILD)/harness/%.o $(FUZZ_BUILD)/harness/fuz
 	$(FUZZ_CC) $(FUZZ_LDFLAGS) -o $@ $^ $(PKGLIBS) $(MECABLIBS) -lstdc++ -lm -ldl -lpthread
 
 fuzzers: $(FUZZERS)
+# make check builds them where clang is (tests/fuzz/smoke.sh skips otherwise)
+FUZZ_IF_CLANG := $(if $(shell command -v $(FUZZ_CC) 2>/dev/null),fuzzers)
 
 fuzz: fuzzers
 	FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS)
 
-check: all bench-tools fuzzers
+check: all bench-tools $(FUZZ_IF_CLANG)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	IFACE_BIN=$(BIN) IFACE_UNITS=$(BUILD)/tests tests/run
 
