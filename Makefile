@@ -191,6 +191,8 @@ $(FUZZ_BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -c -o $@ $<
 
+$(FUZZ_BUILD)/lib/util/cli.o: FUZZ_CFLAGS += -DIFACE_VERSION='"$(VERSION)"'
+
 $(FUZZ_BUILD)/harness/%.o: tests/fuzz/%.c
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -c -o $@ $<

@@ -275,6 +275,14 @@ bool fuzz_call(void (*fn)(void *), void *arg)
 	return true;
 }
 
+void fuzz_round_trip(const uint8_t *data, size_t size, const char *in_name, const char *out_name,
+                     void (*read_and_write)(void *), void (*read_again)(void *))
+{
+	struct fuzz_round_trip rt = { fuzz_file(data, size, in_name), fuzz_file(NULL, 0, out_name), 0 };
+	if (fuzz_call(read_and_write, &rt))
+		fuzz_require(fuzz_call(read_again, &rt), "the stream written back is rejected by the reader");
+}
+
 void fuzz_require(bool ok, const char *what)
 {
 	if (!ok) {

@@ -40,6 +40,14 @@ const char *fuzz_dir(void);
  * fn had taken is released. */
 bool fuzz_call(void (*fn)(void *), void *arg);
 
+/* A stream's round trip: data written as in_name; read_and_write(&rt)
+ * reads rt.in and writes what it read to rt.out (out_name), noting in
+ * rt.count how many items it read; then read_again(&rt) reads rt.out.
+ * What a reader accepts and our writer writes must read again. */
+struct fuzz_round_trip { const char *in, *out; size_t count; };
+void fuzz_round_trip(const uint8_t *data, size_t size, const char *in_name, const char *out_name,
+                     void (*read_and_write)(void *), void (*read_again)(void *));
+
 /* Abort with "fuzz: what" when ok is false: a property of accepted input
  * that does not hold. */
 void fuzz_require(bool ok, const char *what);

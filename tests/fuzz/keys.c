@@ -9,13 +9,12 @@
 #include "streams/fields.h"
 #include "streams/keys.h"
 
-static const char *in_path, *out_path;
-static size_t keys_read_count;
 
-static void read_and_write(void *unused)
+static void read_and_write(void *arg)
 {
+	struct fuzz_round_trip *rt = arg;
 	struct key_seq seq;
-	keys_read(&seq, in_path);
+	keys_read(&seq, rt->in);
 	for (size_t k = 0; k < seq.count; k++) {
 		const struct key *key = &seq.keys[k];
 		fuzz_require(isfinite(key->time) && key->time >= 0 && key->time <= STREAM_SECONDS_MAX &&
@@ -29,26 +28,24 @@ static void read_and_write(void *unused)
 		for (int s = 0; s < seq.nshapes; s++)
 			fuzz_require(w[s] >= 0 && w[s] <= 1, "an interpolated weight outside [0, 1]");
 	}
-	keys_read_count = seq.count;
-	FILE *out = fopen(out_path, "w");
+	rt->count = seq.count;
+	FILE *out = fopen(rt->out, "w");
 	keys_write(out, &seq);
 	fclose(out);
 	keys_free(&seq);
 }
 
-static void read_again(void *unused)
+static void read_again(void *arg)
 {
+	struct fuzz_round_trip *rt = arg;
 	struct key_seq seq;
-	keys_read(&seq, out_path);
-	fuzz_require(seq.count == keys_read_count, "the stream written back reads as other keys");
+	keys_read(&seq, rt->out);
+	fuzz_require(seq.count == rt->count, "the stream written back reads as other keys");
 	keys_free(&seq);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	in_path = fuzz_file(data, size, "input.keys");
-	out_path = fuzz_file(NULL, 0, "output.keys");
-	if (fuzz_call(read_and_write, NULL))
-		fuzz_require(fuzz_call(read_again, NULL), "the stream written back is rejected by the reader");
+	fuzz_round_trip(data, size, "input.keys", "output.keys", read_and_write, read_again);
 	return 0;
 }

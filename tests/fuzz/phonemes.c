@@ -14,8 +14,6 @@
 #include "streams/phonemes.h"
 #include "util/jsonparse.h"
 
-static const char *in_path, *out_path;
-static size_t phones_read;
 
 static void check_name(const char *s)
 {
@@ -36,10 +34,11 @@ static void check_json(const char *text, size_t len)
 	jp_free(v);
 }
 
-static void read_and_write(void *unused)
+static void read_and_write(void *arg)
 {
+	struct fuzz_round_trip *rt = arg;
 	struct phone_seq seq;
-	phonemes_read(&seq, in_path);
+	phonemes_read(&seq, rt->in);
 	double prev = 0;
 	for (size_t i = 0; i < seq.count; i++) {
 		const struct phone *p = &seq.phones[i];
@@ -52,8 +51,8 @@ static void read_and_write(void *unused)
 		check_name(seq.words[i].text);
 	for (size_t i = 0; i < seq.meta_count; i++)
 		check_name(seq.meta[i]);
-	phones_read = seq.count;
-	FILE *out = fopen(out_path, "w");
+	rt->count = seq.count;
+	FILE *out = fopen(rt->out, "w");
 	phonemes_write(out, &seq);
 	fclose(out);
 	for (int f = PHONE_OUT_NATIVE; f <= PHONE_OUT_HTK; f++) {
@@ -69,19 +68,17 @@ static void read_and_write(void *unused)
 	phonemes_free(&seq);
 }
 
-static void read_again(void *unused)
+static void read_again(void *arg)
 {
+	struct fuzz_round_trip *rt = arg;
 	struct phone_seq seq;
-	phonemes_read(&seq, out_path);
-	fuzz_require(seq.count == phones_read, "the stream written back reads as other phones");
+	phonemes_read(&seq, rt->out);
+	fuzz_require(seq.count == rt->count, "the stream written back reads as other phones");
 	phonemes_free(&seq);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	in_path = fuzz_file(data, size, "input.phonemes");
-	out_path = fuzz_file(NULL, 0, "output.phonemes");
-	if (fuzz_call(read_and_write, NULL))
-		fuzz_require(fuzz_call(read_again, NULL), "the stream written back is rejected by the reader");
+	fuzz_round_trip(data, size, "input.phonemes", "output.phonemes", read_and_write, read_again);
 	return 0;
 }

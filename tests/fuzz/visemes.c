@@ -19,7 +19,8 @@ static void convert(void *unused)
 	for (size_t i = 0; i < sizeof phones / sizeof *phones; i++)
 		phonemes_add(&seq, 0.1 * (double)i, 0.1 * (double)(i + 1), phones[i]);
 	struct key_seq keys;
-	visemes_from_phonemes(&t, &seq, &keys);
+	const struct visemes_options o = { VISEMES_DEFAULT_LEAD_MS / 1000.0, VISEMES_DEFAULT_RELEASE_MS / 1000.0 };
+	visemes_from_phonemes(&t, &seq, &o, &keys);
 	for (size_t k = 0; k < keys.count; k++) {
 		fuzz_require(k == 0 || keys.keys[k].time >= keys.keys[k - 1].time, "key times that decrease");
 		for (int s = 0; s < keys.nshapes; s++)
