@@ -179,7 +179,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_JOBS    ?= 1
 FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 FUZZ_CFLAGS  := -std=c11 -D_GNU_SOURCE $(WARN) -Wno-unknown-attributes -g -O1 $(FUZZ_SAN) -fsanitize=fuzzer-no-link -Ilib $(PKGCFLAGS) $(MECABCFLAGS) -MMD -MP
-FUZZ_WRAP    := exit malloc calloc realloc free strdup strndup getline __getdelim fopen fclose fflush \
+FUZZ_WRAP    := exit quick_exit malloc calloc realloc free strdup strndup getline __getdelim fopen fclose fflush \
                 open_memstream open close mmap munmap \
                 sf_open sf_open_virtual sf_close pthread_create
 FUZZ_LDFLAGS := $(FUZZ_SAN) -fsanitize=fuzzer $(FUZZ_WRAP:%=-Wl,--wrap=%)

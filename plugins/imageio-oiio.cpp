@@ -4,10 +4,14 @@
 // imageio_plugin.h).
 #include "render/imageio_plugin.h"
 
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -34,6 +38,37 @@ static void set_err(char *err, size_t len, const std::string &msg)
 			if (*p == '\n')
 				*p = ' ';
 	}
+}
+
+/* bytes to path, every write and the close checked: OpenImageIO's own
+ * file output does not report a full disk (its close says yes over empty
+ * PNGs), so the image is encoded into memory and written here */
+static bool write_file(const char *path, const std::vector<unsigned char> &bytes, char *err, size_t errlen)
+{
+	int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+	if (fd < 0) {
+		set_err(err, errlen, std::strerror(errno));
+		return false;
+	}
+	const unsigned char *p = bytes.data();
+	size_t left = bytes.size();
+	while (left) {
+		ssize_t n = write(fd, p, left);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n <= 0) {
+			set_err(err, errlen, n < 0 ? std::strerror(errno) : "a write wrote nothing");
+			close(fd);
+			return false;
+		}
+		p += n;
+		left -= (size_t)n;
+	}
+	if (close(fd) != 0) {
+		set_err(err, errlen, std::strerror(errno));
+		return false;
+	}
+	return true;
 }
 
 static bool write_image(const char *path, const char *format_name, int w, int h,
@@ -64,6 +99,12 @@ static bool write_image(const char *path, const char *format_name, int w, int h,
 		spec.attribute("oiio:UnassociatedAlpha", 1);
 	size_t n = (size_t)w * h;
 	bool ok;
+	std::vector<unsigned char> encoded;
+	Filesystem::IOVecOutput memory(encoded);
+	if (!out->supports("ioproxy") || !out->set_ioproxy(&memory)) {
+		set_err(err, errlen, "OpenImageIO cannot write ." + e + " images to memory");
+		return false;
+	}
 	if (!out->open(path, spec)) {
 		set_err(err, errlen, out->geterror());
 		return false;
@@ -100,7 +141,7 @@ static bool write_image(const char *path, const char *format_name, int w, int h,
 		set_err(err, errlen, out->geterror());
 		return false;
 	}
-	return true;
+	return write_file(path, encoded, err, errlen);
 }
 
 static unsigned char *read_from(std::unique_ptr<ImageInput> in, int *w, int *h, char *err, size_t errlen)

@@ -9,12 +9,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "render/encoder.h"
 #include "render/imageio.h"
+#include "render/mediafile.h"
 #include "util/die.h"
 
 enum kind { Y4M_STDOUT, Y4M_FILE, FFMPEG, IMAGES };
@@ -26,6 +28,8 @@ struct video {
 	FILE *stream;                /* Y4M: stdout, the temporary file or the pipe to FFmpeg */
 	unsigned char *yuv;
 	pid_t child;
+	int child_err;               /* FFMPEG: what it writes on stderr (a memfd), or -1 */
+	const char *format;          /* FFMPEG: its output format */
 	bool single;                 /* IMAGES: one file without a pattern */
 };
 
@@ -83,6 +87,7 @@ static void register_cleanup(void)
 		return;
 	registered = true;
 	atexit(cleanup);
+	at_quick_exit(cleanup);   /* die()'s way out */
 	struct sigaction sa;
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_signal;
@@ -173,6 +178,7 @@ static void start_ffmpeg(struct video *v)
 {
 	const char *ext = extension(v->path);
 	const char *format = !strcasecmp(ext, "mkv") ? "matroska" : !strcasecmp(ext, "mov") ? "mov" : "mp4";
+	v->format = format;
 	char tmp[PATH_MAX];
 	snprintf(tmp, sizeof tmp, "%s.tmp.%ld", v->path, (long)getpid());
 	int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
@@ -221,6 +227,8 @@ static void start_ffmpeg(struct video *v)
 	int p[2];
 	if (pipe(p) < 0)
 		die_errno("cannot make a pipe to ffmpeg");
+	/* its errors kept, to tell with the file whether it wrote it all */
+	v->child_err = memfd_create("ffmpeg-stderr", MFD_CLOEXEC);
 	sigset_t old;
 	block_signals(&old);
 	pid_t pid = fork();
@@ -233,6 +241,8 @@ static void start_ffmpeg(struct video *v)
 		dup2(p[0], 0);
 		close(p[0]);
 		close(p[1]);
+		if (v->child_err >= 0)
+			dup2(v->child_err, 2);
 		execvp("ffmpeg", (char *const *)argv);
 		fprintf(stderr, "%s: cannot run ffmpeg: %s\n", progname(), strerror(errno));
 		_exit(127);
@@ -362,7 +372,7 @@ static void write_image(struct video *v, long n, const unsigned char *rgba)
 	sigprocmask(SIG_SETMASK, &old, NULL);
 	char err[512];
 	if (!imageio_write(tmp, name, v->opt.width, v->opt.height, rgba, v->opt.alpha, err, sizeof err))
-		die_input(name, 0, "cannot write: %s", err);
+		die("cannot write %s: %s", name, err);   /* a full disk: the system's failure, exit 1 */
 	block_signals(&old);
 	if (rename(tmp, name) < 0) {
 		int e = errno;
@@ -375,6 +385,8 @@ static void write_image(struct video *v, long n, const unsigned char *rgba)
 		done_paths[ndone++] = name;
 	sigprocmask(SIG_SETMASK, &old, NULL);
 }
+
+static _Noreturn void ffmpeg_failed(struct video *v, const char *why);
 
 void video_frame(struct video *v, long n, const unsigned char *rgba)
 {
@@ -391,8 +403,50 @@ void video_frame(struct video *v, long n, const unsigned char *rgba)
 	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size || fflush(v->stream) != 0) {
 		if (v->kind == Y4M_FILE)
 			die_errno("cannot write %s", v->path);
-		die_errno(v->kind == FFMPEG ? "cannot write to ffmpeg" : "cannot write to standard output");
+		if (v->kind == FFMPEG)
+			ffmpeg_failed(v, strerror(errno));
+		die_errno("cannot write to standard output");
 	}
+}
+
+/* Wait for ffmpeg (once); its exit status. */
+static int wait_ffmpeg(struct video *v)
+{
+	static int status;
+	if (v->child > 0) {
+		while (waitpid(v->child, &status, 0) < 0 && errno == EINTR)
+			;
+		v->child = 0;
+		cleanup_child = 0;
+	}
+	return status;
+}
+
+/* The first line ffmpeg wrote on its standard error, or "". */
+static void ffmpeg_error(const struct video *v, char *line, size_t len)
+{
+	line[0] = '\0';
+	ssize_t n = v->child_err >= 0 ? pread(v->child_err, line, len - 1, 0) : 0;
+	line[n > 0 ? n : 0] = '\0';
+	line[strcspn(line, "\n")] = '\0';
+}
+
+/* One line naming what went wrong with ffmpeg (why, its exit, its first
+ * error), exit 1; the temporary file goes with the exit (cleanup). */
+static _Noreturn void ffmpeg_failed(struct video *v, const char *why)
+{
+	if (v->stream) {
+		fclose(v->stream);
+		v->stream = NULL;
+	}
+	int status = wait_ffmpeg(v);
+	char err[1024], exit_how[64] = "";
+	ffmpeg_error(v, err, sizeof err);
+	if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+		snprintf(exit_how, sizeof exit_how, " (%s %d)", WIFEXITED(status) ? "exit status" : "signal",
+		         WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status));
+	die("ffmpeg failed writing %s%s%s%s%s%s", v->path, exit_how, why ? ": " : "", why ? why : "",
+	    err[0] ? (why ? "; ffmpeg: " : ": ") : "", err);
 }
 
 /* The temporary file (ffmpeg's output, a .y4m) to its name. */
@@ -416,15 +470,22 @@ void video_close(struct video *v)
 			die_errno("cannot write %s", v->path);
 		rename_into_place(v);
 	} else if (v->kind == FFMPEG) {
-		if (fclose(v->stream) != 0)
-			die_errno("cannot write to ffmpeg");
-		int status;
-		while (waitpid(v->child, &status, 0) < 0 && errno == EINTR)
-			;
-		cleanup_child = 0;
-		if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-			die("ffmpeg failed (%s %d) writing %s", WIFEXITED(status) ? "exit status" : "signal",
-			    WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), v->path);
+		/* all of it checked: ffmpeg can exit 0 after failing to write its
+		 * trailer, with an error on stderr and half a file */
+		FILE *pipe_to = v->stream;
+		v->stream = NULL;
+		if (fclose(pipe_to) != 0)
+			ffmpeg_failed(v, strerror(errno));
+		int status = wait_ffmpeg(v);
+		char err[1024];
+		ffmpeg_error(v, err, sizeof err);
+		if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || err[0])
+			ffmpeg_failed(v, NULL);
+		const char *why = mediafile_incomplete(temp_path, v->format);
+		if (why)
+			ffmpeg_failed(v, why);
+		if (v->child_err >= 0)
+			close(v->child_err);
 		rename_into_place(v);
 	}
 	committed = true;

@@ -9,6 +9,17 @@
 
 static const char *prog_name = "iface";
 
+/* Leave with status: quick_exit, not exit.  Other threads may be running
+ * (the renderer's workers, the loaders' helpers), and exit's destructors
+ * of the shared libraries pull their state from under them (OpenImageIO
+ * crashed a worker that was loading a texture when the disk filled); what
+ * must still happen registers with at_quick_exit (video.c's removal of
+ * its temporary files).  stdout was flushed by vreport. */
+static noreturn void leave(int status)
+{
+	quick_exit(status);
+}
+
 void set_progname(const char *argv0)
 {
 	const char *slash = strrchr(argv0, '/');
@@ -38,7 +49,7 @@ void die_input(const char *file, long line, const char *fmt, ...)
 	va_start(ap, fmt);
 	vreport(prefix, fmt, ap, NULL);
 	va_end(ap);
-	exit(EXIT_BAD_INPUT);
+	leave(EXIT_BAD_INPUT);
 }
 
 void die_usage(const char *fmt, ...)
@@ -47,7 +58,7 @@ void die_usage(const char *fmt, ...)
 	va_start(ap, fmt);
 	vreport("", fmt, ap, NULL);
 	va_end(ap);
-	exit(EXIT_BAD_INPUT);
+	leave(EXIT_BAD_INPUT);
 }
 
 void die_errno(const char *fmt, ...)
@@ -57,7 +68,7 @@ void die_errno(const char *fmt, ...)
 	va_start(ap, fmt);
 	vreport("", fmt, ap, err);
 	va_end(ap);
-	exit(EXIT_FAILED);
+	leave(EXIT_FAILED);
 }
 
 void die(const char *fmt, ...)
@@ -66,7 +77,7 @@ void die(const char *fmt, ...)
 	va_start(ap, fmt);
 	vreport("", fmt, ap, NULL);
 	va_end(ap);
-	exit(EXIT_FAILED);
+	leave(EXIT_FAILED);
 }
 
 void warn(const char *fmt, ...)

@@ -3,6 +3,8 @@
  * Messages go to stderr as one line, "prog: file:line: message".
  * Exit status 2 means bad usage or bad input (the user can fix it),
  * exit status 1 means a failure of the system (out of memory, I/O error).
+ * They leave by quick_exit (other threads may be running): a module that
+ * must act on the way out registers with at_quick_exit as well as atexit.
  */
 #ifndef IFACE_DIE_H
 #define IFACE_DIE_H

@@ -17,6 +17,7 @@
 
 /* the real functions behind the wrappers */
 void __real_exit(int status) __attribute__((noreturn));
+void __real_quick_exit(int status) __attribute__((noreturn));
 void *__real_malloc(size_t n);
 void *__real_calloc(size_t count, size_t size);
 void *__real_realloc(void *p, size_t n);
@@ -40,6 +41,7 @@ int __real_pthread_create(pthread_t *t, const pthread_attr_t *attr, void *(*fn)(
 
 /* the wrappers (ld --wrap=NAME sends every call of NAME here) */
 void __wrap_exit(int status) __attribute__((noreturn));
+void __wrap_quick_exit(int status) __attribute__((noreturn));
 void *__wrap_malloc(size_t n);
 void *__wrap_calloc(size_t count, size_t size);
 void *__wrap_realloc(void *p, size_t n);
@@ -298,6 +300,13 @@ void __wrap_exit(int status)
 	if (tracking())
 		longjmp(back, 1);
 	__real_exit(status);
+}
+
+void __wrap_quick_exit(int status)
+{
+	if (tracking())
+		longjmp(back, 1);
+	__real_quick_exit(status);
 }
 
 void *__wrap_malloc(size_t n)

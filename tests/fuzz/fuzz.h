@@ -3,14 +3,15 @@
  * Each harness (tests/fuzz/NAME.c, built as build/fuzz/NAME by make fuzz)
  * hands libFuzzer's bytes to one of the project's readers the way the
  * programs do: written to a file, then read by the real reader.  A reader
- * rejects bad input by die_input(), which ends in exit(); the harness is
- * linked with -Wl,--wrap (see FUZZ_WRAP in the Makefile) so that exit()
- * inside fuzz_call() returns to the harness instead, and everything the
- * reader had allocated or opened in that call (malloc'd memory, FILEs,
- * file descriptors, libsndfile handles) is given back, so that millions of
- * rejected inputs neither leak nor run out of descriptors.  Files are never
- * memory-mapped inside fuzz_call (mmap fails; every reader then reads into
- * the heap), so that AddressSanitizer sees every out-of-bounds read.
+ * rejects bad input by die_input(), which ends in quick_exit(); the harness
+ * is linked with -Wl,--wrap (see FUZZ_WRAP in the Makefile) so that exit()
+ * or quick_exit() inside fuzz_call() returns to the harness instead, and
+ * everything the reader had taken in that call (malloc'd memory, FILEs and
+ * memory streams, file descriptors, libsndfile handles) is given back, so
+ * that millions of rejected inputs neither leak nor run out of
+ * descriptors.  A file mapped inside fuzz_call is a heap copy instead, so
+ * that AddressSanitizer sees every read past its end; threads are not
+ * started (the loaders then work alone).
  *
  * A harness may also check what the reader accepted (a property the
  * format promises, such as finite numbers or times within the documented
