@@ -3,6 +3,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -140,8 +141,12 @@ static float *vector(struct mmf *m, int *len)
 	long n = integer(&m->lx);
 	set_dim(m, n);
 	float *v = xmalloc(sizeof(float) * (size_t)n);
-	for (long i = 0; i < n; i++)
-		v[i] = (float)number(&m->lx);
+	for (long i = 0; i < n; i++) {
+		double x = number(&m->lx);
+		if (!(fabs(x) <= FLT_MAX))   /* HTK's are floats: 1e39 became inf, and inf - inf NaN scores */
+			bad(&m->lx, "a number beyond single precision");
+		v[i] = (float)x;
+	}
 	*len = (int)n;
 	return v;
 }
