@@ -208,7 +208,7 @@ fuzzers: $(FUZZERS)
 # make check builds them where clang is (tests/fuzz/smoke.sh skips otherwise)
 FUZZ_IF_CLANG := $(if $(shell command -v $(FUZZ_CC) 2>/dev/null),fuzzers)
 
-fuzz: fuzzers
+fuzz: all fuzzers
 	FUZZ_SECONDS=$(FUZZ_SECONDS) tests/fuzz/run --seconds $(FUZZ_SECONDS) --jobs $(FUZZ_JOBS)
 
 check: all bench-tools $(FUZZ_IF_CLANG)

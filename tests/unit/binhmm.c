@@ -7,7 +7,9 @@
  * gconst, weights, a pruned component dropped), each codebook's gaussians
  * placed side by side in the set whatever their file order (so that a
  * state's components fill whole blocks), and every truncation of the file
- * and a few corruptions refused with one line and exit status 2. */
+ * and a few corruptions refused with one line and exit status 2.  With
+ * FUZZ_WRITE_SEEDS=DIR it only writes the file as DIR/small.binhmm, a
+ * seed of tests/fuzz/binhmm (the shipped models are 0.5 and 3 MB). */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -138,6 +140,14 @@ int main(void)
 	static struct buf b;
 	write_model(&b);
 	save(path, &b, b.n);
+	const char *seeds = getenv("FUZZ_WRITE_SEEDS");
+	if (seeds && *seeds) {
+		char seed[4096];
+		snprintf(seed, sizeof seed, "%s/small.binhmm", seeds);
+		save(seed, &b, b.n);
+		unlink(path);
+		return 0;
+	}
 
 	struct hmm_set set;
 	binhmm_read(&set, path);
