@@ -181,7 +181,7 @@ FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fn
 FUZZ_CFLAGS  := -std=c11 -D_GNU_SOURCE $(WARN) -Wno-unknown-attributes -g -O1 $(FUZZ_SAN) -fsanitize=fuzzer-no-link -Ilib $(PKGCFLAGS) $(MECABCFLAGS) -MMD -MP
 FUZZ_WRAP    := exit quick_exit malloc calloc realloc free strdup strndup getline __getdelim fopen fclose fflush \
                 open_memstream open close mmap munmap \
-                sf_open sf_open_virtual sf_close pthread_create
+                sf_open sf_open_virtual sf_close soxr_create soxr_delete pthread_create
 FUZZ_LDFLAGS := $(FUZZ_SAN) -fsanitize=fuzzer $(FUZZ_WRAP:%=-Wl,--wrap=%)
 FUZZ_SRC     := $(filter-out tests/fuzz/fuzz.c,$(wildcard tests/fuzz/*.c))
 FUZZERS      := $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/%)

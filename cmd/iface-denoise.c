@@ -125,26 +125,37 @@ int main(int argc, char **argv)
 	char *found = NULL;
 	if (use_pf)
 		gmm_read(&g, gmm_path ? gmm_path : (found = data_path_or_die("acoustic-models/denoise-gmm.txt")));
-	struct audio a;
 	struct pf_estimates est = { 0 }, *want = estimates_path ? &est : NULL;
-	audio_read(&a, in_path, PF_RATE);
-	if (noise_path) {
-		struct audio n;
-		audio_read(&n, noise_path, PF_RATE);
-		if (n.count != a.count)
-			die_input(noise_path, 0, "the known noise has %zu samples at 16 kHz, the input %zu", n.count, a.count);
-		pf_denoise_known_noise(a.samples, n.samples, a.count, &g, &pf, want);
-		audio_free(&n);
-	} else if (use_pf)
-		pf_denoise(a.samples, a.count, &g, &pf, want);
-	else
-		logmmse_denoise(a.samples, a.count, &lm);
-	if (want)
-		pf_estimates_write(&est, estimates_path);
-	audio_write_wav(&a, out_path);
+	if (use_pf && !noise_path) {
+		/* the default: the take read block by block, twice, in memory that
+		 * does not grow with its length */
+		struct audio_stream in;
+		struct audio_writer out;
+		audio_stream_open(&in, in_path, PF_RATE);
+		audio_writer_open(&out, out_path, PF_RATE, false);
+		pf_denoise_stream(&in, &out, &g, &pf, want);
+		if (want)
+			pf_estimates_write(&est, estimates_path);
+		audio_writer_commit(&out);
+		audio_stream_close(&in);
+	} else {
+		struct audio a;
+		audio_read(&a, in_path, PF_RATE);
+		if (noise_path) {
+			struct audio n;
+			audio_read(&n, noise_path, PF_RATE);
+			if (n.count != a.count)
+				die_input(noise_path, 0, "the known noise has %zu samples at 16 kHz, the input %zu", n.count, a.count);
+			pf_denoise_known_noise(a.samples, n.samples, a.count, &g, &pf, want);
+			audio_free(&n);
+		} else
+			logmmse_denoise(a.samples, a.count, &lm);
+		if (want)
+			pf_estimates_write(&est, estimates_path);
+		audio_write_wav(&a, out_path);
+		audio_free(&a);
+	}
 	pf_estimates_free(&est);
-
-	audio_free(&a);
 	gmm_free(&g);
 	free(found);
 	return 0;

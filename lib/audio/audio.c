@@ -1,4 +1,5 @@
-/* audio.c - audio input through libsndfile + libsoxr, WAV output (audio.h). */
+/* audio.c - audio input through libsndfile + libsoxr, block by block, and
+ * WAV output through a spool file (audio.h). */
 #include "audio/audio.h"
 
 #include <errno.h>
@@ -13,11 +14,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "util/clock.h"
 #include "util/die.h"
 #include "util/output.h"
 
-/* A growable memory file for libsndfile's virtual I/O: lets us read audio
- * from a pipe (libsndfile needs to seek) and build a WAV before writing it. */
+/* A memory file for libsndfile's virtual I/O: lets us read audio from a
+ * pipe (libsndfile needs to seek). */
 struct memfile {
 	unsigned char *data;
 	size_t size, cap, pos;
@@ -49,23 +51,9 @@ static sf_count_t mem_read(void *ptr, sf_count_t count, void *u)
 	return (sf_count_t)n;
 }
 
-static sf_count_t mem_write(const void *ptr, sf_count_t count, void *u)
-{
-	struct memfile *m = u;
-	size_t end = m->pos + (size_t)count;
-	GROW(m->data, m->cap, end);
-	if (m->pos > m->size)
-		memset(m->data + m->size, 0, m->pos - m->size);
-	memcpy(m->data + m->pos, ptr, (size_t)count);
-	m->pos = end;
-	if (end > m->size)
-		m->size = end;
-	return count;
-}
-
 static sf_count_t mem_tell(void *u) { return (sf_count_t)((struct memfile *)u)->pos; }
 
-static SF_VIRTUAL_IO mem_io = { mem_len, mem_seek, mem_read, mem_write, mem_tell };
+static SF_VIRTUAL_IO mem_io = { mem_len, mem_seek, mem_read, NULL, mem_tell };
 
 static void slurp_stdin(struct memfile *m)
 {
@@ -137,139 +125,312 @@ static bool wav_cut_off(const struct source *src, const SF_INFO *info, double *p
 	return false;
 }
 
-void audio_read(struct audio *a, const char *path, int rate)
-{
-	memset(a, 0, sizeof *a);
-	SF_INFO info = { 0 };
+/* An open take (struct audio_stream's private part): the file through
+ * libsndfile, the copy of standard input, the converter, and the block
+ * being handed out. */
+enum { STREAM_BLOCK = 4096 };
+
+struct audio_source {
 	SNDFILE *sf;
-	struct memfile mem = { 0 };
-	struct source src = { -1, NULL, 0 };
-	const char *name = path;
-	if (!path || !strcmp(path, "-")) {
-		name = "stdin";
-		slurp_stdin(&mem);
-		if (!mem.size)
-			die_input(name, 0, "empty input: no audio");
-		src.mem = &mem;
-		src.size = mem.size;
-		sf = sf_open_virtual(&mem_io, SFM_READ, &info, &mem);
-	} else {
-		src.fd = open(path, O_RDONLY);
-		struct stat st;
-		if (src.fd < 0)
-			die_input(path, 0, "cannot open: %s", strerror(errno));
-		if (fstat(src.fd, &st) == 0 && S_ISREG(st.st_mode))
-			src.size = (size_t)st.st_size;
-		sf = sf_open(path, SFM_READ, &info);
-	}
-	if (!sf)
-		die_input(name, 0, "cannot read audio: %s", sf_strerror(NULL));
-	if (info.channels < 1 || info.samplerate < 1)
-		die_input(name, 0, "audio declares %d channels at %d Hz", info.channels, info.samplerate);
-	if (info.samplerate < AUDIO_RATE_MIN || info.samplerate > AUDIO_RATE_MAX)
-		die_input(name, 0, "a sample rate of %d Hz (iFACe reads %d to %d Hz)", info.samplerate, AUDIO_RATE_MIN,
-		          AUDIO_RATE_MAX);
-	sf_command(sf, SFC_SET_NORM_FLOAT, NULL, SF_TRUE);
+	SF_INFO info;
+	struct memfile mem;      /* standard input, whole (libsndfile seeks) */
+	struct source src;       /* for the cut-off check */
+	const char *name;
+	soxr_t soxr;             /* NULL when the rate stays */
+	double ratio;            /* output rate / file rate */
+	float *frames;           /* STREAM_BLOCK frames of the file's channels */
+	float *mono;             /* STREAM_BLOCK of them averaged */
+	float *out;              /* samples at the output rate, not yet handed out */
+	size_t out_cap, out_n, out_pos;
+	size_t header_frames;    /* what the header says, within the file's size */
+	size_t read_frames;      /* frames read from the file */
+	size_t given;            /* samples handed out */
+	bool ended;              /* the file's end reached and everything converted */
+};
 
-	size_t frames = 0, cap = 0;
-	float *mono = NULL;
-	/* the whole length at once when the file says it: growing a large
-	 * buffer by doubling moves it, and on some machines every page moved
-	 * costs a fault again at its next touch (61 ms for 10 minutes).  But
-	 * only as many frames as the file has bytes (where its size is known):
-	 * a header can claim anything (a 68-byte FLAC asked for 4 GB). */
-	if (info.frames > 0 && src.size > 0)
-		GROW(mono, cap, (size_t)(info.frames < (sf_count_t)src.size ? info.frames : (sf_count_t)src.size) + 1);
-	float *block = xmalloc(sizeof(float) * 4096 * (size_t)info.channels);
-	for (;;) {
-		sf_count_t got = sf_readf_float(sf, block, 4096);
-		if (got <= 0)
-			break;
-		if ((size_t)got > AUDIO_FRAMES_MAX - frames)
-			die_input(name, 0, "more than %zu frames (%.1f hours at %d Hz): too long a take", AUDIO_FRAMES_MAX,
-			          (double)AUDIO_FRAMES_MAX / info.samplerate / 3600, info.samplerate);
-		GROW(mono, cap, frames + (size_t)got);
-		for (sf_count_t i = 0; i < got; i++) {
-			double sum = 0;
-			for (int c = 0; c < info.channels; c++)
-				sum += block[i * info.channels + c];
-			float v = (float)(sum / info.channels);
-			if (!isfinite(v))
-				die_input(name, 0, "sample %zu is not a finite number (NaN or Inf)", frames + (size_t)i);
-			if (!(fabsf(v) <= AUDIO_SAMPLE_MAX))
-				die_input(name, 0, "sample %zu is %g, beyond +-%g (%.0f dB over full scale)", frames + (size_t)i, v,
-				          AUDIO_SAMPLE_MAX, 20 * log10(AUDIO_SAMPLE_MAX));
-			mono[frames + (size_t)i] = v;
-		}
-		frames += (size_t)got;
-	}
-	if (sf_error(sf))
-		die_input(name, 0, "cannot read audio: %s", sf_strerror(sf));
-	double promised, there;
-	if (wav_cut_off(&src, &info, &promised, &there))
-		die_input(name, 0, "the WAV is cut off: its header promises %.3f s, the file holds %.3f s", promised, there);
-	sf_close(sf);
-	if (src.fd >= 0)
-		close(src.fd);
-	free(block);
-	free(mem.data);
-	a->samples = mono;
-	a->count = frames;
-	a->rate = a->source_rate = info.samplerate;
-	a->source_channels = info.channels;
-	if (rate > 0 && rate != a->rate)
-		audio_resample(a, rate);
-}
-
-void audio_resample(struct audio *a, int rate)
+static void stream_start_converter(struct audio_stream *s)
 {
-	if (rate == a->rate)
+	struct audio_source *p = s->source;
+	if (p->soxr)
+		soxr_delete(p->soxr);
+	p->soxr = NULL;
+	if (s->rate == s->source_rate)
 		return;
-	if (!a->count) {
-		a->rate = rate;
-		return;
-	}
-	double ratio = (double)rate / a->rate;
-	size_t out_cap = (size_t)ceil(a->count * ratio) + 16;
-	float *out = xmalloc(sizeof(float) * out_cap);
-	size_t done = 0;
 	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT32_I, SOXR_FLOAT32_I);
 	soxr_quality_spec_t q = soxr_quality_spec(SOXR_HQ, 0);
-	soxr_error_t err = soxr_oneshot(a->rate, rate, 1, a->samples, a->count, NULL,
-	                                out, out_cap, &done, &io, &q, NULL);
+	soxr_error_t err = NULL;
+	p->soxr = soxr_create(s->source_rate, s->rate, 1, &err, &io, &q, NULL);
 	if (err)
-		die("cannot resample %d Hz to %d Hz: %s", a->rate, rate, err);
-	/* keep the duration exact: round(count * ratio) samples */
-	size_t want = (size_t)llround(a->count * ratio);
-	if (done < want)
-		memset(out + done, 0, sizeof(float) * (want - done));
-	free(a->samples);
-	a->samples = out;
-	a->count = want;
-	a->rate = rate;
+		die("cannot resample %d Hz to %d Hz: %s", s->source_rate, s->rate, err);
 }
 
-/* a as a WAV of libsndfile's subformat (SF_FORMAT_PCM_16, _FLOAT), atomically */
-static void write_wav(const struct audio *a, const char *path, int subformat)
+void audio_stream_open(struct audio_stream *s, const char *path, int rate)
 {
-	struct memfile mem = { 0 };
-	SF_INFO info = { .samplerate = a->rate, .channels = 1, .format = SF_FORMAT_WAV | subformat };
-	SNDFILE *sf = sf_open_virtual(&mem_io, SFM_WRITE, &info, &mem);
-	if (!sf)
+	double t0 = cpu_seconds();
+	memset(s, 0, sizeof *s);
+	struct audio_source *p = xcalloc(1, sizeof *p);
+	s->source = p;
+	p->src = (struct source){ -1, NULL, 0 };
+	p->name = path;
+	if (!path || !strcmp(path, "-")) {
+		p->name = "stdin";
+		slurp_stdin(&p->mem);
+		if (!p->mem.size)
+			die_input(p->name, 0, "empty input: no audio");
+		p->src.mem = &p->mem;
+		p->src.size = p->mem.size;
+		p->sf = sf_open_virtual(&mem_io, SFM_READ, &p->info, &p->mem);
+	} else {
+		p->src.fd = open(path, O_RDONLY);
+		struct stat st;
+		if (p->src.fd < 0)
+			die_input(path, 0, "cannot open: %s", strerror(errno));
+		if (fstat(p->src.fd, &st) == 0 && S_ISREG(st.st_mode))
+			p->src.size = (size_t)st.st_size;
+		p->sf = sf_open(path, SFM_READ, &p->info);
+	}
+	const SF_INFO *info = &p->info;
+	if (!p->sf)
+		die_input(p->name, 0, "cannot read audio: %s", sf_strerror(NULL));
+	if (info->channels < 1 || info->samplerate < 1)
+		die_input(p->name, 0, "audio declares %d channels at %d Hz", info->channels, info->samplerate);
+	if (info->samplerate < AUDIO_RATE_MIN || info->samplerate > AUDIO_RATE_MAX)
+		die_input(p->name, 0, "a sample rate of %d Hz (iFACe reads %d to %d Hz)", info->samplerate, AUDIO_RATE_MIN,
+		          AUDIO_RATE_MAX);
+	sf_command(p->sf, SFC_SET_NORM_FLOAT, NULL, SF_TRUE);
+	s->source_rate = info->samplerate;
+	s->source_channels = info->channels;
+	s->rate = rate > 0 ? rate : info->samplerate;
+	p->ratio = (double)s->rate / s->source_rate;
+	/* only as many frames as the file has bytes (where its size is
+	 * known): a header can claim anything (a 68-byte FLAC asked for 4 GB) */
+	if (info->frames > 0 && p->src.size > 0)
+		p->header_frames = (size_t)(info->frames < (sf_count_t)p->src.size ? info->frames : (sf_count_t)p->src.size);
+	s->expected = (size_t)ceil((double)p->header_frames * p->ratio);
+	p->frames = xmalloc(sizeof(float) * STREAM_BLOCK * (size_t)info->channels);
+	p->mono = xmalloc(sizeof(float) * STREAM_BLOCK);
+	stream_start_converter(s);
+	s->read_seconds = cpu_seconds() - t0;
+}
+
+/* The file's end: the checks that need all of it, the converter's last
+ * samples, and the exact duration: round(frames * ratio) samples. */
+static void stream_end(struct audio_stream *s)
+{
+	struct audio_source *p = s->source;
+	if (sf_error(p->sf))
+		die_input(p->name, 0, "cannot read audio: %s", sf_strerror(p->sf));
+	double promised, there;
+	if (wav_cut_off(&p->src, &p->info, &promised, &there))
+		die_input(p->name, 0, "the WAV is cut off: its header promises %.3f s, the file holds %.3f s", promised, there);
+	p->ended = true;
+	if (!p->soxr)
+		return;
+	for (;;) {
+		GROW(p->out, p->out_cap, p->out_n + STREAM_BLOCK);
+		size_t done = 0;
+		soxr_error_t err = soxr_process(p->soxr, NULL, 0, NULL, p->out + p->out_n, p->out_cap - p->out_n, &done);
+		if (err)
+			die("cannot resample %d Hz to %d Hz: %s", s->source_rate, s->rate, err);
+		if (!done)
+			break;
+		p->out_n += done;
+	}
+	size_t want = (size_t)llround((double)p->read_frames * p->ratio), have = p->given + p->out_n - p->out_pos;
+	if (have > want)
+		p->out_n -= have - want < p->out_n - p->out_pos ? have - want : p->out_n - p->out_pos;
+	else if (have < want) {
+		GROW(p->out, p->out_cap, p->out_n + (want - have));
+		memset(p->out + p->out_n, 0, sizeof(float) * (want - have));
+		p->out_n += want - have;
+	}
+}
+
+/* The next block of the file: its channels averaged, checked, converted
+ * into p->out (which is empty). */
+static void stream_fill(struct audio_stream *s)
+{
+	struct audio_source *p = s->source;
+	const int channels = p->info.channels;
+	p->out_n = p->out_pos = 0;
+	sf_count_t got = sf_readf_float(p->sf, p->frames, STREAM_BLOCK);
+	if (got <= 0) {
+		stream_end(s);
+		return;
+	}
+	if ((size_t)got > AUDIO_FRAMES_MAX - p->read_frames)
+		die_input(p->name, 0, "more than %zu frames (%.1f hours at %d Hz): too long a take", AUDIO_FRAMES_MAX,
+		          (double)AUDIO_FRAMES_MAX / s->source_rate / 3600, s->source_rate);
+	for (sf_count_t i = 0; i < got; i++) {
+		double sum = 0;
+		for (int c = 0; c < channels; c++)
+			sum += p->frames[i * channels + c];
+		float v = (float)(sum / channels);
+		if (!isfinite(v))
+			die_input(p->name, 0, "sample %zu is not a finite number (NaN or Inf)", p->read_frames + (size_t)i);
+		if (!(fabsf(v) <= AUDIO_SAMPLE_MAX))
+			die_input(p->name, 0, "sample %zu is %g, beyond +-%g (%.0f dB over full scale)", p->read_frames + (size_t)i,
+			          v, AUDIO_SAMPLE_MAX, 20 * log10(AUDIO_SAMPLE_MAX));
+		p->mono[i] = v;
+	}
+	p->read_frames += (size_t)got;
+	if (!p->soxr) {
+		GROW(p->out, p->out_cap, (size_t)got);
+		memcpy(p->out, p->mono, sizeof(float) * (size_t)got);
+		p->out_n = (size_t)got;
+		return;
+	}
+	for (size_t fed = 0; fed < (size_t)got;) {
+		GROW(p->out, p->out_cap, p->out_n + (size_t)ceil(STREAM_BLOCK * p->ratio) + 64);
+		size_t used = 0, done = 0;
+		soxr_error_t err = soxr_process(p->soxr, p->mono + fed, (size_t)got - fed, &used, p->out + p->out_n,
+		                                p->out_cap - p->out_n, &done);
+		if (err)
+			die("cannot resample %d Hz to %d Hz: %s", s->source_rate, s->rate, err);
+		fed += used;
+		p->out_n += done;
+	}
+}
+
+size_t audio_stream_read(struct audio_stream *s, float *buf, size_t max)
+{
+	struct audio_source *p = s->source;
+	double t0 = cpu_seconds();
+	size_t n = 0;
+	while (n < max) {
+		if (p->out_pos == p->out_n) {
+			if (p->ended)
+				break;
+			stream_fill(s);
+			continue;
+		}
+		size_t k = p->out_n - p->out_pos < max - n ? p->out_n - p->out_pos : max - n;
+		memcpy(buf + n, p->out + p->out_pos, sizeof(float) * k);
+		p->out_pos += k;
+		p->given += k;
+		n += k;
+	}
+	s->read_seconds += cpu_seconds() - t0;
+	return n;
+}
+
+void audio_stream_rewind(struct audio_stream *s, int rate)
+{
+	struct audio_source *p = s->source;
+	if (rate > 0)
+		s->rate = rate;
+	p->ratio = (double)s->rate / s->source_rate;
+	s->expected = (size_t)ceil((double)p->header_frames * p->ratio);
+	if (sf_seek(p->sf, 0, SEEK_SET) != 0)
+		die_input(p->name, 0, "cannot read the audio again: %s", sf_strerror(p->sf));
+	p->read_frames = p->given = p->out_n = p->out_pos = 0;
+	p->ended = false;
+	stream_start_converter(s);
+}
+
+void audio_stream_close(struct audio_stream *s)
+{
+	struct audio_source *p = s->source;
+	if (!p)
+		return;
+	sf_close(p->sf);
+	if (p->src.fd >= 0)
+		close(p->src.fd);
+	if (p->soxr)
+		soxr_delete(p->soxr);
+	free(p->mem.data);
+	free(p->frames);
+	free(p->mono);
+	free(p->out);
+	free(p);
+	memset(s, 0, sizeof *s);
+}
+
+void audio_stream_read_all(struct audio_stream *s, struct audio *a)
+{
+	memset(a, 0, sizeof *a);
+	size_t cap = 0;
+	/* the whole length at once when the file says it: growing a large
+	 * buffer by doubling moves it, and on some machines every page moved
+	 * costs a fault again at its next touch (61 ms for 10 minutes) */
+	if (s->expected)
+		GROW(a->samples, cap, s->expected + 1);
+	for (;;) {
+		GROW(a->samples, cap, a->count + 1);
+		size_t got = audio_stream_read(s, a->samples + a->count, cap - a->count);
+		if (!got)
+			break;
+		a->count += got;
+	}
+	a->rate = s->rate;
+	a->source_rate = s->source_rate;
+	a->source_channels = s->source_channels;
+}
+
+void audio_read(struct audio *a, const char *path, int rate)
+{
+	struct audio_stream s;
+	audio_stream_open(&s, path, rate);
+	audio_stream_read_all(&s, a);
+	audio_stream_close(&s);
+}
+
+/* The WAV being written (struct audio_writer's private part): built by
+ * libsndfile in a spool file, which needs no memory of its own. */
+struct audio_sink {
+	SNDFILE *sf;
+	int fd;
+	char *path;
+};
+
+void audio_writer_open(struct audio_writer *w, const char *path, int rate, bool float_samples)
+{
+	struct audio_sink *k = xcalloc(1, sizeof *k);
+	w->sink = k;
+	k->fd = spool_open();
+	k->path = xstrdup(path ? path : "-");
+	SF_INFO info = { .samplerate = rate, .channels = 1,
+	                 .format = SF_FORMAT_WAV | (float_samples ? SF_FORMAT_FLOAT : SF_FORMAT_PCM_16) };
+	k->sf = sf_open_fd(k->fd, SFM_WRITE, &info, SF_FALSE);
+	if (!k->sf)
 		die("cannot create a WAV stream: %s", sf_strerror(NULL));
 	/* integer samples: clip rather than wrap (libsndfile scales floats in [-1,1]) */
-	if (subformat != SF_FORMAT_FLOAT)
-		sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
-	if (a->count && sf_writef_float(sf, a->samples, (sf_count_t)a->count) != (sf_count_t)a->count)
-		die("cannot build the WAV stream: %s", sf_strerror(sf));
-	sf_close(sf);
-	write_file_atomic(path, mem.data, mem.size);
-	free(mem.data);
+	if (!float_samples)
+		sf_command(k->sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
 }
 
-void audio_write_wav(const struct audio *a, const char *path) { write_wav(a, path, SF_FORMAT_PCM_16); }
+void audio_writer_write(struct audio_writer *w, const float *samples, size_t n)
+{
+	struct audio_sink *k = w->sink;
+	if (n && sf_writef_float(k->sf, samples, (sf_count_t)n) != (sf_count_t)n)
+		die("cannot build the WAV stream: %s", sf_strerror(k->sf));
+}
 
-void audio_write_wav_float(const struct audio *a, const char *path) { write_wav(a, path, SF_FORMAT_FLOAT); }
+void audio_writer_commit(struct audio_writer *w)
+{
+	struct audio_sink *k = w->sink;
+	int err = sf_error(k->sf);
+	if (err || sf_close(k->sf) != 0)
+		die("cannot build the WAV stream: %s", sf_error_number(err));
+	write_spool_atomic(k->path, k->fd);
+	close(k->fd);
+	free(k->path);
+	free(k);
+	w->sink = NULL;
+}
+
+/* a as a WAV of 16-bit or float samples, atomically */
+static void write_wav(const struct audio *a, const char *path, bool float_samples)
+{
+	struct audio_writer w;
+	audio_writer_open(&w, path, a->rate, float_samples);
+	audio_writer_write(&w, a->samples, a->count);
+	audio_writer_commit(&w);
+}
+
+void audio_write_wav(const struct audio *a, const char *path) { write_wav(a, path, false); }
+
+void audio_write_wav_float(const struct audio *a, const char *path) { write_wav(a, path, true); }
 
 void audio_free(struct audio *a)
 {

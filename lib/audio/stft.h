@@ -13,7 +13,10 @@
 #define IFACE_STFT_H
 
 #include <complex.h>
+#include <stdbool.h>
 #include <stddef.h>
+
+#include "audio/audio.h"
 
 struct stft {
 	int n, hop, nfft, nbins;  /* nbins = nfft/2 + 1 */
@@ -58,6 +61,33 @@ struct stft_ola {
 void stft_ola_init(struct stft_ola *o, const struct stft *s);
 void stft_ola_add(struct stft_ola *o, struct stft *s, size_t t, float *y, size_t count);
 void stft_ola_finish(struct stft_ola *o, const struct stft *s, float *y, size_t count);
+/* A take frame by frame, whole in memory (stft_take_array) or read block
+ * by block from an audio stream (stft_take_stream: a buffer of a frame and
+ * a block, whatever the take's length): analysis of frames t = 0, 1, ...
+ * in order, then, for a second pass, back to the start (stft_take_rewind)
+ * and analysis and synthesis frame by frame, overlap-added as stft_ola
+ * does (the same output to the bit): in place for an array, into the
+ * writer for a stream.  count is the take's length, SIZE_MAX while a
+ * stream's end is not read. */
+struct stft_take {
+	struct audio_stream *in;     /* NULL: the samples are all in buf */
+	struct audio_writer *out;    /* the synthesis' output (streams) */
+	float *buf;                  /* samples [base, base + have) */
+	size_t base, have, cap, count;
+	struct stft_ola ola;
+};
+void stft_take_array(struct stft_take *k, float *x, size_t count);
+/* n: the frames' length (struct stft's n) */
+void stft_take_stream(struct stft_take *k, int n, struct audio_stream *in);
+/* Frame t into s->spec; false when the take has no frame t (then count
+ * is known). */
+bool stft_take_analyze(struct stft_take *k, struct stft *s, size_t t);
+/* Back to the first frame; the synthesis of a stream goes to out. */
+void stft_take_rewind(struct stft_take *k, struct audio_writer *out);
+/* s->spec (frame t, analysed just before) overlap-added into the output. */
+void stft_take_synthesize(struct stft_take *k, struct stft *s, size_t t);
+/* The synthesis' last samples out; the take's buffers freed. */
+void stft_take_finish(struct stft_take *k, const struct stft *s);
 /* The indices of the quietest fraction (0..1] of n frames by energy[t]
  * (at least one; ties broken by index), into idx (n slots); returns how
  * many.  A noise estimate from these needs no speech-free lead-in. */

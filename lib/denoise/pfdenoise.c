@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -61,18 +62,23 @@ static void logmel_frame(const struct stft *s, const struct melbank *mb, float *
 		y[d] = (float)fmax(log(band[d] + 1e-30), PF_LOG_FLOOR);
 }
 
-/* The front end: the log-mel spectra of x, frame by frame (no spectrogram
- * kept: a long take's would be 2 KB a frame); *nframes frames. */
-static float *front_end(const float *x, size_t count, struct stft *s, struct melbank *mb, size_t *nframes)
+/* The front end: the log-mel spectra of the take, frame by frame (no
+ * spectrogram kept: a long take's would be 2 KB a frame); *nframes frames. */
+static float *front_end(struct stft_take *k, struct stft *s, struct melbank *mb, size_t *nframes)
 {
-	stft_init(s, PF_FRAME, PF_HOP, PF_NFFT);
 	melbank_init(mb, PF_NFFT, PF_RATE, PF_BANDS, -1, 0);
-	size_t T = stft_frame_count(s, count);
-	float *y = xmalloc(sizeof(float) * PF_BANDS * (T ? T : 1));
+	/* room for as many frames as the take has, when it says (a stream's
+	 * header): a large array grown by doubling is moved */
+	size_t hint = k->count != SIZE_MAX ? k->count : k->in ? k->in->expected : 0;
+	size_t cap = stft_frame_count(s, hint) + 1, T = 0;
+	float *y = xmalloc(sizeof(float) * PF_BANDS * cap);
 	float *pow = xmalloc(sizeof(float) * (size_t)s->nbins);
-	for (size_t t = 0; t < T; t++) {
-		stft_analyze_frame(s, x, count, t);
-		logmel_frame(s, mb, pow, y + t * PF_BANDS);
+	for (; stft_take_analyze(k, s, T); T++) {
+		if (T == cap) {
+			cap *= 2;
+			y = xrealloc(y, sizeof(float) * PF_BANDS * cap);
+		}
+		logmel_frame(s, mb, pow, y + T * PF_BANDS);
 	}
 	free(pow);
 	*nframes = T;
@@ -83,7 +89,11 @@ float *pf_logmel(const float *x, size_t count, size_t *nframes)
 {
 	struct stft s;
 	struct melbank mb;
-	float *y = front_end(x, count, &s, &mb, nframes);
+	struct stft_take k;
+	stft_init(&s, PF_FRAME, PF_HOP, PF_NFFT);
+	stft_take_array(&k, (float *)x, count);   /* analysed only: not written */
+	float *y = front_end(&k, &s, &mb, nframes);
+	stft_take_finish(&k, &s);
 	melbank_free(&mb);
 	stft_free(&s);
 	return y;
@@ -547,15 +557,17 @@ static double wiener_gain(const float *nf, const float *xf, const float *noise_v
 	return xpow / (xpow + npow);
 }
 
-static void pf_run(float *x, const float *noise, size_t count, const struct gmm *g, const struct pf_options *o,
-                   struct pf_estimates *est)
+static void pf_run(struct stft_take *k, struct audio_writer *out, const float *noise, const struct gmm *g,
+                   const struct pf_options *o, struct pf_estimates *est)
 {
 	if (g->dim != PF_BANDS)
 		die("the clean-speech GMM has dimension %d, the denoiser needs %d", g->dim, PF_BANDS);
 	struct stft s;
 	struct melbank mb;
 	size_t T;
-	float *y = front_end(x, count, &s, &mb, &T);
+	stft_init(&s, PF_FRAME, PF_HOP, PF_NFFT);
+	float *y = front_end(k, &s, &mb, &T);
+	size_t count = k->count;
 	double *fsnr = xmalloc(sizeof(double) * (T ? T : 1));
 	size_t TD = PF_BANDS * (T ? T : 1);
 	float *nf = xmalloc(sizeof(float) * TD), *xf = xmalloc(sizeof(float) * TD);
@@ -598,12 +610,11 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 			sum += fsnr[u];
 		smooth[t] = sum / (double)n;
 	}
-	/* frame by frame: the spectrum again, the gain applied, overlap-added
-	 * in place (stft_ola) */
+	/* frame by frame: the spectrum again (the take read again), the gain
+	 * applied, overlap-added (in place, or into out) */
 	float *bins = xmalloc(sizeof(float) * (size_t)s.nbins);
 	double band[PF_BANDS];
-	struct stft_ola ola;
-	stft_ola_init(&ola, &s);
+	stft_take_rewind(k, out);
 	for (size_t t = 0; t < T; t++) {
 		double top = -INFINITY;
 		for (size_t u = t > PF_CONTEXT ? t - PF_CONTEXT : 0; u < T && u <= t + PF_CONTEXT; u++)
@@ -622,13 +633,14 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 			band[d] = fmax(gain, gmin);
 		}
 		melbank_to_bins(&mb, band, bins);
-		stft_analyze_frame(&s, x, count, t);
+		if (!stft_take_analyze(k, &s, t))
+			die("the audio changed while it was read");
 		float complex *X = s.spec;
-		for (int k = 0; k < s.nbins; k++)
-			X[k] *= bins[k];
-		stft_ola_add(&ola, &s, t, x, count);
+		for (int b = 0; b < s.nbins; b++)
+			X[b] *= bins[b];
+		stft_take_synthesize(k, &s, t);
 	}
-	stft_ola_finish(&ola, &s, x, count);
+	stft_take_finish(k, &s);
 	if (est) {
 		est->noise = nf;
 		est->clean = xf;
@@ -646,11 +658,23 @@ static void pf_run(float *x, const float *noise, size_t count, const struct gmm 
 void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o,
                 struct pf_estimates *est)
 {
-	pf_run(x, NULL, count, g, o, est);
+	struct stft_take k;
+	stft_take_array(&k, x, count);
+	pf_run(&k, NULL, NULL, g, o, est);
+}
+
+void pf_denoise_stream(struct audio_stream *in, struct audio_writer *out, const struct gmm *g,
+                       const struct pf_options *o, struct pf_estimates *est)
+{
+	struct stft_take k;
+	stft_take_stream(&k, PF_FRAME, in);
+	pf_run(&k, out, NULL, g, o, est);
 }
 
 void pf_denoise_known_noise(float *x, const float *noise, size_t count, const struct gmm *g,
                             const struct pf_options *o, struct pf_estimates *est)
 {
-	pf_run(x, noise, count, g, o, est);
+	struct stft_take k;
+	stft_take_array(&k, x, count);
+	pf_run(&k, NULL, noise, g, o, est);
 }

@@ -24,6 +24,7 @@
 
 #include <stddef.h>
 
+#include "audio/audio.h"
 #include "denoise/gmm.h"
 #include "denoise/pfestimates.h"
 
@@ -60,6 +61,12 @@ float *pf_logmel_smoothed(const float *x, size_t count, int span, size_t *nframe
  * (free them with pf_estimates_free). */
 void pf_denoise(float *x, size_t count, const struct gmm *g, const struct pf_options *o,
                 struct pf_estimates *est);
+/* The same for a take read block by block (twice: the estimates, then the
+ * synthesis), the output written into out as it is made: memory for the
+ * per-frame estimates only (about 300 bytes a frame, 110 MB an hour), not
+ * for the samples.  The same output as pf_denoise to the bit. */
+void pf_denoise_stream(struct audio_stream *in, struct audio_writer *out, const struct gmm *g,
+                       const struct pf_options *o, struct pf_estimates *est);
 /* The same with the noise known instead of tracked (a ceiling, for
  * measuring the prior): noise holds count samples of the noise alone in x
  * (x minus the clean speech); its log band powers averaged over

@@ -1,4 +1,5 @@
-/* output.c - build streams in memory, then write them atomically (output.h). */
+/* output.c - build streams in memory (or in a spool file), then write them
+ * atomically (output.h). */
 #include "util/output.h"
 
 #include <errno.h>
@@ -21,23 +22,47 @@ void output_open(struct output *out, const char *path)
 		die_errno("cannot allocate an output buffer");
 }
 
-static void write_all(int fd, const char *data, size_t size, const char *what)
+/* What an output holds: a buffer, or a spool file's bytes from its start. */
+struct payload { const char *data; size_t size; int fd; };
+
+/* The payload into fd; 0, or -1 with errno set. */
+static int emit(int fd, const struct payload *pl)
 {
-	while (size) {
-		ssize_t n = write(fd, data, size);
-		if (n < 0 && errno == EINTR)
-			continue;
-		if (n < 0)
-			die_errno("cannot write %s", what);
-		data += n;
-		size -= (size_t)n;
+	const char *data = pl->data;
+	size_t size = pl->size;
+	char buf[1 << 16];
+	for (off_t at = 0;;) {
+		if (pl->fd >= 0) {
+			ssize_t got = pread(pl->fd, buf, sizeof buf, at);
+			if (got < 0 && errno == EINTR)
+				continue;
+			if (got < 0)
+				return -1;
+			if (got == 0)
+				return 0;
+			at += got;
+			data = buf;
+			size = (size_t)got;
+		}
+		while (size) {
+			ssize_t n = write(fd, data, size);
+			if (n < 0 && errno == EINTR)
+				continue;
+			if (n < 0)
+				return -1;
+			data += n;
+			size -= (size_t)n;
+		}
+		if (pl->fd < 0)
+			return 0;
 	}
 }
 
-void write_file_atomic(const char *path, const void *data, size_t size)
+static void write_atomic(const char *path, const struct payload *pl)
 {
 	if (!path || !strcmp(path, "-")) {
-		write_all(STDOUT_FILENO, data, size, "to standard output");
+		if (emit(STDOUT_FILENO, pl) < 0)
+			die_errno("cannot write to standard output");
 		return;
 	}
 	/* An existing path that is not a regular file (/dev/null, a named
@@ -51,8 +76,7 @@ void write_file_atomic(const char *path, const void *data, size_t size)
 		int fd = open(path, O_WRONLY | O_TRUNC);
 		if (fd < 0)
 			die_input(path, 0, "cannot write: %s", strerror(errno));
-		write_all(fd, data, size, path);
-		if (close(fd) < 0)
+		if (emit(fd, pl) < 0 || close(fd) < 0)
 			die_errno("cannot write %s", path);
 		return;
 	}
@@ -72,21 +96,12 @@ void write_file_atomic(const char *path, const void *data, size_t size)
 	sigaddset(&block, SIGTERM);
 	sigaddset(&block, SIGHUP);
 	sigprocmask(SIG_BLOCK, &block, &old);
-	const char *p = data;
-	size_t left = size;
-	while (left) {
-		ssize_t n = write(fd, p, left);
-		if (n < 0 && errno == EINTR)
-			continue;
-		if (n < 0) {
-			int e = errno;
-			close(fd);
-			unlink(tmp);
-			errno = e;
-			die_errno("cannot write %s", path);
-		}
-		p += n;
-		left -= (size_t)n;
+	if (emit(fd, pl) < 0) {
+		int e = errno;
+		close(fd);
+		unlink(tmp);
+		errno = e;
+		die_errno("cannot write %s", path);
 	}
 	if (close(fd) < 0 || rename(tmp, path) < 0) {
 		int e = errno;
@@ -96,6 +111,37 @@ void write_file_atomic(const char *path, const void *data, size_t size)
 	}
 	sigprocmask(SIG_SETMASK, &old, NULL);
 	free(tmp);
+}
+
+void write_file_atomic(const char *path, const void *data, size_t size)
+{
+	write_atomic(path, &(struct payload){ data, size, -1 });
+}
+
+int spool_open(void)
+{
+	const char *dir = getenv("TMPDIR");
+	if (!dir || !*dir)
+		dir = "/tmp";
+	int fd = open(dir, O_TMPFILE | O_RDWR, 0600);
+	if (fd < 0 && (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL)) {
+		/* a file system without O_TMPFILE: a named file, unlinked at once */
+		size_t len = strlen(dir) + 32;
+		char *name = xmalloc(len);
+		snprintf(name, len, "%s/iface-spool.XXXXXX", dir);
+		fd = mkstemp(name);
+		if (fd >= 0)
+			unlink(name);
+		free(name);
+	}
+	if (fd < 0)
+		die_errno("cannot make a temporary file in %s", dir);
+	return fd;
+}
+
+void write_spool_atomic(const char *path, int fd)
+{
+	write_atomic(path, &(struct payload){ NULL, 0, fd });
 }
 
 void output_commit(struct output *out)

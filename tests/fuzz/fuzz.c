@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <setjmp.h>
 #include <sndfile.h>
+#include <soxr.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,6 +38,9 @@ int __real_munmap(void *addr, size_t len);
 SNDFILE *__real_sf_open(const char *path, int mode, SF_INFO *info);
 SNDFILE *__real_sf_open_virtual(SF_VIRTUAL_IO *io, int mode, SF_INFO *info, void *user);
 int __real_sf_close(SNDFILE *sf);
+soxr_t __real_soxr_create(double in_rate, double out_rate, unsigned channels, soxr_error_t *err,
+                          const soxr_io_spec_t *io, const soxr_quality_spec_t *q, const soxr_runtime_spec_t *rt);
+void __real_soxr_delete(soxr_t s);
 int __real_pthread_create(pthread_t *t, const pthread_attr_t *attr, void *(*fn)(void *), void *arg);
 
 /* the wrappers (ld --wrap=NAME sends every call of NAME here) */
@@ -61,6 +65,9 @@ int __wrap_munmap(void *addr, size_t len);
 SNDFILE *__wrap_sf_open(const char *path, int mode, SF_INFO *info);
 SNDFILE *__wrap_sf_open_virtual(SF_VIRTUAL_IO *io, int mode, SF_INFO *info, void *user);
 int __wrap_sf_close(SNDFILE *sf);
+soxr_t __wrap_soxr_create(double in_rate, double out_rate, unsigned channels, soxr_error_t *err,
+                          const soxr_io_spec_t *io, const soxr_quality_spec_t *q, const soxr_runtime_spec_t *rt);
+void __wrap_soxr_delete(soxr_t s);
 int __wrap_pthread_create(pthread_t *t, const pthread_attr_t *attr, void *(*fn)(void *), void *arg);
 
 /* ---- what a call has taken ------------------------------------------- */
@@ -143,7 +150,7 @@ static void block_remove(void *p)
 	}
 }
 
-/* FILEs, descriptors and libsndfile handles: few at a time */
+/* FILEs, descriptors, libsndfile handles, libsoxr converters: few at a time */
 enum { MAX_HANDLES = 256 };
 static FILE *files[MAX_HANDLES];
 static int nfiles;
@@ -151,6 +158,8 @@ static int fds[MAX_HANDLES];
 static int nfds;
 static SNDFILE *sfs[MAX_HANDLES];
 static int nsfs;
+static soxr_t soxrs[MAX_HANDLES];   /* libsoxr's converters (audio streams) */
+static int nsoxrs;
 
 static void handle_add(void **list, int *n, void *h)
 {
@@ -228,7 +237,7 @@ static void forget_all(void)
 	if (blocks)
 		memset(blocks, 0, blocks_cap * sizeof *blocks);
 	nblocks = 0;
-	nfiles = nfds = nsfs = 0;
+	nfiles = nfds = nsfs = nsoxrs = 0;
 	for (int i = 0; i < nmaps; i++)
 		maps[i].in_call = false;
 	for (int i = 0; i < nstreams; i++)
@@ -239,6 +248,8 @@ static void release_all(void)
 {
 	while (nsfs)
 		__real_sf_close(sfs[--nsfs]);
+	while (nsoxrs)
+		__real_soxr_delete(soxrs[--nsoxrs]);
 	while (nfiles)
 		__real_fclose(files[--nfiles]);
 	for (int i = nstreams - 1; i >= 0; i--)
@@ -521,6 +532,22 @@ int __wrap_sf_close(SNDFILE *sf)
 	if (tracking())
 		handle_remove((void **)sfs, &nsfs, sf);
 	return __real_sf_close(sf);
+}
+
+soxr_t __wrap_soxr_create(double in_rate, double out_rate, unsigned channels, soxr_error_t *err,
+                          const soxr_io_spec_t *io, const soxr_quality_spec_t *q, const soxr_runtime_spec_t *rt)
+{
+	soxr_t s = __real_soxr_create(in_rate, out_rate, channels, err, io, q, rt);
+	if (s && tracking())
+		handle_add((void **)soxrs, &nsoxrs, s);
+	return s;
+}
+
+void __wrap_soxr_delete(soxr_t s)
+{
+	if (tracking())
+		handle_remove((void **)soxrs, &nsoxrs, s);
+	__real_soxr_delete(s);
 }
 
 /* no threads inside a call: a reader's helper thread could not return to

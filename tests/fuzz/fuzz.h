@@ -7,9 +7,9 @@
  * is linked with -Wl,--wrap (see FUZZ_WRAP in the Makefile) so that exit()
  * or quick_exit() inside fuzz_call() returns to the harness instead, and
  * everything the reader had taken in that call (malloc'd memory, FILEs and
- * memory streams, file descriptors, libsndfile handles) is given back, so
- * that millions of rejected inputs neither leak nor run out of
- * descriptors.  A file mapped inside fuzz_call is a heap copy instead, so
+ * memory streams, file descriptors, libsndfile handles, libsoxr
+ * converters) is given back, so that millions of rejected inputs neither
+ * leak nor run out of descriptors.  A file mapped inside fuzz_call is a heap copy instead, so
  * that AddressSanitizer sees every read past its end; threads are not
  * started (the loaders then work alone).
  *
