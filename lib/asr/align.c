@@ -50,6 +50,14 @@ static const char *const begin_names[] = { "silB", "sil", "SIL", "sp", NULL };
 static const char *const end_names[] = { "silE", "sil", "SIL", "sp", NULL };
 static const char *const pause_names[] = { "sp", "sil", "SIL", "silE", NULL };
 
+bool align_edge_silence(const char *name, bool at_end)
+{
+	for (const char *const *n = at_end ? end_names : begin_names; *n; n++)
+		if (!strcmp(*n, name))
+			return true;
+	return false;
+}
+
 /* Triphone through the logical list: l-p+r, p+r, l-p, p. */
 static int context_model(const struct hmm_set *set, const char *l, const char *p, const char *r, char *name)
 {

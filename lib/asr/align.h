@@ -75,6 +75,11 @@ struct align_options {
 	                      * (ALIGN_DEFAULT_DURATION), < 0 none */
 };
 
+/* True when name is one the graph gives the silence it adds at the
+ * beginning (at_end false: silB, or sil, SIL, sp where the model has no
+ * silB) or at the end (silE, ...) of the sequence. */
+bool align_edge_silence(const char *name, bool at_end);
+
 /* The fewest frames the sequence needs (mandatory phones only). */
 long align_min_frames(const struct hmm_set *set, const char *const *phones, size_t n);
 

@@ -22,6 +22,11 @@
 
 /* a phone this far (natural log per frame) below the median phone is reported */
 #define ALIGN_BAD_MARGIN 15.0
+/* the silences at the two ends of a forced alignment longer than this
+ * (seconds) and this fraction of the audio are reported: the transcript
+ * is likely not all that is said (a 2-second line against an hour) */
+#define ALIGN_EDGE_SILENCE_MIN 10.0
+#define ALIGN_EDGE_SILENCE_FRACTION 0.75
 #define DEFAULT_BIGRAM "acoustic-models/mora-bigram.txt"
 /* The installed Julius models by the names -m takes (when no file has
  * that name), the default first: the triphone model (PTM, logicalTri),
@@ -491,8 +496,8 @@ struct align_work {
 	struct model_phones *mp;          /* per model */
 	struct job *jobs;                 /* model x warp */
 	size_t njobs;
-	struct audio audio;               /* at the last model's rate, scaled to 16 bits */
-	float *energy;                    /* per frame, at that rate */
+	struct audio_stream stream;       /* the audio, read block by block */
+	float **energy;                   /* per model: per frame, at its rate */
 	double duration;                  /* of the audio, seconds */
 	bool silent;                      /* free mode and nothing louder than -60 dBFS */
 	double *jac, *cmp;                /* per job: VTLN log-Jacobian, compared score */
@@ -554,28 +559,51 @@ static void prepare_phones(struct align_request *req, struct align_work *w)
 	}
 }
 
-/* Prepare, 2: the audio read at rate (16-bit scale), its frame energies,
- * and the checks that it can be aligned against model m's phones. */
-static void read_audio_at(struct align_request *req, struct align_work *w, const struct mfcc_config *base, size_t m)
+/* Prepare, 2: model m's features for every warp, and its frames' log
+ * energies into w->energy[m].  The audio is read block by block (its
+ * samples are not kept: an hour of them is 230 MB), once for each model at
+ * the model's rate; a model with a front end of its own (CMU Sphinx) gets
+ * them whole for that step. */
+static struct mfcc_features *model_features(struct align_request *req, struct align_work *w,
+                                            const struct mfcc_config *base, size_t m)
 {
-	audio_free(&w->audio);
-	free(w->energy);
-	double ta = cpu_seconds();
-	audio_read(&w->audio, req->audio_path, base->rate);
-	w->t_audio += cpu_seconds() - ta;
-	w->duration = audio_duration(&w->audio);
-	float *samples = w->audio.samples;
-	for (size_t i = 0; i < w->audio.count; i++)
-		samples[i] *= 32768.0f;  /* Julius works on 16-bit samples */
-	size_t T = w->audio.count < (size_t)base->window ? 0 : (w->audio.count - (size_t)base->window) / (size_t)base->shift + 1;
+	struct mfcc_features *feat = xcalloc((size_t)req->nwarps, sizeof *feat);
+	double read_before = w->stream.read_seconds;
+	if (!w->stream.source)
+		audio_stream_open(&w->stream, req->audio_path, base->rate);
+	else
+		audio_stream_rewind(&w->stream, base->rate);
+	size_t count;
+	if (!base->own)
+		mfcc_compute_stream(base, req->warps, req->nwarps, &w->stream, 32768.0f, feat, &w->energy[m], &count);
+	else {
+		struct audio a;
+		audio_stream_read_all(&w->stream, &a);
+		for (size_t i = 0; i < a.count; i++)
+			a.samples[i] *= 32768.0f;  /* Julius works on 16-bit samples */
+		count = a.count;
+		size_t T = count < (size_t)base->window ? 0 : (count - (size_t)base->window) / (size_t)base->shift + 1;
+		w->energy[m] = xmalloc(sizeof(float) * (T ? T : 1));
+		mfcc_frame_energy(base, a.samples, a.count, w->energy[m]);
+		mfcc_compute_warps(base, req->warps, req->nwarps, a.samples, a.count, feat);
+		audio_free(&a);
+	}
+	w->duration = (double)count / base->rate;
+	w->t_audio += w->stream.read_seconds - read_before;
+	return feat;
+}
+
+/* Prepare, 3: the checks that the audio can be aligned against model m's
+ * phones (T frames of log energy e). */
+static void check_audio(struct align_request *req, struct align_work *w, const struct mfcc_config *base, size_t m,
+                        const float *e, size_t T)
+{
 	if (T == 0)
 		die_input(req->audio_path, 0, "the audio is empty or shorter than one %.0f ms frame",
 		          1000.0 * base->window / base->rate);
-	w->energy = xmalloc(sizeof(float) * T);
-	mfcc_frame_energy(base, samples, w->audio.count, w->energy);
-	float peak = w->energy[0];
+	float peak = e[0];
 	for (size_t t = 0; t < T; t++)
-		if (w->energy[t] > peak) peak = w->energy[t];
+		if (e[t] > peak) peak = e[t];
 	/* loudest frame's RMS below -60 dBFS: nothing to align */
 	double rms_db = 10 * log10(exp(peak) / base->window) - 20 * log10(32768.0);
 	if (rms_db < -60 && req->free_mode)
@@ -588,23 +616,18 @@ static void read_audio_at(struct align_request *req, struct align_work *w, const
 		          w->duration, ((double)(need - 1) * base->shift + base->window) / base->rate);
 }
 
-/* Prepare, 3: one job per model and warp, with its features (the audio
- * read again only when a model's rate differs from the previous one's). */
+/* Prepare, 4: one job per model and warp, with its features. */
 static void prepare_jobs(struct align_request *req, struct align_work *w)
 {
 	w->njobs = req->nmodels * (size_t)req->nwarps;
 	w->jobs = xcalloc(w->njobs, sizeof *w->jobs);
-	int rate = 0;
+	w->energy = xcalloc(req->nmodels, sizeof *w->energy);
 	for (size_t m = 0, k = 0; m < req->nmodels; m++) {
 		struct mfcc_config base;
 		mfcc_config_for_model(&base, &req->models[m]);
-		if (base.rate != rate) {
-			read_audio_at(req, w, &base, m);
-			rate = base.rate;
-		}
 		/* all warps of the model in one pass (one spectrum per frame) */
-		struct mfcc_features *feat = xcalloc((size_t)req->nwarps, sizeof *feat);
-		mfcc_compute_warps(&base, req->warps, req->nwarps, w->audio.samples, w->audio.count, feat);
+		struct mfcc_features *feat = model_features(req, w, &base, m);
+		check_audio(req, w, &base, m, w->energy[m], feat[0].nframes);
 		for (int v = 0; v < req->nwarps; v++, k++) {
 			struct job *j = &w->jobs[k];
 			j->set = &req->models[m];
@@ -615,7 +638,7 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 			j->feat = feat[v];
 			j->phones = (const char *const *)w->mp[m].phones;
 			j->nphones = w->mp[m].n;
-			j->energy = w->energy;
+			j->energy = w->energy[m];
 			j->opt.beam = req->beam;
 			j->opt.duration = req->duration;
 			j->net = req->free_mode ? w->nets[m] : NULL;
@@ -625,6 +648,7 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 		}
 		free(feat);
 	}
+	audio_stream_close(&w->stream);
 	w->t_feat = cpu_seconds();
 }
 
@@ -730,13 +754,33 @@ static void report_sequence(const struct align_request *req, const struct align_
 	}
 }
 
-/* Report, 2: the warnings on stderr (fallback, badly scoring phones) and
- * with --timing the CPU time of each step. */
+/* A forced alignment whose silences at the two ends hold most of a long
+ * take: one line saying how little of it the transcript covers. */
+static void report_coverage(const struct align_work *w, const struct job *j)
+{
+	const struct align_result *r = &j->res;
+	if (r->count < 2 || w->duration <= 0)
+		return;
+	double half = 0.5 * (j->cfg.window - j->cfg.shift);
+	bool lead = align_edge_silence(r->segs[0].name, false), trail = align_edge_silence(r->segs[r->count - 1].name, true);
+	double from = lead ? (r->segs[1].first * (double)j->cfg.shift + half) / j->cfg.rate : 0;
+	double to = trail ? (r->segs[r->count - 1].first * (double)j->cfg.shift + half) / j->cfg.rate : w->duration;
+	double silence = w->duration - (to - from);
+	if (silence > ALIGN_EDGE_SILENCE_MIN && silence > ALIGN_EDGE_SILENCE_FRACTION * w->duration)
+		warn("the transcript covers %.2f %% of the audio (%.3f to %.3f s of %.3f s), the rest is labelled as silence:"
+		     " check that the transcript is all that is said", 100 * (to - from) / w->duration, from, to, w->duration);
+}
+
+/* Report, 2: the warnings on stderr (fallback, badly scoring phones, a
+ * transcript that covers little of the take) and with --timing the CPU
+ * time of each step. */
 static void report_warnings(const struct align_request *req, const struct align_work *w)
 {
 	const struct job *j = &w->jobs[w->best];
 	if (j->res.fallback && !req->free_mode)
 		warn("no Viterbi path within the widest beam: phones spread evenly over the speech (check the transcript)");
+	if (!req->free_mode && !j->res.fallback)
+		report_coverage(w, j);
 	if (!req->quiet && !req->free_mode)
 		report_bad(&j->res, &j->cfg);
 }
@@ -773,8 +817,9 @@ static void align_work_free(const struct align_request *req, struct align_work *
 		free_net_free(w->nets[m]);
 	free(w->nets);
 	phone_grammar_free(&w->grammar);
+	for (size_t m = 0; w->energy && m < req->nmodels; m++)
+		free(w->energy[m]);
 	free(w->energy);
-	audio_free(&w->audio);
 }
 
 void align_request_run(struct align_request *req, struct phone_seq *seq)

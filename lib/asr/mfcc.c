@@ -109,23 +109,26 @@ static double log_energy(const float *x, int n)
 	return log(e > 1.0 ? e : 1.0);  /* digital silence: floor, not -inf */
 }
 
+/* The log energy of the N samples of one frame, raw (mfcc_frame_energy).
+ * Not a feature: the sum may run in four lanes (its last bits move). */
+static float frame_energy(const float *x, int N)
+{
+	double e[4] = { 0, 0, 0, 0 };
+	int i = 0;
+	for (; i + 4 <= N; i += 4)
+		for (int l = 0; l < 4; l++)
+			e[l] += (double)x[i + l] * x[i + l];
+	for (; i < N; i++)
+		e[0] += (double)x[i] * x[i];
+	double sum = (e[0] + e[1]) + (e[2] + e[3]);
+	return (float)log(sum > 1.0 ? sum : 1.0);
+}
+
 void mfcc_frame_energy(const struct mfcc_config *cfg, const float *samples, size_t n, float *out)
 {
-	/* not a feature: the sum may run in four lanes (its last bits move) */
 	size_t T = frame_count(cfg, n);
-	int N = cfg->window;
-	for (size_t t = 0; t < T; t++) {
-		const float *x = samples + t * (size_t)cfg->shift;
-		double e[4] = { 0, 0, 0, 0 };
-		int i = 0;
-		for (; i + 4 <= N; i += 4)
-			for (int l = 0; l < 4; l++)
-				e[l] += (double)x[i + l] * x[i + l];
-		for (; i < N; i++)
-			e[0] += (double)x[i] * x[i];
-		double sum = (e[0] + e[1]) + (e[2] + e[3]);
-		out[t] = (float)log(sum > 1.0 ? sum : 1.0);
-	}
+	for (size_t t = 0; t < T; t++)
+		out[t] = frame_energy(samples + t * (size_t)cfg->shift, cfg->window);
 }
 
 #ifdef CPU_X86_SIMD
@@ -282,110 +285,210 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
 	mfcc_compute_warps(cfg, &cfg->warp, 1, samples, n, out);
 }
 
-void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int nw, const float *samples, size_t n,
-                        struct mfcc_features *out)
+/* The front end over a take's frames (mfcc_compute_warps and
+ * mfcc_compute_stream): its tables and scratch, and per warp the values of
+ * the frames so far (full a frame: the statics, then room for the deltas
+ * and accelerations). */
+struct frontend {
+	const struct mfcc_config *cfg;
+	int nw, nfft, nbins, full;
+	float **work;
+	size_t cap;                /* frames of room in each work */
+	struct melbank *mb;
+	float *frame, *mag, *ham, *zm;
+	float (*spec)[2];
+	struct rfft fft;
+	double *fb, *c, *dct, *lift, sqrt2var;
+};
+
+static void frontend_init(struct frontend *f, const struct mfcc_config *cfg, const double *warps, int nw, size_t frames)
+{
+	memset(f, 0, sizeof *f);
+	f->cfg = cfg;
+	f->nw = nw;
+	int N = cfg->window, nchan = cfg->nchan, nceps = cfg->nceps;
+	f->nfft = 2;
+	while (f->nfft < N)
+		f->nfft *= 2;
+	f->nbins = f->nfft / 2 + 1;
+	int B = base_len(cfg);
+	f->full = B * (1 + !!(cfg->kind & HMM_QUAL_D) + !!(cfg->kind & HMM_QUAL_A));
+	f->cap = frames ? frames : 1;
+	f->work = xmalloc(sizeof(float *) * (size_t)nw);
+	f->mb = xmalloc(sizeof *f->mb * (size_t)nw);
+	for (int w = 0; w < nw; w++) {
+		f->work[w] = xmalloc(sizeof(float) * f->cap * (size_t)f->full);
+		melbank_init_warped(&f->mb[w], f->nfft, cfg->rate, nchan, cfg->lo_hz, cfg->hi_hz,
+		                    warps[w], cfg->warp_lower, cfg->warp_upper);
+	}
+	f->frame = xmalloc(sizeof(float) * (size_t)f->nfft);
+	f->spec = xmalloc(sizeof *f->spec * (size_t)f->nbins);
+	rfft_init(&f->fft, f->nfft);
+	f->mag = xmalloc(sizeof(float) * (size_t)f->nbins);
+	f->fb = xmalloc(sizeof(double) * (size_t)nchan);
+	f->c = xmalloc(sizeof(double) * (size_t)nceps);
+	f->ham = xmalloc(sizeof(float) * (size_t)N);
+	f->zm = xmalloc(sizeof(float) * (size_t)N);
+	for (int i = 0; i < N; i++)
+		f->ham[i] = (float)(0.54 - 0.46 * cos(2 * M_PI * i / (N - 1)));
+	/* transposed: dct[j*nceps + i] = cos(pi (i+1) / nchan (j + 0.5)) */
+	f->dct = xmalloc(sizeof(double) * (size_t)nceps * (size_t)nchan);
+	for (int i = 1; i <= nceps; i++)
+		for (int j = 1; j <= nchan; j++)
+			f->dct[(j - 1) * nceps + i - 1] = cos(M_PI * i / nchan * (j - 0.5));
+	f->sqrt2var = sqrt(2.0 / nchan);
+	f->lift = xmalloc(sizeof(double) * (size_t)nceps);
+	for (int i = 0; i < nceps; i++)
+		f->lift[i] = f->sqrt2var * (cfg->lifter > 0 ? 1.0 + cfg->lifter / 2.0 * sin((i + 1) * M_PI / cfg->lifter) : 1.0);
+}
+
+/* Frame t's statics from its window x of cfg->window samples, for every
+ * warp from the same spectrum. */
+static void frontend_frame(struct frontend *f, const float *x, size_t t)
+{
+	const struct mfcc_config *cfg = f->cfg;
+	int N = cfg->window, nchan = cfg->nchan, nceps = cfg->nceps;
+	float k = (float)cfg->preemph, k0 = (float)(1.0 - cfg->preemph);
+	if (t >= f->cap) {
+		f->cap *= 2;
+		for (int w = 0; w < f->nw; w++)
+			f->work[w] = xrealloc(f->work[w], sizeof(float) * f->cap * (size_t)f->full);
+	}
+	double energy = 0;
+	if (cfg->zero_mean) {
+		double m = 0;
+		for (int i = 0; i < N; i++) m += x[i];
+		m /= N;
+		for (int i = 0; i < N; i++) f->zm[i] = x[i] - (float)m;
+		x = f->zm;
+	}
+	if (cfg->raw_energy)
+		energy = log_energy(x, N);
+	preemph_window(x, f->frame, N, k, k0, f->ham);
+	if (!cfg->raw_energy)
+		energy = log_energy(f->frame, N);
+	for (int i = N; i < f->nfft; i++)
+		f->frame[i] = 0;
+	rfft_forward(&f->fft, f->frame, f->spec);
+	magnitudes(f->spec, f->nbins, cfg->use_power, f->mag);
+	double *fb = f->fb, *c = f->c;
+	for (int w = 0; w < f->nw; w++) {
+		melbank_apply(&f->mb[w], f->mag, fb);
+		for (int j = 0; j < nchan; j++)
+			fb[j] = log(fb[j] < 1.0 ? 1.0 : fb[j]);
+		cepstra(fb, nchan, f->dct, nceps, c);
+		float *v = f->work[w] + t * (size_t)f->full;
+		for (int i = 0; i < nceps; i++)
+			v[i] = (float)(c[i] * f->lift[i]);
+		int p = nceps;
+		if (cfg->kind & HMM_QUAL_0) {
+			double s0 = 0;
+			for (int j = 0; j < nchan; j++) s0 += fb[j];
+			v[p++] = (float)(s0 * f->sqrt2var);
+		}
+		if (cfg->kind & HMM_QUAL_E)
+			v[p++] = (float)energy;
+	}
+}
+
+/* The T frames' features into out[0..nw) (the per-utterance steps), and
+ * everything freed. */
+static void frontend_finish(struct frontend *f, size_t T, struct mfcc_features *out)
+{
+	for (int w = 0; w < f->nw; w++) {
+		out[w].nframes = T;
+		if (T)
+			finish_features(f->cfg, f->work[w], T, f->full, &out[w]);
+		melbank_free(&f->mb[w]);
+		free(f->work[w]);
+	}
+	rfft_free(&f->fft);
+	free(f->frame);
+	free(f->spec);
+	free(f->work);
+	free(f->mb);
+	free(f->mag);
+	free(f->fb);
+	free(f->c);
+	free(f->ham);
+	free(f->zm);
+	free(f->dct);
+	free(f->lift);
+}
+
+static void features_start(const struct mfcc_config *cfg, int nw, struct mfcc_features *out)
 {
 	for (int w = 0; w < nw; w++) {
 		memset(&out[w], 0, sizeof out[w]);
 		out[w].dim = mfcc_dim(cfg);
 	}
+}
+
+void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int nw, const float *samples, size_t n,
+                        struct mfcc_features *out)
+{
+	features_start(cfg, nw, out);
 	if (cfg->own) {
 		for (int w = 0; w < nw; w++)
 			out[w].data = cfg->own->hooks->features(cfg->own, samples, n, warps[w], &out[w].nframes);
 		return;
 	}
 	size_t T = frame_count(cfg, n);
-	for (int w = 0; w < nw; w++)
-		out[w].nframes = T;
 	if (T == 0)
 		return;
-	int N = cfg->window, nfft = 2;
-	while (nfft < N)
-		nfft *= 2;
-	int nbins = nfft / 2 + 1, nchan = cfg->nchan, nceps = cfg->nceps;
-	int B = base_len(cfg), full = B * (1 + !!(cfg->kind & HMM_QUAL_D) + !!(cfg->kind & HMM_QUAL_A));
-	float **work = xmalloc(sizeof(float *) * (size_t)nw);
-	struct melbank *mb = xmalloc(sizeof *mb * (size_t)nw);
-	for (int w = 0; w < nw; w++) {
-		work[w] = xmalloc(sizeof(float) * T * (size_t)full);
-		melbank_init_warped(&mb[w], nfft, cfg->rate, nchan, cfg->lo_hz, cfg->hi_hz,
-		                    warps[w], cfg->warp_lower, cfg->warp_upper);
-	}
-	float *frame = xmalloc(sizeof(float) * (size_t)nfft);
-	float (*spec)[2] = xmalloc(sizeof *spec * (size_t)nbins);
-	struct rfft fft;
-	rfft_init(&fft, nfft);
-	float *mag = xmalloc(sizeof(float) * (size_t)nbins);
-	double *fb = xmalloc(sizeof(double) * (size_t)nchan), *c = xmalloc(sizeof(double) * (size_t)nceps);
-	float *ham = xmalloc(sizeof(float) * (size_t)N), *zm = xmalloc(sizeof(float) * (size_t)N);
-	for (int i = 0; i < N; i++)
-		ham[i] = (float)(0.54 - 0.46 * cos(2 * M_PI * i / (N - 1)));
-	/* transposed: dct[j*nceps + i] = cos(pi (i+1) / nchan (j + 0.5)) */
-	double *dct = xmalloc(sizeof(double) * (size_t)nceps * (size_t)nchan);
-	for (int i = 1; i <= nceps; i++)
-		for (int j = 1; j <= nchan; j++)
-			dct[(j - 1) * nceps + i - 1] = cos(M_PI * i / nchan * (j - 0.5));
-	double sqrt2var = sqrt(2.0 / nchan);
-	double *lift = xmalloc(sizeof(double) * (size_t)nceps);
-	for (int i = 0; i < nceps; i++)
-		lift[i] = sqrt2var * (cfg->lifter > 0 ? 1.0 + cfg->lifter / 2.0 * sin((i + 1) * M_PI / cfg->lifter) : 1.0);
-	float k = (float)cfg->preemph, k0 = (float)(1.0 - cfg->preemph);
+	struct frontend f;
+	frontend_init(&f, cfg, warps, nw, T);
+	for (size_t t = 0; t < T; t++)
+		frontend_frame(&f, samples + t * (size_t)cfg->shift, t);
+	frontend_finish(&f, T, out);
+}
 
-	for (size_t t = 0; t < T; t++) {
-		const float *x = samples + t * (size_t)cfg->shift;
-		double energy = 0;
-		if (cfg->zero_mean) {
-			double m = 0;
-			for (int i = 0; i < N; i++) m += x[i];
-			m /= N;
-			for (int i = 0; i < N; i++) zm[i] = x[i] - (float)m;
-			x = zm;
+enum { STREAM_BLOCK = 16384 };   /* samples read at a time */
+
+void mfcc_compute_stream(const struct mfcc_config *cfg, const double *warps, int nw, struct audio_stream *in,
+                         float scale, struct mfcc_features *out, float **energy, size_t *nsamples)
+{
+	if (cfg->own)
+		die("mfcc_compute_stream: a model with a front end of its own needs the samples whole");
+	features_start(cfg, nw, out);
+	size_t N = (size_t)cfg->window, shift = (size_t)cfg->shift;
+	size_t ecap = frame_count(cfg, in->expected) + 1, T = 0;
+	float *en = xmalloc(sizeof(float) * ecap);
+	struct frontend f;
+	frontend_init(&f, cfg, warps, nw, ecap);
+	/* the samples [base, base + have) in buf: a window and a block */
+	size_t cap = N + STREAM_BLOCK, base = 0, have = 0;
+	float *buf = xmalloc(sizeof(float) * cap);
+	bool ended = false;
+	for (;;) {
+		size_t start = T * shift;
+		if (start + N > base + have) {
+			if (ended)
+				break;
+			size_t drop = start - base < have ? start - base : have;
+			memmove(buf, buf + drop, sizeof(float) * (have - drop));
+			have -= drop;
+			base += drop;
+			size_t want = cap - have, got = audio_stream_read(in, buf + have, want);
+			for (size_t i = have; i < have + got; i++)
+				buf[i] *= scale;
+			have += got;
+			ended = got < want;
+			continue;
 		}
-		if (cfg->raw_energy)
-			energy = log_energy(x, N);
-		preemph_window(x, frame, N, k, k0, ham);
-		if (!cfg->raw_energy)
-			energy = log_energy(frame, N);
-		for (int i = N; i < nfft; i++)
-			frame[i] = 0;
-		rfft_forward(&fft, frame, spec);
-		magnitudes(spec, nbins, cfg->use_power, mag);
-		/* every warp from the same spectrum */
-		for (int w = 0; w < nw; w++) {
-			melbank_apply(&mb[w], mag, fb);
-			for (int j = 0; j < nchan; j++)
-				fb[j] = log(fb[j] < 1.0 ? 1.0 : fb[j]);
-			cepstra(fb, nchan, dct, nceps, c);
-			float *v = work[w] + t * (size_t)full;
-			for (int i = 0; i < nceps; i++)
-				v[i] = (float)(c[i] * lift[i]);
-			int p = nceps;
-			if (cfg->kind & HMM_QUAL_0) {
-				double s0 = 0;
-				for (int j = 0; j < nchan; j++) s0 += fb[j];
-				v[p++] = (float)(s0 * sqrt2var);
-			}
-			if (cfg->kind & HMM_QUAL_E)
-				v[p++] = (float)energy;
+		if (T == ecap) {
+			ecap *= 2;
+			en = xrealloc(en, sizeof(float) * ecap);
 		}
+		const float *x = buf + (start - base);
+		en[T] = frame_energy(x, (int)N);
+		frontend_frame(&f, x, T);
+		T++;
 	}
-	for (int w = 0; w < nw; w++) {
-		finish_features(cfg, work[w], T, full, &out[w]);
-		melbank_free(&mb[w]);
-		free(work[w]);
-	}
-	rfft_free(&fft);
-	free(frame);
-	free(spec);
-	free(work);
-	free(mb);
-	free(mag);
-	free(fb);
-	free(c);
-	free(ham);
-	free(zm);
-	free(dct);
-	free(lift);
+	frontend_finish(&f, T, out);
+	free(buf);
+	*energy = en;
+	*nsamples = base + have;
 }
 
 double mfcc_log_volume(const struct mfcc_features *f)

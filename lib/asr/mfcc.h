@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include "asr/hmm.h"
+#include "audio/audio.h"
 
 struct mfcc_config {
 	unsigned kind;          /* HTK parameter kind to produce */
@@ -59,6 +60,14 @@ void mfcc_compute(const struct mfcc_config *cfg, const float *samples, size_t n,
  * only the filterbank differs, so four warps cost little more than one. */
 void mfcc_compute_warps(const struct mfcc_config *cfg, const double *warps, int nw, const float *samples, size_t n,
                         struct mfcc_features *out);
+/* The same and mfcc_frame_energy at once for a take read block by block,
+ * its samples multiplied by scale (32768: Julius' 16-bit scale), in memory
+ * for the features and not the samples: *energy gets the frames' log
+ * energies (malloc'd, as many as the features have frames), *nsamples
+ * the take's length.  Not for a model with a front end of its own
+ * (cfg->own: it needs the samples whole). */
+void mfcc_compute_stream(const struct mfcc_config *cfg, const double *warps, int nw, struct audio_stream *in,
+                         float scale, struct mfcc_features *out, float **energy, size_t *nsamples);
 /* Half the log-determinant of the features' covariance over their frames:
  * the log of the volume they spread over.  For features y = A x of the
  * same signal under two front ends that differ by a linear map A (VTLN
