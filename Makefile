@@ -39,7 +39,7 @@ OPT     := -O2 -g
 endif
 
 # Debian packages that provide these: see scripts/setup.
-PKGS_C   := sndfile soxr fftw3f kissfft-float cairo osmesa
+PKGS_C   := sndfile soxr fftw3f kissfft-float cairo osmesa libmicrohttpd libavformat libavcodec libavutil
 PKGS_CXX := OpenImageIO
 PKGCFLAGS := $(shell pkg-config --cflags $(PKGS_C) 2>/dev/null)
 PKGLIBS   := $(shell pkg-config --libs $(PKGS_C) 2>/dev/null)
@@ -293,6 +293,9 @@ install: all
 	install -m 755 $(PROGS) $(SCRIPT_PROGS) $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 $(IMAGEIO_PLUGIN) $(DESTDIR)$(PREFIX)/lib/iface/
 	install -m 644 scripts/booth-lines.ja.txt $(DESTDIR)$(PREFIX)/share/iface/
+	# iface-boothd's pages (plain HTML, CSS and JavaScript: no build step)
+	install -d $(DESTDIR)$(PREFIX)/share/iface/booth-web
+	install -m 644 scripts/booth-web/* $(DESTDIR)$(PREFIX)/share/iface/booth-web/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
 	# (-p: the models' times, that their compiled images were made from, kept)

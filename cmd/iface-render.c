@@ -183,14 +183,8 @@ int main(int argc, char **argv)
 		/* we would only be waiting: open the other renderers and draw the
 		 * character at rest (no key: the expressions and the first frame's
 		 * blink), so that the first frames redraw only the mouth */
-		struct key_seq none;
-		struct timeline rest;
 		float w[MAX_SHAPES];
-		keys_init(&none, 0, NULL);
-		timeline_init(&rest, &ch, &none, fps, start, end, 0, blink);
-		for (int i = 0; i < nexpr; i++)
-			timeline_expression(&rest, &ch, expressions[i]);
-		timeline_weights(&rest, rest.first, w);
+		timeline_rest_weights(&ch, fps, start, blink, expressions, nexpr, w);
 		render_job_prestart(job, threads, w);
 	}
 	double t_renderer = wall_seconds();

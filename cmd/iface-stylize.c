@@ -65,19 +65,9 @@ int main(int argc, char **argv)
 	struct key_seq keys;
 	keys_read(&keys, in_path);
 
-	struct stylize_params p = { .nvertices = 1 };
+	struct stylize_params p;
 	double gram[MAX_SHAPES * MAX_SHAPES];
-	if (char_dir) {
-		stylize_gram(&ch, &keys, gram);
-		p.gram = gram;
-		p.nvertices = (double)ch.neutral.npositions;
-		if (isnan(cut)) cut = ch.cut / 100;
-		if (isnan(power)) power = ch.power / 100;
-		if (isnan(decay)) decay = ch.decay / 100;
-	}
-	p.cut = isnan(cut) ? STYLIZE_DEFAULT_CUT / 100.0 : cut;
-	p.power = isnan(power) ? STYLIZE_DEFAULT_POWER / 100.0 : power;
-	p.decay = isnan(decay) ? STYLIZE_DEFAULT_DECAY / 100.0 : decay;
+	stylize_params_for(&p, char_dir ? &ch : NULL, &keys, (double[STYLIZE_NPARAMS]){ cut, power, decay }, gram);
 
 	struct audio audio;
 	if (wav) {
@@ -91,8 +81,7 @@ int main(int argc, char **argv)
 	}
 
 	stylize(&keys, &p);
-	keys_add_meta(&keys, "cut=%.0f power=%.0f decay=%.0f character=%s",
-	              100 * p.cut, 100 * p.power, 100 * p.decay, char_dir ? ch.name : "-");
+	stylize_add_meta(&keys, &p, char_dir ? &ch : NULL);
 
 	struct output out;
 	output_open(&out, out_path);

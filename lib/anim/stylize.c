@@ -7,6 +7,46 @@
 
 #include "util/die.h"
 
+const struct stylize_param_info stylize_param_info[STYLIZE_NPARAMS] = {
+	{ "cut", "Cut", "removes this share of the inner keys, fastest mouth first", STYLIZE_DEFAULT_CUT },
+	{ "power", "Power", "scales the mouth toward the loudness of the voice", STYLIZE_DEFAULT_POWER },
+	{ "decay", "Decay", "makes each key lag toward the previous pose", STYLIZE_DEFAULT_DECAY },
+};
+
+double *stylize_param(struct stylize_params *p, int i)
+{
+	return i == STYLIZE_CUT ? &p->cut : i == STYLIZE_POWER ? &p->power : &p->decay;
+}
+
+double stylize_character_value(const struct character *ch, int i)
+{
+	return i == STYLIZE_CUT ? ch->cut : i == STYLIZE_POWER ? ch->power : ch->decay;
+}
+
+void stylize_params_for(struct stylize_params *p, const struct character *ch, const struct key_seq *keys,
+                        const double given[STYLIZE_NPARAMS], double *gram)
+{
+	memset(p, 0, sizeof *p);
+	p->nvertices = 1;
+	if (ch) {
+		stylize_gram(ch, keys, gram);
+		p->gram = gram;
+		p->nvertices = (double)ch->neutral.npositions;
+	}
+	for (int i = 0; i < STYLIZE_NPARAMS; i++) {
+		double v = given[i];
+		if (isnan(v) && ch)
+			v = stylize_character_value(ch, i) / 100;
+		*stylize_param(p, i) = isnan(v) ? stylize_param_info[i].fallback / 100 : v;
+	}
+}
+
+void stylize_add_meta(struct key_seq *keys, const struct stylize_params *p, const struct character *ch)
+{
+	keys_add_meta(keys, "cut=%.0f power=%.0f decay=%.0f character=%s",
+	              100 * p->cut, 100 * p->power, 100 * p->decay, ch ? ch->name : "-");
+}
+
 /* Keys closer than this count as this far apart: a speed, not infinity. */
 #define MIN_KEY_GAP 0.001
 

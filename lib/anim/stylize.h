@@ -32,6 +32,32 @@ struct stylize_params {
 	const struct audio *audio; /* for Power; NULL: Power is not applied */
 };
 
+/* The parameters by number, for programs that list or set them by name
+ * (iface-boothd's tuning page, the character.conf keys it saves): each is
+ * a percentage 0-100, its name is the option (--NAME) and the
+ * character.conf key. */
+enum { STYLIZE_CUT, STYLIZE_POWER, STYLIZE_DECAY, STYLIZE_NPARAMS };
+struct stylize_param_info {
+	const char *name;          /* "cut": --cut, character.conf's "cut" */
+	const char *title;         /* "Cut" */
+	const char *help;          /* one line: what it does */
+	double fallback;           /* percent: the paper's value */
+};
+extern const struct stylize_param_info stylize_param_info[STYLIZE_NPARAMS];
+/* The fraction of parameter i in p. */
+double *stylize_param(struct stylize_params *p, int i);
+/* The percentage character.conf gives for parameter i, or NAN. */
+double stylize_character_value(const struct character *ch, int i);
+/* The parameters iface-stylize uses for keys: given[i] (a fraction) where
+ * it is not NAN, else the character's character.conf, else the paper's
+ * (ch may be NULL: no character); with a character, the metric G of its
+ * mouth shapes into gram (MAX_SHAPES x MAX_SHAPES doubles).  Audio for
+ * Power is the caller's to set. */
+void stylize_params_for(struct stylize_params *p, const struct character *ch, const struct key_seq *keys,
+                        const double given[STYLIZE_NPARAMS], double *gram);
+/* The provenance line "cut=10 power=30 decay=30 character=NAME". */
+void stylize_add_meta(struct key_seq *keys, const struct stylize_params *p, const struct character *ch);
+
 /* The mouth speed between two keys (RMS vertex speed, units per second). */
 double stylize_speed(const struct key *a, const struct key *b, int nshapes, const double *gram, double nvertices);
 /* Power factors P_k in [0,1] of every key: RMS of the audio from the key to

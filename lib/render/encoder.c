@@ -23,7 +23,7 @@ int encoder_audio_args(const char **argv)
 	argv[n++] = "-c:a";
 	argv[n++] = "aac";
 	argv[n++] = "-b:a";
-	argv[n++] = "160k";
+	argv[n++] = ENCODER_AAC_BITRATE;
 	return n;
 }
 
@@ -36,12 +36,12 @@ int encoder_video_args(const char *preset, const char **argv)
 	argv[n++] = "libx264";
 	argv[n++] = "-preset";
 	argv[n++] = preset;
-	if (!strcmp(preset, "ultrafast")) {
+	if (!strcmp(preset, ENCODER_DEFAULT_PRESET)) {
 		argv[n++] = "-tune";
-		argv[n++] = "zerolatency";
+		argv[n++] = ENCODER_FAST_TUNE;
 	}
 	argv[n++] = "-crf";
-	argv[n++] = "18";
+	argv[n++] = ENCODER_CRF;
 	argv[n++] = "-pix_fmt";
 	argv[n++] = "yuv420p";
 	return n;

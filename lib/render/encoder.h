@@ -16,6 +16,12 @@
 #define ENCODER_DEFAULT_PRESET "ultrafast"
 /* x264's presets, fastest first, for messages. */
 #define ENCODER_PRESETS "ultrafast superfast veryfast faster fast medium slow slower veryslow"
+/* The quality, x264's constant rate factor. */
+#define ENCODER_CRF "18"
+/* x264's tuning with the default preset. */
+#define ENCODER_FAST_TUNE "zerolatency"
+/* The sound's bit rate (AAC), as ffmpeg's -b:a takes it. */
+#define ENCODER_AAC_BITRATE "160k"
 /* The most options either list below has. */
 #define ENCODER_MAX_ARGS 12
 

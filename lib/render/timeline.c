@@ -42,6 +42,19 @@ void timeline_init(struct timeline *tl, const struct character *ch, const struct
 	}
 }
 
+void timeline_rest_weights(const struct character *ch, double fps, double start, bool blink,
+                           const char *const *expressions, int nexpressions, float *w)
+{
+	struct key_seq none;
+	struct timeline rest;
+	keys_init(&none, 0, NULL);
+	timeline_init(&rest, ch, &none, fps, start, -1, 0, blink);
+	for (int i = 0; i < nexpressions; i++)
+		timeline_expression(&rest, ch, expressions[i]);
+	timeline_weights(&rest, rest.first, w);
+	keys_free(&none);
+}
+
 void timeline_expression(struct timeline *tl, const struct character *ch, const char *spec)
 {
 	char name[64];

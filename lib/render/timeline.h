@@ -32,6 +32,11 @@ void timeline_init(struct timeline *tl, const struct character *ch, const struct
 void timeline_expression(struct timeline *tl, const struct character *ch, const char *spec);
 /* The weights of frame n, one per character shape. */
 void timeline_weights(const struct timeline *tl, long n, float *w);
+/* The weights of the first frame from start with no key at all (the mouth
+ * closed, the expressions held, the first frame's blink): what a renderer
+ * waiting for its keys draws beforehand (render_job_prestart). */
+void timeline_rest_weights(const struct character *ch, double fps, double start, bool blink,
+                           const char *const *expressions, int nexpressions, float *w);
 /* The blink weight at time t (0 open, 1 closed). */
 double blink_weight(double t);
 

@@ -320,7 +320,7 @@ static unsigned char chroma_v(int r, int g, int b)
 
 /* -O3 for this function only, so that GCC vectorises it: 4.3% of
  * iface-render's CPU time at -O2, 1.5% so (1280x720, the woman) */
-__attribute__((optimize("O3"))) static void rgba_to_yuv420(const unsigned char *rgba, int w, int h, unsigned char *out)
+__attribute__((optimize("O3"))) void video_rgba_to_yuv420(const unsigned char *rgba, int w, int h, unsigned char *out)
 {
 	int cw = (w + 1) / 2, ch = (h + 1) / 2;
 	unsigned char *Y = out, *U = out + (size_t)w * h, *V = U + (size_t)cw * ch;
@@ -397,7 +397,7 @@ void video_frame(struct video *v, long n, const unsigned char *rgba)
 	int w = v->opt.width, h = v->opt.height;
 	size_t cw = (size_t)(w + 1) / 2, ch = (size_t)(h + 1) / 2;
 	size_t size = (size_t)w * h + 2 * cw * ch;
-	rgba_to_yuv420(rgba, w, h, v->yuv);
+	video_rgba_to_yuv420(rgba, w, h, v->yuv);
 	/* flushed: the whole frame goes now, not its tail with the next one
 	 * (a player shows it as soon as it is complete) */
 	if (fputs("FRAME\n", v->stream) < 0 || fwrite(v->yuv, 1, size, v->stream) != size || fflush(v->stream) != 0) {

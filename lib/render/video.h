@@ -35,5 +35,9 @@ struct video *video_open(const char *path, const struct video_options *opt);
 void video_frame(struct video *v, long n, const unsigned char *rgba);
 /* Finish: close the stream, wait for FFmpeg, rename into place. */
 void video_close(struct video *v);
+/* width x height premultiplied RGBA rows (from the top) to 4:2:0 Y, U, V
+ * planes one after the other in out (BT.601 limited range, chroma from 2x2
+ * averages, centred: Y4M's "420jpeg"). */
+void video_rgba_to_yuv420(const unsigned char *rgba, int width, int height, unsigned char *out);
 
 #endif

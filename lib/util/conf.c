@@ -1,6 +1,7 @@
 /* conf.c - reading "key value" configuration files (see conf.h). */
 #include "util/conf.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -87,4 +88,24 @@ bool conf_get_doubles(struct conf *c, const char *key, double *out, int n)
 			die_input(c->path, e->line, "%s: '%s' is not a number", key, f[i]);
 	free(copy);
 	return true;
+}
+
+bool conf_peek(const char *path, const char *key, char *out, size_t size)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return false;
+	char line[4096];
+	size_t k = strlen(key);
+	bool found = false;
+	while (!found && fgets(line, sizeof line, f)) {
+		line[strcspn(line, "\r\n")] = '\0';
+		char *t = trim(line);
+		if (!strncmp(t, key, k) && (t[k] == ' ' || t[k] == '\t' || t[k] == '\0')) {
+			snprintf(out, size, "%s", trim(t + k));
+			found = true;
+		}
+	}
+	fclose(f);
+	return found;
 }

@@ -25,4 +25,10 @@ double conf_get_double(struct conf *c, const char *key, double fallback, double 
 /* Read exactly n numbers into out; returns false (out untouched) if absent. */
 bool conf_get_doubles(struct conf *c, const char *key, double *out, int n);
 
+/* The value of key in the file at path without judging the rest of it
+ * (for a server that must not exit over a file someone else edits): the
+ * first line whose first word is key, its value trimmed, into out.  false
+ * when the file or the key is not there. */
+bool conf_peek(const char *path, const char *key, char *out, size_t size);
+
 #endif

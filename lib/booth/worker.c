@@ -1,0 +1,203 @@
+/* worker.c - one booth job in a process of its own (worker.h). */
+#include "booth/worker.h"
+
+#include <errno.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "anim/plot.h"
+#include "booth/events.h"
+#include "render/renderjob.h"
+#include "render/timeline.h"
+#include "render/fmp4.h"
+#include "util/conf.h"
+#include "util/die.h"
+#include "util/path.h"
+#include "util/progress.h"
+
+/* A prepared take waits this long for its recording (a take lasts at most
+ * BOOTH_MAX_SECONDS), then gives up. */
+#define PREPARED_WAIT_SECONDS (BOOTH_MAX_SECONDS + 60)
+
+/* The stylize values of character.conf as it is now: the tuning page may
+ * have saved new ones since the zygote loaded the character. */
+static void refresh_stylize_values(struct character *ch)
+{
+	char *path = path_join(ch->dir, "character.conf");
+	if (access(path, F_OK) == 0) {
+		struct conf c;
+		conf_read(&c, path, true);
+		ch->cut = conf_get_double(&c, stylize_param_info[STYLIZE_CUT].name, NAN, 0, 100);
+		ch->power = conf_get_double(&c, stylize_param_info[STYLIZE_POWER].name, NAN, 0, 100);
+		ch->decay = conf_get_double(&c, stylize_param_info[STYLIZE_DECAY].name, NAN, 0, 100);
+		conf_free(&c);
+	}
+	free(path);
+}
+
+/* The renderers and the encoder of a video job, started before its keys. */
+struct video_job {
+	const struct booth_config *config;
+	double go, aligned, first_frame;      /* wall clock (now_seconds) */
+	double go_cpu, aligned_cpu, first_cpu; /* CPU seconds of this process */
+	struct character *ch;
+	struct render_job *render;
+	struct fmp4 *stream;
+	bool reader_gone;                     /* the stream's reader left (nothing kept) */
+	const char *expression;
+	const char *id;                       /* the take's folder name, for messages */
+	char steps[160];                      /* the CPU of each step (-v) */
+	struct timeline tl;
+};
+
+static void prepare_video(struct video_job *v, struct booth_loaded *l, const struct booth_job *job, bool keep)
+{
+	memset(v, 0, sizeof *v);
+	v->config = l->config;
+	const char *slash = strrchr(job->dir, '/');
+	v->id = slash ? slash + 1 : job->dir;
+	v->ch = &l->characters[job->character];
+	v->expression = job->expression[0] ? job->expression : NULL;
+	v->render = render_job_open(v->ch, &l->meshes[job->character], &l->config->render);
+	float rest[MAX_SHAPES];
+	timeline_rest_weights(v->ch, l->config->fps, 0, true, &v->expression, v->expression ? 1 : 0, rest);
+	render_job_prestart(v->render, l->config->threads, rest);
+	struct fmp4_options fo = { l->config->render.width, l->config->render.height, l->config->fps, STDOUT_FILENO,
+	                           keep ? "take.mp4" : NULL };
+	v->stream = fmp4_open(&fo);
+}
+
+static void frame_weights(void *ctx, long n, float *w)
+{
+	const struct video_job *v = ctx;
+	timeline_weights(&v->tl, n, w);
+}
+
+static void frame_out(void *ctx, long n, const unsigned char *rgba)
+{
+	struct video_job *v = ctx;
+	if (!v->reader_gone && !fmp4_frame(v->stream, rgba))
+		v->reader_gone = true;
+	if (!v->first_frame) {
+		v->first_frame = now_seconds();
+		v->first_cpu = booth_cpu_seconds();
+	}
+}
+
+/* Render keys with the take's sound into the stream: "@take" first, so
+ * that the server answers before the first frame is drawn. */
+static void render_video(struct video_job *v, const struct key_seq *keys, const struct audio *sound)
+{
+	double seconds = audio_duration(sound);
+	const struct booth_config *c = v->config;
+	timeline_init(&v->tl, v->ch, keys, c->fps, 0, -1, seconds, true);
+	if (v->expression)
+		timeline_expression(&v->tl, v->ch, v->expression);
+	long frames = v->tl.last - v->tl.first + 1;
+	v->aligned = now_seconds();
+	v->aligned_cpu = booth_cpu_seconds();
+	booth_event("@take %.3f %ld", seconds, frames);
+	struct audio copy = *sound;
+	int rate = fmp4_sound_rate(sound->rate);
+	if (rate != sound->rate) {
+		copy.samples = xmalloc(sizeof(float) * (sound->count ? sound->count : 1));
+		memcpy(copy.samples, sound->samples, sizeof(float) * sound->count);
+		audio_resample(&copy, rate);
+	}
+	v->reader_gone = !fmp4_sound(v->stream, copy.samples, copy.count, copy.rate);
+	if (copy.samples != sound->samples)
+		audio_free(&copy);
+	render_job_run(v->render, c->threads, v->tl.first, v->tl.last, frame_weights, frame_out, v);
+	render_job_close(v->render);
+	if (!fmp4_close(v->stream))
+		die("the video stream was cut off (the page went away?)");
+	if (c->verbose)
+		fprintf(stderr, "%s: %s: %.2f s of take: keys %.0f ms after it came (%.0f ms CPU%s), the first frame sent "
+		        "%.0f ms (%.0f ms CPU), %ld frames in %.2f s\n", progname(), v->id, seconds,
+		        1e3 * (v->aligned - v->go), 1e3 * (v->aligned_cpu - v->go_cpu), v->steps, 1e3 * (v->first_frame - v->go),
+		        1e3 * (v->first_cpu - v->go_cpu), frames, now_seconds() - v->go);
+}
+
+/* "read 3, denoise 40, align 20, check 2, keys 1, stylize 1" (ms of CPU) */
+static void note_steps(struct video_job *v, const struct booth_take *t)
+{
+	double now = booth_cpu_seconds();
+	snprintf(v->steps, sizeof v->steps, ": read %.0f, denoise %.0f, align %.0f, check %.0f, keys %.0f, stylize %.0f",
+	         1e3 * (t->cpu_read - v->go_cpu), 1e3 * (t->cpu_denoise - t->cpu_read), 1e3 * (t->cpu_align - t->cpu_denoise),
+	         1e3 * (t->cpu_check - t->cpu_align), 1e3 * (t->cpu_keys - t->cpu_check), 1e3 * (now - t->cpu_keys));
+}
+
+/* Wait for the server's "go" (the take is in take.wav); end quietly if it
+ * closes the pipe instead (the visitor left, or another take came). */
+static void wait_for_go(struct video_job *v)
+{
+	char buf[8];
+	struct pollfd p = { STDIN_FILENO, POLLIN, 0 };
+	int r;
+	while ((r = poll(&p, 1, PREPARED_WAIT_SECONDS * 1000)) < 0 && errno == EINTR)
+		;
+	ssize_t n = r > 0 ? read(STDIN_FILENO, buf, sizeof buf) : 0;
+	if (n >= 2 && !memcmp(buf, "go", 2)) {
+		v->go = now_seconds();
+		v->go_cpu = booth_cpu_seconds();
+		return;
+	}
+	exit(0);
+}
+
+void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
+{
+	booth_events_on_exit();
+	signal(SIGPIPE, SIG_IGN);   /* a page that leaves is a write that fails */
+	if (chdir(job->dir) != 0)
+		die_errno("cannot enter the take's folder %s", job->dir);
+	struct character *ch = &l->characters[job->character];
+	refresh_stylize_values(ch);
+	struct booth_take take;
+	struct key_seq keys;
+	struct video_job v;
+	switch (job->kind) {
+	case BOOTH_JOB_TAKE:
+		prepare_video(&v, l, job, job->keep_video);
+		booth_event("@ready");
+		wait_for_go(&v);
+		booth_take_align(&l->models, ".", l->config->lines[job->line], &take);
+		booth_take_stylize(&take, ch, job->params, &keys, "line.keys");
+		note_steps(&v, &take);
+		render_video(&v, &keys, &take.audio);
+		break;
+	case BOOTH_JOB_RETUNE:
+		prepare_video(&v, l, job, false);
+		v.go = now_seconds();
+		v.go_cpu = booth_cpu_seconds();
+		booth_take_read(".", &take);
+		booth_take_stylize(&take, ch, job->params, &keys, NULL);
+		render_video(&v, &keys, &take.audio);
+		break;
+	case BOOTH_JOB_PLOT: {
+		booth_take_read(".", &take);
+		booth_take_stylize(&take, ch, job->params, &keys, NULL);
+		struct key_seq streams[2] = { take.raw, keys };
+		char titles[2][512];
+		const char *t[2] = { titles[0], titles[1] };
+		for (int i = 0; i < 2; i++)
+			snprintf(titles[i], sizeof titles[i], "%s   %s", i ? "stylized" : "raw.keys",
+			         streams[i].meta_count ? streams[i].meta[streams[i].meta_count - 1] : "");
+		struct plot_options po = { 1200, 640, l->config->fps, 0, 0 };
+		plot_keys_png(streams, t, 2, &po, "-");
+		break;
+	}
+	case BOOTH_JOB_ALIGN:
+		booth_take_align(&l->models, ".", NULL, &take);
+		booth_take_stylize(&take, ch, job->params, &keys, "line.keys");
+		booth_event("@take %.3f %ld", take.seconds, 0L);
+		break;
+	}
+	exit(0);
+}
