@@ -7,11 +7,12 @@
 
 #include "util/die.h"
 
-const struct stylize_param_info stylize_param_info[STYLIZE_NPARAMS] = {
-	{ "cut", "Cut", "removes this share of the inner keys, fastest mouth first", STYLIZE_DEFAULT_CUT },
-	{ "power", "Power", "scales the mouth toward the loudness of the voice", STYLIZE_DEFAULT_POWER },
-	{ "decay", "Decay", "makes each key lag toward the previous pose", STYLIZE_DEFAULT_DECAY },
-};
+const char *const stylize_param_name[STYLIZE_NPARAMS] = { "cut", "power", "decay" };
+
+double stylize_param_default(int i)
+{
+	return i == STYLIZE_CUT ? STYLIZE_DEFAULT_CUT : i == STYLIZE_POWER ? STYLIZE_DEFAULT_POWER : STYLIZE_DEFAULT_DECAY;
+}
 
 double *stylize_param(struct stylize_params *p, int i)
 {
@@ -37,7 +38,7 @@ void stylize_params_for(struct stylize_params *p, const struct character *ch, co
 		double v = given[i];
 		if (isnan(v) && ch)
 			v = stylize_character_value(ch, i) / 100;
-		*stylize_param(p, i) = isnan(v) ? stylize_param_info[i].fallback / 100 : v;
+		*stylize_param(p, i) = isnan(v) ? stylize_param_default(i) / 100 : v;
 	}
 }
 

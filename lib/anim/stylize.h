@@ -32,18 +32,14 @@ struct stylize_params {
 	const struct audio *audio; /* for Power; NULL: Power is not applied */
 };
 
-/* The parameters by number, for programs that list or set them by name
- * (iface-boothd's tuning page, the character.conf keys it saves): each is
- * a percentage 0-100, its name is the option (--NAME) and the
- * character.conf key. */
+/* The parameters by number, for programs that set them by name (the
+ * booth's tuning page): each is a percentage 0-100, its name the option
+ * (--cut) and the character.conf key. */
 enum { STYLIZE_CUT, STYLIZE_POWER, STYLIZE_DECAY, STYLIZE_NPARAMS };
-struct stylize_param_info {
-	const char *name;          /* "cut": --cut, character.conf's "cut" */
-	const char *title;         /* "Cut" */
-	const char *help;          /* one line: what it does */
-	double fallback;           /* percent: the paper's value */
-};
-extern const struct stylize_param_info stylize_param_info[STYLIZE_NPARAMS];
+/* "cut", "power", "decay" */
+extern const char *const stylize_param_name[STYLIZE_NPARAMS];
+/* The paper's value of parameter i, percent (STYLIZE_DEFAULT_...). */
+double stylize_param_default(int i);
 /* The fraction of parameter i in p. */
 double *stylize_param(struct stylize_params *p, int i);
 /* The percentage character.conf gives for parameter i, or NAN. */

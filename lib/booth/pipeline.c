@@ -136,13 +136,6 @@ void booth_take_align(struct booth_models *m, const char *dir, const char *text,
 	if (snr < BOOTH_MIN_SNR_DB)
 		booth_refuse(BOOTH_E_TOO_NOISY, "the voice is %.1f dB above the noise; at least %.0f dB is needed", snr, BOOTH_MIN_SNR_DB);
 
-	/* iface-visemes */
-	visemes_from_phonemes(&m->visemes, &t->phones, &t->raw);
-	keys_copy_meta(&t->raw, t->phones.meta, t->phones.meta_count);
-	char *raw = path_join(dir, "raw.keys");
-	write_stream(raw, write_keys, &t->raw);
-	t->cpu_keys = booth_cpu_seconds();
-	free(raw);
 	free(phones);
 	free(transcript);
 	free(clean);
@@ -152,37 +145,61 @@ void booth_take_align(struct booth_models *m, const char *dir, const char *text,
 void booth_take_read(const char *dir, struct booth_take *t)
 {
 	memset(t, 0, sizeof *t);
-	char *take = path_join(dir, "take.wav"), *raw = path_join(dir, "raw.keys");
+	char *take = path_join(dir, "take.wav"), *phones = path_join(dir, "line.phonemes");
 	audio_read(&t->audio, take, 0);
 	t->seconds = audio_duration(&t->audio);
-	keys_read(&t->raw, raw);
-	free(raw);
+	phonemes_read(&t->phones, phones);
+	free(phones);
 	free(take);
 }
 
-void booth_take_stylize(const struct booth_take *t, const struct character *ch, const double given[STYLIZE_NPARAMS],
-                        struct key_seq *out, const char *path)
+static void copy_keys(struct key_seq *to, const struct key_seq *from)
 {
-	keys_init(out, t->raw.nshapes, (char (*)[SHAPE_NAME_MAX])t->raw.shapes);
-	for (size_t i = 0; i < t->raw.count; i++) {
-		struct key *k = keys_add(out, t->raw.keys[i].time, t->raw.keys[i].w, t->raw.keys[i].phone);
-		k->line = t->raw.keys[i].line;
+	keys_init(to, from->nshapes, (char (*)[SHAPE_NAME_MAX])from->shapes);
+	for (size_t i = 0; i < from->count; i++) {
+		struct key *k = keys_add(to, from->keys[i].time, from->keys[i].w, from->keys[i].phone);
+		*k = from->keys[i];
 	}
-	keys_copy_meta(out, t->raw.meta, t->raw.meta_count);
+	keys_copy_meta(to, from->meta, from->meta_count);
+}
+
+void booth_take_keys(struct booth_models *m, const struct booth_take *t, const struct character *ch,
+                     const double given[BOOTH_NPARAMS], struct key_seq *raw, const char *raw_path,
+                     struct key_seq *styled, const char *styled_path)
+{
+	/* iface-visemes -c CHARACTER */
+	struct visemes_options vo;
+	booth_visemes_options(ch, given, &vo);
+	struct viseme_table own, *table = &m->visemes;
+	if (ch->viseme_table) {
+		viseme_table_read(&own, ch->viseme_table);
+		table = &own;
+	}
+	visemes_from_phonemes(table, &t->phones, &vo, raw);
+	if (table == &own)
+		viseme_table_free(&own);
+	keys_copy_meta(raw, t->phones.meta, t->phones.meta_count);
+	keys_add_meta(raw, "lead=%g release=%g", 1000 * vo.lead, 1000 * vo.release);
+	if (raw_path)
+		write_stream(raw_path, write_keys, raw);
+
+	/* iface-stylize --wav TAKE -c CHARACTER */
+	copy_keys(styled, raw);
+	double fractions[STYLIZE_NPARAMS];
+	booth_stylize_given(given, fractions);
 	struct stylize_params p;
 	double gram[MAX_SHAPES * MAX_SHAPES];
-	stylize_params_for(&p, ch, out, given, gram);
+	stylize_params_for(&p, ch, styled, fractions, gram);
 	p.audio = &t->audio;
-	stylize(out, &p);
-	stylize_add_meta(out, &p, ch);
-	if (path)
-		write_stream(path, write_keys, out);
+	stylize(styled, &p);
+	stylize_add_meta(styled, &p, ch);
+	if (styled_path)
+		write_stream(styled_path, write_keys, styled);
 }
 
 void booth_take_free(struct booth_take *t)
 {
 	audio_free(&t->audio);
 	phonemes_free(&t->phones);
-	keys_free(&t->raw);
 	memset(t, 0, sizeof *t);
 }

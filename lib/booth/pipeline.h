@@ -13,6 +13,7 @@
 
 #include "anim/stylize.h"
 #include "anim/visemes.h"
+#include "booth/params.h"
 #include "asr/alignjob.h"
 #include "audio/audio.h"
 #include "denoise/gmm.h"
@@ -47,25 +48,26 @@ void booth_check_line(const char *text, const char *source, long line);
 struct booth_take {
 	struct audio audio;           /* the recording as sent (its own rate) */
 	double seconds;
-	struct phone_seq phones;
-	struct key_seq raw;           /* iface-visemes' keys */
+	struct phone_seq phones;      /* iface-align's */
 	/* CPU seconds of this process when each step ended: reading the take,
-	 * denoising, aligning, checking the noise, the keys (booth_take_align) */
-	double cpu_read, cpu_denoise, cpu_align, cpu_check, cpu_keys;
+	 * denoising, aligning, checking the noise (booth_take_align) */
+	double cpu_read, cpu_denoise, cpu_align, cpu_check;
 };
 
-/* dir/take.wav -> dir/clean.wav, dir/line.phonemes, dir/raw.keys, aligned
- * to the transcript (text, or the file dir/line.txt when text is NULL).
- * A take that is too short, silent or too noisy ends the worker with
- * "@error CODE message" (worker.h) and exit status 2. */
+/* dir/take.wav -> dir/clean.wav and dir/line.phonemes, aligned to the
+ * transcript (text, or the file dir/line.txt when text is NULL).  A take
+ * that is too short, silent or too noisy ends the worker with "@error CODE
+ * message" (events.h) and exit status 2. */
 void booth_take_align(struct booth_models *m, const char *dir, const char *text, struct booth_take *t);
-/* dir/take.wav and dir/raw.keys back (the tuning page's takes). */
+/* dir/take.wav and dir/line.phonemes back (the tuning page's takes). */
 void booth_take_read(const char *dir, struct booth_take *t);
-/* The stylized keys of a take: given[] as stylize_params_for takes them
- * (NAN: the character's value, else the paper's); written to path unless
- * it is NULL. */
-void booth_take_stylize(const struct booth_take *t, const struct character *ch, const double given[STYLIZE_NPARAMS],
-                        struct key_seq *out, const char *path);
+/* The take's keys as iface-visemes and iface-stylize make them for the
+ * character: raw (the character's viseme table, else the installed one)
+ * and stylized, with given[] (NAN: the character's, else the default);
+ * each written to its path unless that is NULL. */
+void booth_take_keys(struct booth_models *m, const struct booth_take *t, const struct character *ch,
+                     const double given[BOOTH_NPARAMS], struct key_seq *raw, const char *raw_path,
+                     struct key_seq *styled, const char *styled_path);
 void booth_take_free(struct booth_take *t);
 
 #endif

@@ -18,6 +18,7 @@
 #include "anim/stylize.h"
 #include "booth/events.h"
 #include "booth/http.h"
+#include "booth/params.h"
 #include "booth/takecheck.h"
 #include "booth/takes.h"
 #include "booth/worker.h"
@@ -59,7 +60,8 @@ struct server {
 	pthread_mutex_t lock;
 	pthread_cond_t slot_free;
 	bool busy;                           /* a video is being rendered */
-	struct prepared prepared;
+	struct prepared prepared;            /* the visitor's next take */
+	struct prepared prepared_tune;       /* the tuning page's next render */
 	struct character_info characters[BOOTH_MAX_CHARACTERS];
 };
 
@@ -87,14 +89,14 @@ static void read_character_info(struct character_info *ci, const char *dir)
 	}
 }
 
-/* The character's stylize value i now (percent), or NAN. */
+/* The character's value of parameter i now (its unit), or NAN. */
 static double character_value(const struct character_info *ci, int i)
 {
 	char v[64], *end;
-	if (!ci->conf[0] || !conf_peek(ci->conf, stylize_param_info[i].name, v, sizeof v))
+	if (!ci->conf[0] || !conf_peek(ci->conf, booth_params[i].name, v, sizeof v))
 		return NAN;
 	double d = strtod(v, &end);
-	return end != v && *end == '\0' && d >= 0 && d <= 100 ? d : NAN;
+	return end != v && *end == '\0' && d >= booth_params[i].min && d <= booth_params[i].max ? d : NAN;
 }
 
 /* ---- parameters ------------------------------------------------------ */
@@ -125,23 +127,25 @@ static bool character_param(struct MHD_Connection *conn, struct booth_job *job, 
 	return true;
 }
 
-/* cut=, power=, decay= (percent) into job->params (NAN where absent) */
-static bool stylize_params(struct MHD_Connection *conn, struct booth_job *job, enum MHD_Result *res, int *given)
+/* lead=, release=, cut=, ... (params.h's units) into job->params (NAN
+ * where absent) */
+static bool tuning_params(struct MHD_Connection *conn, struct booth_job *job, enum MHD_Result *res, int *given)
 {
 	*given = 0;
-	for (int i = 0; i < STYLIZE_NPARAMS; i++) {
+	for (int i = 0; i < BOOTH_NPARAMS; i++) {
+		const struct booth_param *bp = &booth_params[i];
 		job->params[i] = NAN;
-		const char *s = http_param(conn, stylize_param_info[i].name);
+		const char *s = http_param(conn, bp->name);
 		if (!s)
 			continue;
 		char *end;
 		double v = strtod(s, &end);
-		if (end == s || *end || !(v >= 0 && v <= 100)) {
-			*res = http_error(conn, 400, BOOTH_E_BAD_REQUEST, "%s=%.40s: give a percentage 0 to 100",
-			                  stylize_param_info[i].name, s);
+		if (end == s || *end || !(v >= bp->min && v <= bp->max)) {
+			*res = http_error(conn, 400, BOOTH_E_BAD_REQUEST, "%s=%.40s: give %g to %g %s", bp->name, s, bp->min,
+			                  bp->max, bp->unit);
 			return false;
 		}
-		job->params[i] = v / 100;
+		job->params[i] = v;
 		(*given)++;
 	}
 	return true;
@@ -176,7 +180,7 @@ static bool take_params(struct MHD_Connection *conn, struct booth_job *job, enum
 		}
 		snprintf(job->expression, sizeof job->expression, "%s", ex);
 	}
-	for (int i = 0; i < STYLIZE_NPARAMS; i++)
+	for (int i = 0; i < BOOTH_NPARAMS; i++)
 		job->params[i] = NAN;
 	job->keep_video = S.takes.keep;
 	return true;
@@ -273,24 +277,46 @@ static enum MHD_Result worker_failed(struct MHD_Connection *conn, struct booth_e
 	return http_error(conn, 500, BOOTH_E_FAILED, "%s", ev->message[0] ? ev->message : "the worker failed");
 }
 
-/* The prepared take's workers, if they are for job; else none. */
-static bool take_prepared(const struct booth_job *job, struct prepared *out)
+/* The prepared workers in slot, if they are for job; else none (and those
+ * for another job are called off). */
+static bool take_prepared(struct prepared *slot, const struct booth_job *job, bool own_dir, struct prepared *out)
 {
 	pthread_mutex_lock(&S.lock);
-	bool match = S.prepared.valid && S.prepared.job.line == job->line && S.prepared.job.character == job->character &&
-	             !strcmp(S.prepared.job.expression, job->expression);
-	struct prepared old = S.prepared;
-	S.prepared.valid = false;
+	bool match = slot->valid && slot->job.kind == job->kind && slot->job.line == job->line &&
+	             slot->job.character == job->character && !strcmp(slot->job.expression, job->expression) &&
+	             (own_dir || !strcmp(slot->job.dir, job->dir));
+	struct prepared old = *slot;
+	slot->valid = false;
 	pthread_mutex_unlock(&S.lock);
 	if (match) {
 		*out = old;
 		return true;
 	}
-	if (old.valid) {   /* for another line: called off */
+	if (old.valid) {
 		booth_worker_pipes_close(&old.pipes);
-		takes_remove(old.job.dir);
+		if (own_dir)
+			takes_remove(old.job.dir);
 	}
 	return false;
+}
+
+/* Start job's workers and keep them in slot for the request that will
+ * want them (the one there before is called off). */
+static bool prepare(struct prepared *slot, const struct booth_job *job, bool own_dir)
+{
+	struct prepared p = { true, *job, { -1, -1, -1 } };
+	if (!booth_zygote_spawn(&S.zygote, job, &p.pipes))
+		return false;
+	pthread_mutex_lock(&S.lock);
+	struct prepared old = *slot;
+	*slot = p;
+	pthread_mutex_unlock(&S.lock);
+	if (old.valid) {
+		booth_worker_pipes_close(&old.pipes);
+		if (own_dir)
+			takes_remove(old.job.dir);
+	}
+	return true;
 }
 
 /* ---- a video, streamed as it is drawn --------------------------------- */
@@ -300,6 +326,7 @@ struct stream {
 	struct booth_events events;
 	char dir[PATH_MAX];
 	bool visitor;                 /* a visitor's take: its folder is the takes' */
+	struct booth_job next;        /* a tuning render: the one to prepare after it */
 };
 
 static ssize_t stream_read(void *cls, uint64_t pos, char *buf, size_t max)
@@ -328,18 +355,24 @@ static void stream_free(void *cls)
 	booth_events_close(&st->events);
 	st->pipes.events = -1;
 	booth_worker_pipes_close(&st->pipes);
-	free(st);
 	slot_release();
+	/* the animator will move a slider again: that render's renderers and
+	 * encoder are started now, not when the slider is released */
+	if (st->next.kind == BOOTH_JOB_RETUNE && st->next.dir[0])
+		prepare(&S.prepared_tune, &st->next, false);
+	free(st);
 }
 
 /* Wait for the worker's "@take", then answer with its video; the slot is
  * held and is released when the answer is done with. */
 static enum MHD_Result stream_video(struct MHD_Connection *conn, struct booth_worker_pipes *pipes, const char *dir,
-                                    bool visitor)
+                                    bool visitor, const struct booth_job *next)
 {
 	struct stream *st = xcalloc(1, sizeof *st);
 	st->pipes = *pipes;
 	st->visitor = visitor;
+	if (next)
+		st->next = *next;
 	snprintf(st->dir, sizeof st->dir, "%s", dir);
 	booth_events_open(&st->events, pipes->events);
 	if (!booth_events_wait(&st->events, &st->events.took, ALIGN_WAIT_SECONDS)) {
@@ -384,18 +417,9 @@ static enum MHD_Result handle_prepare(struct MHD_Connection *conn)
 		return res;
 	if (!new_take_dir(&job, S.c->lines[job.line]))
 		return spawn_failed(conn);
-	struct prepared p = { true, job, { -1, -1, -1 } };
-	if (!booth_zygote_spawn(&S.zygote, &job, &p.pipes)) {
+	if (!prepare(&S.prepared, &job, true)) {
 		takes_remove(job.dir);
 		return spawn_failed(conn);
-	}
-	pthread_mutex_lock(&S.lock);
-	struct prepared old = S.prepared;
-	S.prepared = p;
-	pthread_mutex_unlock(&S.lock);
-	if (old.valid) {
-		booth_worker_pipes_close(&old.pipes);
-		takes_remove(old.job.dir);
 	}
 	struct http_json j;
 	http_json_begin(&j);
@@ -421,7 +445,7 @@ static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_requ
 	if (!slot_acquire())
 		return busy(conn);
 	struct prepared p;
-	if (!take_prepared(&job, &p)) {
+	if (!take_prepared(&S.prepared, &job, true, &p)) {
 		p.job = job;
 		if (!new_take_dir(&p.job, S.c->lines[job.line])) {
 			slot_release();
@@ -433,14 +457,16 @@ static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_requ
 			return spawn_failed(conn);
 		}
 	}
-	if (!write_file(p.job.dir, "take.wav", req->body, req->size) || write(p.pipes.go, "go\n", 3) != 3) {
+	char go[512];
+	booth_go_line(NULL, go, sizeof go);
+	if (!write_file(p.job.dir, "take.wav", req->body, req->size) || write(p.pipes.go, go, strlen(go)) != (ssize_t)strlen(go)) {
 		int e = errno;
 		booth_worker_pipes_close(&p.pipes);
 		takes_remove(p.job.dir);
 		slot_release();
 		return http_error(conn, 500, BOOTH_E_FAILED, "cannot hand the take over: %s", strerror(e));
 	}
-	return stream_video(conn, &p.pipes, p.job.dir, true);
+	return stream_video(conn, &p.pipes, p.job.dir, true, NULL);
 }
 
 static bool tuning_off(struct MHD_Connection *conn, enum MHD_Result *res)
@@ -457,7 +483,7 @@ static bool tune_job(struct MHD_Connection *conn, enum booth_job_kind kind, stru
 	memset(job, 0, sizeof *job);
 	job->kind = kind;
 	int given;
-	if (tuning_off(conn, res) || !character_param(conn, job, res) || !stylize_params(conn, job, res, &given))
+	if (tuning_off(conn, res) || !character_param(conn, job, res) || !tuning_params(conn, job, res, &given))
 		return false;
 	const char *id = http_param(conn, "take");
 	if (!takes_find(&S.takes, id, job->dir)) {
@@ -524,12 +550,25 @@ static enum MHD_Result handle_retune(struct MHD_Connection *conn)
 		return res;
 	if (!slot_acquire())
 		return busy(conn);
-	struct booth_worker_pipes p;
-	if (!booth_zygote_spawn(&S.zygote, &job, &p)) {
-		slot_release();
-		return spawn_failed(conn);
+	struct booth_job prepared_job = job;   /* its settings come in the go line */
+	for (int i = 0; i < BOOTH_NPARAMS; i++)
+		prepared_job.params[i] = NAN;
+	struct prepared p;
+	if (!take_prepared(&S.prepared_tune, &prepared_job, false, &p)) {
+		p.job = prepared_job;
+		if (!booth_zygote_spawn(&S.zygote, &prepared_job, &p.pipes)) {
+			slot_release();
+			return spawn_failed(conn);
+		}
 	}
-	return stream_video(conn, &p, job.dir, false);
+	char go[512];
+	booth_go_line(job.params, go, sizeof go);
+	if (write(p.pipes.go, go, strlen(go)) != (ssize_t)strlen(go)) {
+		booth_worker_pipes_close(&p.pipes);
+		slot_release();
+		return http_error(conn, 500, BOOTH_E_FAILED, "cannot start the render: %s", strerror(errno));
+	}
+	return stream_video(conn, &p.pipes, job.dir, false, &prepared_job);
 }
 
 /* A WAV and its transcript from the tuning page: aligned, kept until exit
@@ -539,7 +578,7 @@ static enum MHD_Result handle_upload(struct MHD_Connection *conn, struct http_re
 	enum MHD_Result res;
 	struct booth_job job = { .kind = BOOTH_JOB_ALIGN };
 	int given;
-	if (tuning_off(conn, &res) || !character_param(conn, &job, &res) || !stylize_params(conn, &job, &res, &given))
+	if (tuning_off(conn, &res) || !character_param(conn, &job, &res) || !tuning_params(conn, &job, &res, &given))
 		return res;
 	const char *text = http_param(conn, "text");
 	if (!text || !*text || strlen(text) > MAX_TEXT_BYTES || strpbrk(text, "\r\n"))
@@ -581,21 +620,21 @@ static enum MHD_Result handle_save(struct MHD_Connection *conn)
 	enum MHD_Result res;
 	struct booth_job job;
 	int given;
-	if (tuning_off(conn, &res) || !character_param(conn, &job, &res) || !stylize_params(conn, &job, &res, &given))
+	if (tuning_off(conn, &res) || !character_param(conn, &job, &res) || !tuning_params(conn, &job, &res, &given))
 		return res;
 	if (!given)
-		return http_error(conn, 400, BOOTH_E_BAD_REQUEST, "nothing to save: give cut=, power= or decay=");
+		return http_error(conn, 400, BOOTH_E_BAD_REQUEST, "nothing to save: give one of the settings (/api/config)");
 	const struct character_info *ci = &S.characters[job.character];
 	if (!ci->conf[0])
 		return http_error(conn, 400, BOOTH_E_BAD_REQUEST, "character '%s' has no character.conf to save into", ci->name);
-	const char *keys[STYLIZE_NPARAMS];
-	char values[STYLIZE_NPARAMS][32];
-	const char *vals[STYLIZE_NPARAMS];
+	const char *keys[BOOTH_NPARAMS];
+	char values[BOOTH_NPARAMS][32];
+	const char *vals[BOOTH_NPARAMS];
 	size_t n = 0;
-	for (int i = 0; i < STYLIZE_NPARAMS; i++)
+	for (int i = 0; i < BOOTH_NPARAMS; i++)
 		if (!isnan(job.params[i])) {
-			keys[n] = stylize_param_info[i].name;
-			snprintf(values[n], sizeof values[n], "%g", 100 * job.params[i]);
+			keys[n] = booth_params[i].name;
+			snprintf(values[n], sizeof values[n], "%g", job.params[i]);
 			vals[n] = values[n];
 			n++;
 		}
@@ -645,23 +684,28 @@ static enum MHD_Result handle_config(struct MHD_Connection *conn)
 				fputc(',', f);
 			json_string(f, ci->expressions[e]);
 		}
-		fputs("],\"stylize\":{", f);
-		for (int p = 0; p < STYLIZE_NPARAMS; p++) {
-			fprintf(f, "%s\"%s\":", p ? "," : "", stylize_param_info[p].name);
+		fputs("],\"settings\":{", f);
+		for (int p = 0; p < BOOTH_NPARAMS; p++) {
+			fprintf(f, "%s\"%s\":", p ? "," : "", booth_params[p].name);
 			json_number_or_null(f, character_value(ci, p));
 		}
 		fputs("}}", f);
 	}
-	fputs("],\"stylize\":[", f);
-	for (int p = 0; p < STYLIZE_NPARAMS; p++) {
-		const struct stylize_param_info *pi = &stylize_param_info[p];
+	fputs("],\"settings\":[", f);
+	for (int p = 0; p < BOOTH_NPARAMS; p++) {
+		const struct booth_param *bp = &booth_params[p];
 		fprintf(f, "%s{\"name\":", p ? "," : "");
-		json_string(f, pi->name);
+		json_string(f, bp->name);
+		fputs(",\"program\":", f);
+		json_string(f, bp->program);
 		fputs(",\"title\":", f);
-		json_string(f, pi->title);
+		json_string(f, bp->title);
 		fputs(",\"help\":", f);
-		json_string(f, pi->help);
-		fprintf(f, ",\"min\":0,\"max\":100,\"unit\":\"%%\",\"default\":%g}", pi->fallback);
+		json_string(f, bp->help);
+		fputs(",\"unit\":", f);
+		json_string(f, bp->unit);
+		fprintf(f, ",\"min\":%g,\"max\":%g,\"slider_max\":%g,\"default\":%g}", bp->min, bp->max, bp->slider_max,
+		        booth_param_default(p));
 	}
 	fprintf(f, "],\"limits\":{\"max_seconds\":%d,\"max_bytes\":%ld,\"min_seconds\":%g}", BOOTH_MAX_SECONDS,
 	        BOOTH_MAX_BYTES, BOOTH_MIN_SECONDS);

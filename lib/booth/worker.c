@@ -16,7 +16,7 @@
 #include "render/renderjob.h"
 #include "render/timeline.h"
 #include "render/fmp4.h"
-#include "util/conf.h"
+#include "render/character_load.h"
 #include "util/die.h"
 #include "util/path.h"
 #include "util/progress.h"
@@ -25,18 +25,19 @@
  * BOOTH_MAX_SECONDS), then gives up. */
 #define PREPARED_WAIT_SECONDS (BOOTH_MAX_SECONDS + 60)
 
-/* The stylize values of character.conf as it is now: the tuning page may
- * have saved new ones since the zygote loaded the character. */
-static void refresh_stylize_values(struct character *ch)
+/* The settings of character.conf as it is now (the tuning page may have
+ * saved new ones since the zygote loaded the character). */
+static void refresh_settings(struct character *ch)
 {
 	char *path = path_join(ch->dir, "character.conf");
 	if (access(path, F_OK) == 0) {
-		struct conf c;
-		conf_read(&c, path, true);
-		ch->cut = conf_get_double(&c, stylize_param_info[STYLIZE_CUT].name, NAN, 0, 100);
-		ch->power = conf_get_double(&c, stylize_param_info[STYLIZE_POWER].name, NAN, 0, 100);
-		ch->decay = conf_get_double(&c, stylize_param_info[STYLIZE_DECAY].name, NAN, 0, 100);
-		conf_free(&c);
+		struct character now;
+		character_load_settings(&now, ch->dir);
+		for (int i = 0; i < BOOTH_NPARAMS; i++)
+			booth_set_character_param(ch, i, booth_character_param(&now, i));
+		free(ch->viseme_table);
+		ch->viseme_table = now.viseme_table ? xstrdup(now.viseme_table) : NULL;
+		character_free(&now);
 	}
 	free(path);
 }
@@ -124,31 +125,60 @@ static void render_video(struct video_job *v, const struct key_seq *keys, const 
 		        1e3 * (v->first_cpu - v->go_cpu), frames, now_seconds() - v->go);
 }
 
-/* "read 3, denoise 40, align 20, check 2, keys 1, stylize 1" (ms of CPU) */
+/* "read 3, denoise 40, align 20, check 2, keys 5" (ms of CPU) */
 static void note_steps(struct video_job *v, const struct booth_take *t)
 {
 	double now = booth_cpu_seconds();
-	snprintf(v->steps, sizeof v->steps, ": read %.0f, denoise %.0f, align %.0f, check %.0f, keys %.0f, stylize %.0f",
+	snprintf(v->steps, sizeof v->steps, ": read %.0f, denoise %.0f, align %.0f, check %.0f, keys %.0f",
 	         1e3 * (t->cpu_read - v->go_cpu), 1e3 * (t->cpu_denoise - t->cpu_read), 1e3 * (t->cpu_align - t->cpu_denoise),
-	         1e3 * (t->cpu_check - t->cpu_align), 1e3 * (t->cpu_keys - t->cpu_check), 1e3 * (now - t->cpu_keys));
+	         1e3 * (t->cpu_check - t->cpu_align), 1e3 * (now - t->cpu_check));
 }
 
 /* Wait for the server's "go" (the take is in take.wav); end quietly if it
  * closes the pipe instead (the visitor left, or another take came). */
-static void wait_for_go(struct video_job *v)
+static void wait_for_go(struct video_job *v, double params[BOOTH_NPARAMS])
 {
-	char buf[8];
-	struct pollfd p = { STDIN_FILENO, POLLIN, 0 };
-	int r;
-	while ((r = poll(&p, 1, PREPARED_WAIT_SECONDS * 1000)) < 0 && errno == EINTR)
-		;
-	ssize_t n = r > 0 ? read(STDIN_FILENO, buf, sizeof buf) : 0;
-	if (n >= 2 && !memcmp(buf, "go", 2)) {
-		v->go = now_seconds();
-		v->go_cpu = booth_cpu_seconds();
-		return;
+	char line[512];
+	size_t len = 0;
+	for (;;) {
+		struct pollfd p = { STDIN_FILENO, POLLIN, 0 };
+		int r = poll(&p, 1, PREPARED_WAIT_SECONDS * 1000);
+		if (r < 0 && errno == EINTR)
+			continue;
+		ssize_t n = r > 0 ? read(STDIN_FILENO, line + len, sizeof line - 1 - len) : 0;
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n <= 0)
+			exit(0);
+		len += (size_t)n;
+		line[len] = '\0';
+		if (strchr(line, '\n') || len == sizeof line - 1)
+			break;
 	}
-	exit(0);
+	if (strncmp(line, "go", 2))
+		exit(0);
+	v->go = now_seconds();
+	v->go_cpu = booth_cpu_seconds();
+	/* "go V..." (booth_go_line): the settings, given only now */
+	char *at = line + 2, *end;
+	for (int i = 0; i < BOOTH_NPARAMS; i++) {
+		double x = strtod(at, &end);
+		if (end == at)
+			break;
+		params[i] = x;
+		at = end;
+	}
+}
+
+void booth_go_line(const double params[BOOTH_NPARAMS], char *buf, size_t size)
+{
+	int n = snprintf(buf, size, "go");
+	for (int i = 0; i < BOOTH_NPARAMS && params && n > 0 && (size_t)n < size; i++)
+		n += snprintf(buf + n, size - (size_t)n, " %.17g", params[i]);
+	if (n > 0 && (size_t)n < size - 1) {
+		buf[n++] = '\n';
+		buf[n] = '\0';
+	}
 }
 
 void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
@@ -158,32 +188,36 @@ void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
 	if (chdir(job->dir) != 0)
 		die_errno("cannot enter the take's folder %s", job->dir);
 	struct character *ch = &l->characters[job->character];
-	refresh_stylize_values(ch);
+	double params[BOOTH_NPARAMS];
+	memcpy(params, job->params, sizeof params);
 	struct booth_take take;
-	struct key_seq keys;
+	struct key_seq raw, keys;
 	struct video_job v;
 	switch (job->kind) {
 	case BOOTH_JOB_TAKE:
 		prepare_video(&v, l, job, job->keep_video);
 		booth_event("@ready");
-		wait_for_go(&v);
+		wait_for_go(&v, params);
+		refresh_settings(ch);
 		booth_take_align(&l->models, ".", l->config->lines[job->line], &take);
-		booth_take_stylize(&take, ch, job->params, &keys, "line.keys");
+		booth_take_keys(&l->models, &take, ch, params, &raw, "raw.keys", &keys, "line.keys");
 		note_steps(&v, &take);
 		render_video(&v, &keys, &take.audio);
 		break;
 	case BOOTH_JOB_RETUNE:
 		prepare_video(&v, l, job, false);
-		v.go = now_seconds();
-		v.go_cpu = booth_cpu_seconds();
 		booth_take_read(".", &take);
-		booth_take_stylize(&take, ch, job->params, &keys, NULL);
+		booth_event("@ready");
+		wait_for_go(&v, params);
+		refresh_settings(ch);
+		booth_take_keys(&l->models, &take, ch, params, &raw, NULL, &keys, NULL);
 		render_video(&v, &keys, &take.audio);
 		break;
 	case BOOTH_JOB_PLOT: {
+		refresh_settings(ch);
 		booth_take_read(".", &take);
-		booth_take_stylize(&take, ch, job->params, &keys, NULL);
-		struct key_seq streams[2] = { take.raw, keys };
+		booth_take_keys(&l->models, &take, ch, params, &raw, NULL, &keys, NULL);
+		struct key_seq streams[2] = { raw, keys };
 		char titles[2][512];
 		const char *t[2] = { titles[0], titles[1] };
 		for (int i = 0; i < 2; i++)
@@ -194,8 +228,9 @@ void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
 		break;
 	}
 	case BOOTH_JOB_ALIGN:
+		refresh_settings(ch);
 		booth_take_align(&l->models, ".", NULL, &take);
-		booth_take_stylize(&take, ch, job->params, &keys, "line.keys");
+		booth_take_keys(&l->models, &take, ch, params, &raw, "raw.keys", &keys, "line.keys");
 		booth_event("@take %.3f %ld", take.seconds, 0L);
 		break;
 	}

@@ -7,13 +7,14 @@
  * body (the video, or a PNG), its standard error the events (events.h).
  *
  *   TAKE    prepared while the visitor speaks: renderers opened and drawing
- *           the character at rest, FFmpeg started (encoder.h); on "go" the
- *           take in DIR/take.wav goes through pipeline.h and is rendered,
- *           the video streamed as it is drawn (DIR/take.mp4 kept on
- *           request); the streams stay in DIR for the tuning page
- *   RETUNE  the tuning page's slider: DIR's raw keys stylized with the
- *           job's parameters and rendered (no alignment)
- *   PLOT    DIR's raw and stylized keys drawn as iface-plot draws them
+ *           the character at rest, the H.264 encoder opened (fmp4.h); on
+ *           "go" the take in DIR/take.wav goes through pipeline.h and is
+ *           rendered, the video streamed as it is drawn (DIR/take.mp4 kept
+ *           on request); the streams stay in DIR for the tuning page
+ *   RETUNE  the tuning page's slider: prepared like a TAKE (after each
+ *           render, for the next), then on "go" DIR's alignment made into
+ *           keys with the settings the go line gives and rendered
+ *   PLOT    those keys, raw and stylized, drawn as iface-plot draws them
  *   ALIGN   a take sent with its transcript (DIR/line.txt) for tuning:
  *           denoised, aligned, its keys written, nothing rendered
  */
@@ -25,6 +26,7 @@
 
 #include "anim/stylize.h"
 #include "booth/booth.h"
+#include "booth/params.h"
 #include "booth/pipeline.h"
 #include "render/character.h"
 #include "render/model.h"
@@ -37,7 +39,7 @@ struct booth_job {
 	int character;                     /* index in the server's characters */
 	int line;                          /* TAKE: index of the line */
 	char expression[SHAPE_NAME_MAX];   /* "" for none */
-	double params[STYLIZE_NPARAMS];    /* fractions; NAN: the character's */
+	double params[BOOTH_NPARAMS];      /* params.h's units; NAN: the character's */
 	bool keep_video;                   /* TAKE: write DIR/take.mp4 too */
 	char dir[PATH_MAX];                /* the take's folder */
 };
@@ -50,6 +52,9 @@ struct booth_loaded {
 	struct model meshes[BOOTH_MAX_CHARACTERS];
 };
 
+/* The line that starts a prepared worker: "go", then the settings (NAN:
+ * the character's; params NULL: the job's), into buf. */
+void booth_go_line(const double params[BOOTH_NPARAMS], char *buf, size_t size);
 /* Do job and exit (0 when done; a failure exits as die() does). */
 _Noreturn void booth_worker_run(struct booth_loaded *l, const struct booth_job *job);
 

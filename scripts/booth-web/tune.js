@@ -22,8 +22,8 @@ function character() { return tune.config.characters[Number($('character').value
 // The character's value of each parameter (else the paper's) onto the sliders.
 function loadValues() {
 	const ch = character();
-	for (const p of tune.config.stylize) {
-		const v = ch.stylize[p.name] ?? p.default;
+	for (const p of tune.config.settings) {
+		const v = ch.settings[p.name] ?? p.default;
 		tune.values[p.name] = v;
 		$(`param-${p.name}`).value = v;
 		$(`value-${p.name}`).textContent = `${v}${p.unit}`;
@@ -33,7 +33,7 @@ function loadValues() {
 function makeSliders() {
 	const box = $('params');
 	box.textContent = '';
-	for (const p of tune.config.stylize) {
+	for (const p of tune.config.settings) {
 		const div = document.createElement('div');
 		div.className = 'param';
 		const label = document.createElement('label');
@@ -47,7 +47,7 @@ function makeSliders() {
 		input.type = 'range';
 		input.id = `param-${p.name}`;
 		input.min = p.min;
-		input.max = p.max;
+		input.max = p.slider_max;
 		input.step = 1;
 		input.addEventListener('input', () => { value.textContent = `${input.value}${p.unit}`; });
 		input.addEventListener('change', () => { tune.values[p.name] = Number(input.value); render(); });

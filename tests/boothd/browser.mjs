@@ -118,6 +118,13 @@ try {
 	const faceJoy = await frameAt(page, 0.05, FACE);
 	check(differs(faceNone, faceJoy) > 200, `"joy" changes the face (${differs(faceNone, faceJoy)} pixels)`);
 
+	// more takes, for scripts/bench-booth: their delays only
+	for (let i = 0; i < Number(process.env.BOOTH_MORE_TAKES || 0); i++) {
+		const more = await record(page);
+		console.log(`latency-ms ${Math.round(more.stopToFirstFrameMs)}`);
+		console.log(`timeline-ms ${JSON.stringify(more.marks)}`);
+	}
+
 	// the tuning page: the last take, Cut moved by the mouse
 	await page.setViewport({ width: 1600, height: 1000 });
 	await page.goto(`${url}tune`, { waitUntil: 'networkidle0' });
@@ -151,6 +158,19 @@ try {
 		document.getElementById('plot').src !== src, { timeout: 60000 }, plotBefore);
 	const tuned = await page.evaluate(() => window.tuneStats);
 	console.log(`rerender-ms ${Math.round(tuned.releaseToFirstFrameMs)}`);
+	// more slider moves, for scripts/bench-booth
+	for (let i = 0; i < Number(process.env.BOOTH_MORE_TAKES || 0); i++) {
+		const before = await page.evaluate(() => window.tuneStats.renders);
+		const to = [30, 10, 45, 20][i % 4];
+		await page.evaluate((v) => {
+			const s = document.getElementById('param-decay');
+			s.value = v;
+			s.dispatchEvent(new Event('change'));
+		}, to);
+		await page.waitForFunction((n) => window.tuneStats.renders > n && window.tuneStats.releaseToFirstFrameMs !== null,
+			{ timeout: 60000 }, before);
+		console.log(`rerender-ms ${Math.round(await page.evaluate(() => window.tuneStats.releaseToFirstFrameMs))}`);
+	}
 	check(differs(curvesBefore, await plotPixels()) > 100, 'the stylized curves change');
 	let changed = 0;
 	for (let i = 0; i < times.length; i++) changed += differs(mouthBefore[i], await frameAt(page, times[i], MOUTH));

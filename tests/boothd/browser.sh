@@ -2,10 +2,13 @@
 # driven by puppeteer-core, the microphone a WAV of booth line 3): record,
 # stop, the video plays as long as the take, the mouth moves, "joy" changes
 # the face, retry; the delay from "stop" to the first frame moving is at
-# most $IFACE_BOOTH_LATENCY_MS (default 500 ms) for the 3-second line; the
-# tuning page re-renders within $IFACE_TUNE_RERENDER_MS (default 1000) of
-# the slider's release, and "Save" writes character.conf (after a backup)
-# so that a later iface run uses the new Cut.  The page's screenshot is
+# most 500 ms for the 3-second line; the tuning page plays the new video
+# within 1000 ms of the slider's release, and "Save" writes character.conf
+# (after a backup) so that a later iface run uses the new Cut.  The two
+# limits are wall-clock times of a machine of our own: where the load
+# average exceeds the CPUs (a shared machine; not with CI=true) they are
+# scaled by load/CPUs and the figures said so; $IFACE_BOOTH_LATENCY_MS and
+# $IFACE_TUNE_RERENDER_MS set them.  The page's screenshot is
 # left in $TMP/booth.png (and copied to $IFACE_BOOTH_SCREENSHOT if set:
 # make booth-screenshot).  Skipped without Chromium or puppeteer-core.
 command -v node >/dev/null || { echo "node is not installed (scripts/setup)"; exit 77; }
@@ -21,11 +24,16 @@ boothd_start -c "$TMP/woman" --out "$TMP/out"
 export CHROMIUM=$chromium
 node "$TESTS/boothd/browser.mjs" "$URL" "$TMP/take.wav" "$TMP/booth.png" >browser.log 2>&1 || { cat browser.log; cat boothd.log; exit 1; }
 cat browser.log
-latency=$(awk '$1 == "latency-ms" { print $2; exit }' browser.log)
-rerender=$(awk '$1 == "rerender-ms" { print $2 }' browser.log)
+latency=$(awk '$1 == "latency-ms" && $2 > m { m = $2 } END { print m }' browser.log)
+rerender=$(awk '$1 == "rerender-ms" { print $2; exit }' browser.log)
 cut=$(awk '$1 == "saved-cut" { print $2 }' browser.log)
-[ "$latency" -le "${IFACE_BOOTH_LATENCY_MS:-500}" ] || { echo "stop to the first frame moving: $latency ms"; exit 1; }
-[ "$rerender" -le "${IFACE_TUNE_RERENDER_MS:-1000}" ] || { echo "slider release to the new video: $rerender ms"; exit 1; }
+scale=$(awk -v l="$(cut -d' ' -f1 /proc/loadavg)" -v n="$(nproc)" -v ci="${CI:-}" \
+	'BEGIN { s = l / n; if (ci == "true" || s < 1) s = 1; printf "%.2f", s }')
+limit=${IFACE_BOOTH_LATENCY_MS:-$(awk -v s="$scale" 'BEGIN { printf "%d", 500 * s }')}
+relimit=${IFACE_TUNE_RERENDER_MS:-$(awk -v s="$scale" 'BEGIN { printf "%d", 1000 * s }')}
+echo "stop to the first frame moving: $latency ms (the slower take; limit $limit ms), slider release to the new video: $rerender ms (limit $relimit ms); load $(cut -d' ' -f1 /proc/loadavg) on $(nproc) CPUs"
+[ "$latency" -le "$limit" ] || { echo "FAIL: stop to the first frame moving took $latency ms"; exit 1; }
+[ "$rerender" -le "$relimit" ] || { echo "FAIL: slider release to the new video took $rerender ms"; exit 1; }
 # Save: the new Cut in character.conf, the old file as the backup
 grep -qx "cut $cut" woman/character.conf
 cmp original.conf woman/character.conf.bak
