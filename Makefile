@@ -6,6 +6,7 @@
 #   make bench-tools   build only the benchmarks' C helpers (scripts/*.c)
 #   make fuzz          run each libFuzzer harness of tests/fuzz/ for FUZZ_SECONDS (60)
 #   make characters    regenerate characters/woman and characters/man
+#   make booth-screenshot  doc/booth-page.png, from the booth's browser test
 #   make install PREFIX=/usr/local
 #
 # Every lib/LAYER/*.c (and .cpp, for C++-only libraries) goes into one static
@@ -90,7 +91,7 @@ BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 SEGKIT := acoustic-models/julius-segkit
 MODEL_IMAGES := $(SEGKIT)/hmmdefs_ptm_gid.ifhmm $(SEGKIT)/hmmdefs_monof_mix16_gid.ifhmm
 
-.PHONY: all check bench bench-tools install models characters contact-sheets clean gmm bigram fuzz fuzzers
+.PHONY: all check bench bench-tools install models characters contact-sheets booth-screenshot clean gmm bigram fuzz fuzzers
 # keep the programs' object files: make would delete them as intermediates,
 # and every build would then recompile cmd/*.c
 .SECONDARY:
@@ -138,6 +139,10 @@ $(MKCHAR): $(GEN_OBJ) $(BUILD)/libiface.a
 # sheets are rendered by iface-render (make contact-sheets).
 characters: $(MKCHAR)
 	for c in $(CHARACTERS); do $(MKCHAR) $$c characters/$$c || exit 1; done
+
+# The booth's page as the browser test leaves it, for the README
+booth-screenshot: all
+	IFACE_BIN=$(BIN) IFACE_BOOTH_SCREENSHOT=$(CURDIR)/doc/booth-page.png tests/run boothd/browser
 
 contact-sheets: all
 	for c in $(CHARACTERS); do IFACE_BIN=$(BIN) scripts/contact-sheet characters/$$c || exit 1; done

@@ -2,12 +2,12 @@
  * from memory (see wavheader.h). */
 #include "audio/wavheader.h"
 
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "util/die.h"
+#include "util/reason.h"
 
 static uint32_t get_u32le(const unsigned char *p)
 {
@@ -66,20 +66,11 @@ done:
 	return fixed;
 }
 
-__attribute__((format(printf, 3, 4))) static bool fail(char *why, size_t size, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(why, size, fmt, ap);
-	va_end(ap);
-	return false;
-}
-
 bool wav_header_parse(const unsigned char *data, size_t size, struct wav_header *h, char *why, size_t why_size)
 {
 	memset(h, 0, sizeof *h);
 	if (size < 12 || memcmp(data, "RIFF", 4) || memcmp(data + 8, "WAVE", 4))
-		return fail(why, why_size, "not a WAV file: no RIFF/WAVE header");
+		return reason(why, why_size, "not a WAV file: no RIFF/WAVE header");
 	bool have_fmt = false;
 	size_t pos = 12;
 	while (pos + 8 <= size) {
@@ -88,9 +79,9 @@ bool wav_header_parse(const unsigned char *data, size_t size, struct wav_header 
 		size_t body = pos + 8, left = size - body;
 		if (!memcmp(c, "fmt ", 4)) {
 			if (len < 16)
-				return fail(why, why_size, "malformed WAV: its fmt chunk is %u bytes, not 16 or more", (unsigned)len);
+				return reason(why, why_size, "malformed WAV: its fmt chunk is %u bytes, not 16 or more", (unsigned)len);
 			if (left < 16)
-				return fail(why, why_size, "malformed WAV: the file ends inside its fmt chunk");
+				return reason(why, why_size, "malformed WAV: the file ends inside its fmt chunk");
 			h->format = (int)get_u16le(c + 8);
 			h->channels = (int)get_u16le(c + 10);
 			h->rate = (int)get_u32le(c + 12);
@@ -101,9 +92,9 @@ bool wav_header_parse(const unsigned char *data, size_t size, struct wav_header 
 			have_fmt = true;
 		} else if (!memcmp(c, "data", 4)) {
 			if (!have_fmt)
-				return fail(why, why_size, "malformed WAV: the data chunk comes before the fmt chunk");
+				return reason(why, why_size, "malformed WAV: the data chunk comes before the fmt chunk");
 			if (h->channels < 1 || h->bits < 8 || h->rate < 1)
-				return fail(why, why_size, "malformed WAV: %d channels of %d bits at %d Hz",
+				return reason(why, why_size, "malformed WAV: %d channels of %d bits at %d Hz",
 				            h->channels, h->bits, h->rate);
 			size_t n = len == 0 || len > left ? left : len;   /* a streamed WAV: to the end */
 			size_t frame = (size_t)h->channels * (size_t)((h->bits + 7) / 8);
@@ -116,5 +107,5 @@ bool wav_header_parse(const unsigned char *data, size_t size, struct wav_header 
 			break;
 		pos = body + len + (len & 1);
 	}
-	return fail(why, why_size, have_fmt ? "malformed WAV: no data chunk" : "malformed WAV: no fmt chunk");
+	return reason(why, why_size, have_fmt ? "malformed WAV: no data chunk" : "malformed WAV: no fmt chunk");
 }

@@ -28,6 +28,7 @@
 #include "util/die.h"
 #include "util/json.h"
 #include "util/path.h"
+#include "util/progress.h"
 
 /* How long a request waits for the video being rendered to end before it
  * is told the booth is busy (a slider's render replacing the last one
@@ -326,7 +327,6 @@ struct stream {
 	struct booth_events events;
 	char dir[PATH_MAX];
 	bool visitor;                 /* a visitor's take: its folder is the takes' */
-	struct booth_job next;        /* a tuning render: the one to prepare after it */
 };
 
 static ssize_t stream_read(void *cls, uint64_t pos, char *buf, size_t max)
@@ -356,23 +356,17 @@ static void stream_free(void *cls)
 	st->pipes.events = -1;
 	booth_worker_pipes_close(&st->pipes);
 	slot_release();
-	/* the animator will move a slider again: that render's renderers and
-	 * encoder are started now, not when the slider is released */
-	if (st->next.kind == BOOTH_JOB_RETUNE && st->next.dir[0])
-		prepare(&S.prepared_tune, &st->next, false);
 	free(st);
 }
 
 /* Wait for the worker's "@take", then answer with its video; the slot is
  * held and is released when the answer is done with. */
 static enum MHD_Result stream_video(struct MHD_Connection *conn, struct booth_worker_pipes *pipes, const char *dir,
-                                    bool visitor, const struct booth_job *next)
+                                    bool visitor, double started)
 {
 	struct stream *st = xcalloc(1, sizeof *st);
 	st->pipes = *pipes;
 	st->visitor = visitor;
-	if (next)
-		st->next = *next;
 	snprintf(st->dir, sizeof st->dir, "%s", dir);
 	booth_events_open(&st->events, pipes->events);
 	if (!booth_events_wait(&st->events, &st->events.took, ALIGN_WAIT_SECONDS)) {
@@ -392,8 +386,9 @@ static enum MHD_Result stream_video(struct MHD_Connection *conn, struct booth_wo
 		stream_free(st);
 		return MHD_NO;
 	}
-	char seconds[32], frames[32], id[64];
+	char seconds[32], frames[32], id[64], server[32];
 	snprintf(seconds, sizeof seconds, "%.3f", st->events.seconds);
+	snprintf(server, sizeof server, "%.0f", 1e3 * (now_seconds() - started));
 	snprintf(frames, sizeof frames, "%ld", st->events.frames);
 	const char *slash = strrchr(dir, '/');
 	snprintf(id, sizeof id, "%s", slash ? slash + 1 : dir);
@@ -401,6 +396,9 @@ static enum MHD_Result stream_video(struct MHD_Connection *conn, struct booth_wo
 	MHD_add_response_header(r, "X-Take-Seconds", seconds);
 	MHD_add_response_header(r, "X-Take-Frames", frames);
 	MHD_add_response_header(r, "X-Take-Id", id);
+	/* how long the server took, from the request's headers to this answer
+	 * (the rest of a page's wait is the browser's and the network's) */
+	MHD_add_response_header(r, "X-Server-Ms", server);
 	http_common_headers(r);
 	enum MHD_Result res = MHD_queue_response(conn, 200, r);
 	MHD_destroy_response(r);
@@ -434,6 +432,7 @@ static enum MHD_Result take_refused(struct MHD_Connection *conn, const struct ta
 
 static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_request *req)
 {
+	double t_body = now_seconds();
 	struct take_verdict v;
 	take_check(req->body, req->size, req->truncated, &v);
 	if (v.status)
@@ -445,7 +444,8 @@ static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_requ
 	if (!slot_acquire())
 		return busy(conn);
 	struct prepared p;
-	if (!take_prepared(&S.prepared, &job, true, &p)) {
+	bool prepared = take_prepared(&S.prepared, &job, true, &p);
+	if (!prepared) {
 		p.job = job;
 		if (!new_take_dir(&p.job, S.c->lines[job.line])) {
 			slot_release();
@@ -466,7 +466,11 @@ static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_requ
 		slot_release();
 		return http_error(conn, 500, BOOTH_E_FAILED, "cannot hand the take over: %s", strerror(e));
 	}
-	return stream_video(conn, &p.pipes, p.job.dir, true, NULL);
+	if (S.c->verbose)
+		fprintf(stderr, "%s: %s: the take came in %.0f ms (since its headers), went to its %s worker %.0f ms later\n",
+		        progname(), strrchr(p.job.dir, '/') + 1, 1e3 * (t_body - req->started), prepared ? "prepared" : "new",
+		        1e3 * (now_seconds() - t_body));
+	return stream_video(conn, &p.pipes, p.job.dir, true, req->started);
 }
 
 static bool tuning_off(struct MHD_Connection *conn, enum MHD_Result *res)
@@ -544,6 +548,7 @@ static enum MHD_Result handle_plot(struct MHD_Connection *conn)
 
 static enum MHD_Result handle_retune(struct MHD_Connection *conn)
 {
+	double started = now_seconds();
 	struct booth_job job;
 	enum MHD_Result res;
 	if (!tune_job(conn, BOOTH_JOB_RETUNE, &job, &res))
@@ -568,7 +573,10 @@ static enum MHD_Result handle_retune(struct MHD_Connection *conn)
 		slot_release();
 		return http_error(conn, 500, BOOTH_E_FAILED, "cannot start the render: %s", strerror(errno));
 	}
-	return stream_video(conn, &p.pipes, job.dir, false, &prepared_job);
+	/* the animator will move a slider again: the renderers and encoder of
+	 * that render start now, while this one plays, not on the release */
+	prepare(&S.prepared_tune, &prepared_job, false);
+	return stream_video(conn, &p.pipes, job.dir, false, started);
 }
 
 /* A WAV and its transcript from the tuning page: aligned, kept until exit
@@ -771,6 +779,7 @@ static enum MHD_Result dispatch(void *cls, struct MHD_Connection *conn, const ch
 	struct http_request *req = *state;
 	if (!req) {   /* the headers: answer at once what needs no body */
 		req = *state = xcalloc(1, sizeof *req);
+		req->started = now_seconds();
 		if (S.c->verbose)
 			fprintf(stderr, "%s: %.10s %.200s\n", progname(), method, url);
 		if (!route && get && !strncmp(url, "/", 1) && strncmp(url, "/api/", 5))

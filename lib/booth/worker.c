@@ -50,7 +50,6 @@ struct video_job {
 	struct character *ch;
 	struct render_job *render;
 	struct fmp4 *stream;
-	bool reader_gone;                     /* the stream's reader left (nothing kept) */
 	const char *expression;
 	const char *id;                       /* the take's folder name, for messages */
 	char steps[160];                      /* the CPU of each step (-v) */
@@ -83,8 +82,13 @@ static void frame_weights(void *ctx, long n, float *w)
 static void frame_out(void *ctx, long n, const unsigned char *rgba)
 {
 	struct video_job *v = ctx;
-	if (!v->reader_gone && !fmp4_frame(v->stream, rgba))
-		v->reader_gone = true;
+	if (!fmp4_frame(v->stream, rgba)) {
+		/* the page went away and nothing is kept: no frame more (the
+		 * renderers' threads are still drawing, so no exit handlers) */
+		booth_event("the video's reader went away after frame %ld", n);
+		booth_event("@exit 1");
+		_exit(1);
+	}
 	if (!v->first_frame) {
 		v->first_frame = now_seconds();
 		v->first_cpu = booth_cpu_seconds();
@@ -111,13 +115,15 @@ static void render_video(struct video_job *v, const struct key_seq *keys, const 
 		memcpy(copy.samples, sound->samples, sizeof(float) * sound->count);
 		audio_resample(&copy, rate);
 	}
-	v->reader_gone = !fmp4_sound(v->stream, copy.samples, copy.count, copy.rate);
-	if (copy.samples != sound->samples)
-		audio_free(&copy);
+	/* (the samples are encoded as the frames need them: kept until the end) */
+	if (!fmp4_sound(v->stream, copy.samples, copy.count, copy.rate))
+		die("the video's reader went away before its first frame");
 	render_job_run(v->render, c->threads, v->tl.first, v->tl.last, frame_weights, frame_out, v);
 	render_job_close(v->render);
 	if (!fmp4_close(v->stream))
 		die("the video stream was cut off (the page went away?)");
+	if (copy.samples != sound->samples)
+		audio_free(&copy);
 	if (c->verbose)
 		fprintf(stderr, "%s: %s: %.2f s of take: keys %.0f ms after it came (%.0f ms CPU%s), the first frame sent "
 		        "%.0f ms (%.0f ms CPU), %ld frames in %.2f s\n", progname(), v->id, seconds,

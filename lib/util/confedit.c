@@ -1,23 +1,14 @@
 /* confedit.c - setting keys of a configuration file atomically, after a
  * backup (confedit.h). */
 #include "util/confedit.h"
+#include "util/reason.h"
 
 #include <errno.h>
 #include <fcntl.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-
-__attribute__((format(printf, 3, 4))) static bool fail(char *why, size_t size, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(why, size, fmt, ap);
-	va_end(ap);
-	return false;
-}
 
 /* The whole file, NUL-terminated, or NULL with errno set. */
 static char *slurp(const char *path, size_t *size)
@@ -50,7 +41,7 @@ static bool replace_file(const char *path, const char *data, size_t size, char *
 	snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
 	int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC, 0644);
 	if (fd < 0)
-		return fail(why, why_size, "cannot write %s: %s", tmp, strerror(errno));
+		return reason(why, why_size, "cannot write %s: %s", tmp, strerror(errno));
 	for (size_t done = 0; done < size;) {
 		ssize_t w = write(fd, data + done, size - done);
 		if (w < 0 && errno == EINTR)
@@ -59,14 +50,14 @@ static bool replace_file(const char *path, const char *data, size_t size, char *
 			int e = errno;
 			close(fd);
 			unlink(tmp);
-			return fail(why, why_size, "cannot write %s: %s", tmp, strerror(e));
+			return reason(why, why_size, "cannot write %s: %s", tmp, strerror(e));
 		}
 		done += (size_t)w;
 	}
 	if (fsync(fd) != 0 || close(fd) != 0 || rename(tmp, path) != 0) {
 		int e = errno;
 		unlink(tmp);
-		return fail(why, why_size, "cannot write %s: %s", path, strerror(e));
+		return reason(why, why_size, "cannot write %s: %s", path, strerror(e));
 	}
 	return true;
 }
@@ -92,18 +83,18 @@ bool conf_update(const char *path, const char *backup, const char *const *keys, 
 	size_t size;
 	char *old = slurp(path, &size);
 	if (!old)
-		return fail(why, why_size, "cannot read %s: %s", path, strerror(errno));
+		return reason(why, why_size, "cannot read %s: %s", path, strerror(errno));
 	for (size_t i = 0; i < n; i++)
 		if (!*keys[i] || strpbrk(keys[i], " \t\r\n#") || strpbrk(values[i], "\r\n")) {
 			free(old);
-			return fail(why, why_size, "cannot set '%s': a key is one word, a value one line", keys[i]);
+			return reason(why, why_size, "cannot set '%s': a key is one word, a value one line", keys[i]);
 		}
 	char *out = NULL;
 	size_t out_len = 0;
 	FILE *mem = open_memstream(&out, &out_len);
 	if (!mem) {
 		free(old);
-		return fail(why, why_size, "out of memory");
+		return reason(why, why_size, "out of memory");
 	}
 	bool *done = calloc(n ? n : 1, sizeof *done);
 	for (size_t pos = 0; pos < size;) {
@@ -129,7 +120,7 @@ bool conf_update(const char *path, const char *backup, const char *const *keys, 
 	free(done);
 	bool ok = fclose(mem) == 0;
 	if (!ok)
-		fail(why, why_size, "out of memory");
+		reason(why, why_size, "out of memory");
 	if (ok && backup)
 		ok = replace_file(backup, old, size, why, why_size);
 	if (ok)

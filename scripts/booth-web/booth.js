@@ -117,7 +117,8 @@ async function startRecording() {
 	if (state.line < 0 || state.recording) return;
 	say('');
 	// the server starts this take's renderers and encoder while we record
-	fetch(`api/prepare?${takeQuery()}`, { method: 'POST' }).catch(() => {});
+	// (its answer read to the end, so that the connection is free again)
+	fetch(`api/prepare?${takeQuery()}`, { method: 'POST' }).then((r) => r.text()).catch(() => {});
 	let stream;
 	try {
 		stream = await navigator.mediaDevices.getUserMedia({
@@ -223,7 +224,7 @@ async function sendTake(take) {
 	}
 	stats.takes++;
 	stats.videoSeconds = state.player.video.duration;
-	stats.marks = {};
+	stats.marks = { sent: Math.round(state.sentAt - stopAt), server: state.player.serverMs };
 	for (const [k, v] of Object.entries(state.player.marks)) stats.marks[k] = Math.round(v - stopAt);
 	$('record').disabled = false;
 	$('replay').disabled = false;

@@ -30,6 +30,8 @@ class StreamPlayer {
 		const video = this.video;
 		this.stop();
 		const marks = this.marks = { answer: performance.now() };
+		// the part of the wait spent in the server (X-Server-Ms)
+		this.serverMs = Number(response.headers.get('X-Server-Ms')) || null;
 		video.addEventListener('playing', () => { marks.playing = performance.now(); }, { once: true });
 		const source = new MediaSource();
 		this.url = URL.createObjectURL(source);

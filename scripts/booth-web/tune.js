@@ -9,7 +9,7 @@
 const $ = (id) => document.getElementById(id);
 const tune = { config: null, player: null, controller: null, values: {}, generation: 0 };
 // For the browser test: what the last render did.
-window.tuneStats = { renders: 0, releaseToFirstFrameMs: null, plotMs: null, videoSeconds: null, lastError: null, saved: null };
+window.tuneStats = { renders: 0, releaseToFirstFrameMs: null, plotMs: null, takeSeconds: null, videoSeconds: null, lastError: null, saved: null };
 
 function status(text, error) {
 	$('status').textContent = text || '';
@@ -95,6 +95,7 @@ async function render() {
 		return;
 	}
 	const seconds = parseFloat(response.headers.get('X-Take-Seconds'));
+	stats.takeSeconds = seconds;
 	try {
 		await tune.player.play(response, seconds, (shownAt) => {
 			if (generation !== tune.generation) return;

@@ -104,12 +104,17 @@ try {
 	check(Math.abs(first.videoSeconds - first.takeSeconds) <= 0.1,
 		`the video lasts ${first.videoSeconds.toFixed(3)} s, the take ${first.takeSeconds.toFixed(3)} s`);
 	await page.waitForFunction(() => document.getElementById('video').ended, { timeout: 60000 });
-	await page.screenshot({ path: screenshot });
 	const rest = await frameAt(page, 0.05, MOUTH);
 	const speaking = await frameAt(page, 1.2, MOUTH);
+	await page.screenshot({ path: screenshot });   // the character in the middle of the line
 	check(differs(rest, speaking) > 20, `the mouth moves (${differs(rest, speaking)} pixels differ between 0.05 s and 1.2 s)`);
 	const faceNone = await frameAt(page, 0.05, FACE);
 
+	const name = await page.evaluate(() => document.getElementById('character-name').textContent);
+	await page.click('#next-character');
+	const other = await page.evaluate(() => document.getElementById('character-name').textContent);
+	check(other !== name, `"next character" goes from ${name} to ${other}`);
+	await page.click('#next-character');
 	await page.click('#expression-joy');
 	const second = await record(page);   // "retry", with joy
 	check(second.takes === 2, 'retry made a second take');
@@ -175,7 +180,7 @@ try {
 	let changed = 0;
 	for (let i = 0; i < times.length; i++) changed += differs(mouthBefore[i], await frameAt(page, times[i], MOUTH));
 	check(changed > 20, `the video changes with Cut (${changed} mouth pixels over ${times.length} frames)`);
-	check(Math.abs(tuned.videoSeconds - second.takeSeconds) <= 0.1, 'the new video lasts as long as the take');
+	check(Math.abs(tuned.videoSeconds - tuned.takeSeconds) <= 0.1, 'the new video lasts as long as the take');
 	await page.click('#save');
 	await page.waitForFunction(() => window.tuneStats.saved || window.tuneStats.lastError, { timeout: 20000 });
 	check(await page.evaluate(() => window.tuneStats.saved), 'Save was answered');

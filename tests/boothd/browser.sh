@@ -20,10 +20,11 @@ chromium=${CHROMIUM:-$(command -v chromium || true)}
 make_take take.wav 48000
 cp -R "$TESTS/../characters/woman" woman
 cp woman/character.conf original.conf
-boothd_start -c "$TMP/woman" --out "$TMP/out"
+boothd_start -c "$TMP/woman" -c "$TESTS/../characters/man" --out "$TMP/out" -v
 export CHROMIUM=$chromium
 node "$TESTS/boothd/browser.mjs" "$URL" "$TMP/take.wav" "$TMP/booth.png" >browser.log 2>&1 || { cat browser.log; cat boothd.log; exit 1; }
 cat browser.log
+grep ': take-[0-9]*: ' boothd.log || true   # where each take's time went (-v)
 latency=$(awk '$1 == "latency-ms" && $2 > m { m = $2 } END { print m }' browser.log)
 rerender=$(awk '$1 == "rerender-ms" { print $2; exit }' browser.log)
 cut=$(awk '$1 == "saved-cut" { print $2 }' browser.log)

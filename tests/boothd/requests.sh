@@ -70,9 +70,14 @@ expect 404 not-found POST "/api/tune/render?take=take-9999"
 expect 400 bad-request POST "/api/tune/save?character=0&cut=150"
 expect 400 bad-request POST "/api/tune/save?character=0"
 expect 400 bad-request POST "/api/tune/upload?character=0" --data-binary @take.wav
-# and a good take still works after all that
-expect 200 - POST "/$take" --data-binary @take.wav
-ffprobe -v error -show_entries stream=codec_type -of csv=p=0 body | sort | tr '\n' ' ' | grep -qx 'audio video '
+# and a good take still works after all that, at 16 kHz mono, in stereo at
+# 44.1 kHz, and at 192 kHz (more than AAC takes: resampled for the sound)
+for rate in 16000 44100:2 192000; do
+	sox take.wav -r "${rate%:*}" -c "$([ "${rate#*:}" = 2 ] && echo 2 || echo 1)" -b 16 good.wav
+	expect 200 - POST "/$take" --data-binary @good.wav
+	ffprobe -v error -show_entries stream=codec_type -of csv=p=0 body | sort | tr '\n' ' ' | grep -qx 'audio video ' ||
+		{ echo "FAIL: the video of a take at $rate has not both streams"; fails=$((fails + 1)); }
+done
 # a server without the tuning page
 boothd_stop
 boothd_start --size 160x90 --fps 10 --samples 1 --no-tuning
