@@ -7,9 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "util/clock.h"
 #include "util/die.h"
 
 static void vevent(const char *fmt, va_list ap)
@@ -72,13 +72,6 @@ void booth_events_open(struct booth_events *e, int fd)
 	e->fd = fd;
 }
 
-static double clock_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
 /* "iface-boothd: /tmp/.../take.wav: why" -> "take.wav: why" for the page */
 static void keep_message(struct booth_events *e, const char *line)
 {
@@ -134,9 +127,9 @@ static void take_lines(struct booth_events *e)
 
 bool booth_events_wait(struct booth_events *e, const bool *what, double timeout)
 {
-	double until = clock_seconds() + timeout;
+	double until = wall_seconds() + timeout;
 	while (!*what && !e->exited && e->fd >= 0) {
-		double left = until - clock_seconds();
+		double left = until - wall_seconds();
 		if (left <= 0)
 			return false;
 		struct pollfd p = { e->fd, POLLIN, 0 };

@@ -17,7 +17,7 @@ struct http_request {
 	size_t size, cap;
 	bool truncated;          /* more than the limit came: the rest was dropped */
 	bool answered;           /* a response is queued already */
-	double started;          /* when its headers came (now_seconds) */
+	double started;          /* when its headers came (wall_seconds) */
 };
 
 /* Take the next piece of the body (*upload_size of it), keeping at most

@@ -5,22 +5,15 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "booth/booth.h"
 #include "booth/events.h"
 #include "text/g2p.h"
+#include "util/clock.h"
 #include "util/datadir.h"
 #include "util/die.h"
 #include "util/output.h"
 #include "util/path.h"
-
-double booth_cpu_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-	return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
 
 void booth_models_load(struct booth_models *m)
 {
@@ -110,14 +103,14 @@ void booth_take_align(struct booth_models *m, const char *dir, const char *text,
 	 * the noise check */
 	struct audio raw16, a16;
 	audio_read(&raw16, take, PF_RATE);
-	t->cpu_read = booth_cpu_seconds();
+	t->cpu_read = cpu_seconds();
 	a16 = raw16;
 	a16.samples = xmalloc(sizeof(float) * (raw16.count ? raw16.count : 1));
 	memcpy(a16.samples, raw16.samples, sizeof(float) * raw16.count);
 	pf_denoise(a16.samples, a16.count, &m->gmm, &m->pf, NULL);
 	audio_write_wav(&a16, clean);
 	audio_free(&a16);
-	t->cpu_denoise = booth_cpu_seconds();
+	t->cpu_denoise = cpu_seconds();
 
 	/* iface-align, with a copy of the loaded request (the models are shared) */
 	struct align_request req = m->align;
@@ -127,12 +120,12 @@ void booth_take_align(struct booth_models *m, const char *dir, const char *text,
 	align_request_run(&req, &t->phones);
 	char *phones = path_join(dir, "line.phonemes");
 	write_stream(phones, write_phones, &t->phones);
-	t->cpu_align = booth_cpu_seconds();
+	t->cpu_align = cpu_seconds();
 
 	/* noise: measured on the recording as it was, against the aligned pauses */
 	double snr = take_snr_db(&raw16, &t->phones);
 	audio_free(&raw16);
-	t->cpu_check = booth_cpu_seconds();
+	t->cpu_check = cpu_seconds();
 	if (snr < BOOTH_MIN_SNR_DB)
 		booth_refuse(BOOTH_E_TOO_NOISY, "the voice is %.1f dB above the noise; at least %.0f dB is needed", snr, BOOTH_MIN_SNR_DB);
 
@@ -164,22 +157,24 @@ static void copy_keys(struct key_seq *to, const struct key_seq *from)
 }
 
 void booth_take_keys(struct booth_models *m, const struct booth_take *t, const struct character *ch,
-                     const double given[BOOTH_NPARAMS], struct key_seq *raw, const char *raw_path,
+                     const double given[BOOTH_NPARAMS], double fps, struct key_seq *raw, const char *raw_path,
                      struct key_seq *styled, const char *styled_path)
 {
-	/* iface-visemes -c CHARACTER */
+	/* iface-visemes -c CHARACTER --fps FPS */
 	struct visemes_options vo;
-	booth_visemes_options(ch, given, &vo);
+	int min_frames;
+	booth_visemes_options(ch, given, &vo, &min_frames);
 	struct viseme_table own, *table = &m->visemes;
 	if (ch->viseme_table) {
 		viseme_table_read(&own, ch->viseme_table);
 		table = &own;
 	}
 	visemes_from_phonemes(table, &t->phones, &vo, raw);
+	visemes_min_frames(raw, fps, min_frames);
 	if (table == &own)
 		viseme_table_free(&own);
 	keys_copy_meta(raw, t->phones.meta, t->phones.meta_count);
-	keys_add_meta(raw, "lead=%g release=%g", 1000 * vo.lead, 1000 * vo.release);
+	keys_add_meta(raw, "lead=%g release=%g min-frames=%d fps=%g", 1000 * vo.lead, 1000 * vo.release, min_frames, fps);
 	if (raw_path)
 		write_stream(raw_path, write_keys, raw);
 

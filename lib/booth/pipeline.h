@@ -35,8 +35,6 @@ struct booth_models {
 	struct viseme_table visemes;
 };
 
-/* CPU seconds used by this process so far (all threads). */
-double booth_cpu_seconds(void);
 /* Load everything (dies as the programs do when a model is missing). */
 void booth_models_load(struct booth_models *m);
 /* Dies with the aligner's message if text cannot be aligned (an unknown
@@ -61,12 +59,13 @@ struct booth_take {
 void booth_take_align(struct booth_models *m, const char *dir, const char *text, struct booth_take *t);
 /* dir/take.wav and dir/line.phonemes back (the tuning page's takes). */
 void booth_take_read(const char *dir, struct booth_take *t);
-/* The take's keys as iface-visemes and iface-stylize make them for the
- * character: raw (the character's viseme table, else the installed one)
- * and stylized, with given[] (NAN: the character's, else the default);
- * each written to its path unless that is NULL. */
+/* The take's keys as iface-visemes (for fps frames a second) and
+ * iface-stylize make them for the character: raw (the character's viseme
+ * table, else the installed one) and stylized, with given[] (NAN: the
+ * character's, else the default); each written to its path unless that is
+ * NULL. */
 void booth_take_keys(struct booth_models *m, const struct booth_take *t, const struct character *ch,
-                     const double given[BOOTH_NPARAMS], struct key_seq *raw, const char *raw_path,
+                     const double given[BOOTH_NPARAMS], double fps, struct key_seq *raw, const char *raw_path,
                      struct key_seq *styled, const char *styled_path);
 void booth_take_free(struct booth_take *t);
 

@@ -28,7 +28,7 @@
 #include "util/die.h"
 #include "util/json.h"
 #include "util/path.h"
-#include "util/progress.h"
+#include "util/clock.h"
 
 /* How long a request waits for the video being rendered to end before it
  * is told the booth is busy (a slider's render replacing the last one
@@ -141,9 +141,9 @@ static bool tuning_params(struct MHD_Connection *conn, struct booth_job *job, en
 			continue;
 		char *end;
 		double v = strtod(s, &end);
-		if (end == s || *end || !(v >= bp->min && v <= bp->max)) {
-			*res = http_error(conn, 400, BOOTH_E_BAD_REQUEST, "%s=%.40s: give %g to %g %s", bp->name, s, bp->min,
-			                  bp->max, bp->unit);
+		if (end == s || *end || !(v >= bp->min && v <= bp->max) || (bp->whole && v != floor(v))) {
+			*res = http_error(conn, 400, BOOTH_E_BAD_REQUEST, "%s=%.40s: give %s%g to %g %s", bp->name, s,
+			                  bp->whole ? "a whole number " : "", bp->min, bp->max, bp->unit);
 			return false;
 		}
 		job->params[i] = v;
@@ -388,7 +388,7 @@ static enum MHD_Result stream_video(struct MHD_Connection *conn, struct booth_wo
 	}
 	char seconds[32], frames[32], id[64], server[32];
 	snprintf(seconds, sizeof seconds, "%.3f", st->events.seconds);
-	snprintf(server, sizeof server, "%.0f", 1e3 * (now_seconds() - started));
+	snprintf(server, sizeof server, "%.0f", 1e3 * (wall_seconds() - started));
 	snprintf(frames, sizeof frames, "%ld", st->events.frames);
 	const char *slash = strrchr(dir, '/');
 	snprintf(id, sizeof id, "%s", slash ? slash + 1 : dir);
@@ -432,7 +432,7 @@ static enum MHD_Result take_refused(struct MHD_Connection *conn, const struct ta
 
 static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_request *req)
 {
-	double t_body = now_seconds();
+	double t_body = wall_seconds();
 	struct take_verdict v;
 	take_check(req->body, req->size, req->truncated, &v);
 	if (v.status)
@@ -469,7 +469,7 @@ static enum MHD_Result handle_take(struct MHD_Connection *conn, struct http_requ
 	if (S.c->verbose)
 		fprintf(stderr, "%s: %s: the take came in %.0f ms (since its headers), went to its %s worker %.0f ms later\n",
 		        progname(), strrchr(p.job.dir, '/') + 1, 1e3 * (t_body - req->started), prepared ? "prepared" : "new",
-		        1e3 * (now_seconds() - t_body));
+		        1e3 * (wall_seconds() - t_body));
 	return stream_video(conn, &p.pipes, p.job.dir, true, req->started);
 }
 
@@ -548,7 +548,7 @@ static enum MHD_Result handle_plot(struct MHD_Connection *conn)
 
 static enum MHD_Result handle_retune(struct MHD_Connection *conn)
 {
-	double started = now_seconds();
+	double started = wall_seconds();
 	struct booth_job job;
 	enum MHD_Result res;
 	if (!tune_job(conn, BOOTH_JOB_RETUNE, &job, &res))
@@ -632,6 +632,7 @@ static enum MHD_Result handle_save(struct MHD_Connection *conn)
 		return res;
 	if (!given)
 		return http_error(conn, 400, BOOTH_E_BAD_REQUEST, "nothing to save: give one of the settings (/api/config)");
+	/* (a setting the programs do not read from character.conf is not saved) */
 	const struct character_info *ci = &S.characters[job.character];
 	if (!ci->conf[0])
 		return http_error(conn, 400, BOOTH_E_BAD_REQUEST, "character '%s' has no character.conf to save into", ci->name);
@@ -640,7 +641,7 @@ static enum MHD_Result handle_save(struct MHD_Connection *conn)
 	const char *vals[BOOTH_NPARAMS];
 	size_t n = 0;
 	for (int i = 0; i < BOOTH_NPARAMS; i++)
-		if (!isnan(job.params[i])) {
+		if (!isnan(job.params[i]) && booth_params[i].in_conf) {
 			keys[n] = booth_params[i].name;
 			snprintf(values[n], sizeof values[n], "%g", job.params[i]);
 			vals[n] = values[n];
@@ -712,8 +713,8 @@ static enum MHD_Result handle_config(struct MHD_Connection *conn)
 		json_string(f, bp->help);
 		fputs(",\"unit\":", f);
 		json_string(f, bp->unit);
-		fprintf(f, ",\"min\":%g,\"max\":%g,\"slider_max\":%g,\"default\":%g}", bp->min, bp->max, bp->slider_max,
-		        booth_param_default(p));
+		fprintf(f, ",\"min\":%g,\"max\":%g,\"slider_max\":%g,\"default\":%g,\"saved\":%s}", bp->min, bp->max,
+		        bp->slider_max, booth_param_default(p), bp->in_conf ? "true" : "false");
 	}
 	fprintf(f, "],\"limits\":{\"max_seconds\":%d,\"max_bytes\":%ld,\"min_seconds\":%g}", BOOTH_MAX_SECONDS,
 	        BOOTH_MAX_BYTES, BOOTH_MIN_SECONDS);
@@ -779,7 +780,7 @@ static enum MHD_Result dispatch(void *cls, struct MHD_Connection *conn, const ch
 	struct http_request *req = *state;
 	if (!req) {   /* the headers: answer at once what needs no body */
 		req = *state = xcalloc(1, sizeof *req);
-		req->started = now_seconds();
+		req->started = wall_seconds();
 		if (S.c->verbose)
 			fprintf(stderr, "%s: %.10s %.200s\n", progname(), method, url);
 		if (!route && get && !strncmp(url, "/", 1) && strncmp(url, "/api/", 5))

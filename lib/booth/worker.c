@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "anim/plot.h"
@@ -19,7 +18,7 @@
 #include "render/character_load.h"
 #include "util/die.h"
 #include "util/path.h"
-#include "util/progress.h"
+#include "util/clock.h"
 
 /* A prepared take waits this long for its recording (a take lasts at most
  * BOOTH_MAX_SECONDS), then gives up. */
@@ -45,7 +44,7 @@ static void refresh_settings(struct character *ch)
 /* The renderers and the encoder of a video job, started before its keys. */
 struct video_job {
 	const struct booth_config *config;
-	double go, aligned, first_frame;      /* wall clock (now_seconds) */
+	double go, aligned, first_frame;      /* wall clock (wall_seconds) */
 	double go_cpu, aligned_cpu, first_cpu; /* CPU seconds of this process */
 	struct character *ch;
 	struct render_job *render;
@@ -90,8 +89,8 @@ static void frame_out(void *ctx, long n, const unsigned char *rgba)
 		_exit(1);
 	}
 	if (!v->first_frame) {
-		v->first_frame = now_seconds();
-		v->first_cpu = booth_cpu_seconds();
+		v->first_frame = wall_seconds();
+		v->first_cpu = cpu_seconds();
 	}
 }
 
@@ -105,8 +104,8 @@ static void render_video(struct video_job *v, const struct key_seq *keys, const 
 	if (v->expression)
 		timeline_expression(&v->tl, v->ch, v->expression);
 	long frames = v->tl.last - v->tl.first + 1;
-	v->aligned = now_seconds();
-	v->aligned_cpu = booth_cpu_seconds();
+	v->aligned = wall_seconds();
+	v->aligned_cpu = cpu_seconds();
 	booth_event("@take %.3f %ld", seconds, frames);
 	struct audio copy = *sound;
 	int rate = fmp4_sound_rate(sound->rate);
@@ -128,13 +127,13 @@ static void render_video(struct video_job *v, const struct key_seq *keys, const 
 		fprintf(stderr, "%s: %s: %.2f s of take: keys %.0f ms after it came (%.0f ms CPU%s), the first frame sent "
 		        "%.0f ms (%.0f ms CPU), %ld frames in %.2f s\n", progname(), v->id, seconds,
 		        1e3 * (v->aligned - v->go), 1e3 * (v->aligned_cpu - v->go_cpu), v->steps, 1e3 * (v->first_frame - v->go),
-		        1e3 * (v->first_cpu - v->go_cpu), frames, now_seconds() - v->go);
+		        1e3 * (v->first_cpu - v->go_cpu), frames, wall_seconds() - v->go);
 }
 
 /* "read 3, denoise 40, align 20, check 2, keys 5" (ms of CPU) */
 static void note_steps(struct video_job *v, const struct booth_take *t)
 {
-	double now = booth_cpu_seconds();
+	double now = cpu_seconds();
 	snprintf(v->steps, sizeof v->steps, ": read %.0f, denoise %.0f, align %.0f, check %.0f, keys %.0f",
 	         1e3 * (t->cpu_read - v->go_cpu), 1e3 * (t->cpu_denoise - t->cpu_read), 1e3 * (t->cpu_align - t->cpu_denoise),
 	         1e3 * (t->cpu_check - t->cpu_align), 1e3 * (now - t->cpu_check));
@@ -163,8 +162,8 @@ static void wait_for_go(struct video_job *v, double params[BOOTH_NPARAMS])
 	}
 	if (strncmp(line, "go", 2))
 		exit(0);
-	v->go = now_seconds();
-	v->go_cpu = booth_cpu_seconds();
+	v->go = wall_seconds();
+	v->go_cpu = cpu_seconds();
 	/* "go V..." (booth_go_line): the settings, given only now */
 	char *at = line + 2, *end;
 	for (int i = 0; i < BOOTH_NPARAMS; i++) {
@@ -206,7 +205,7 @@ void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
 		wait_for_go(&v, params);
 		refresh_settings(ch);
 		booth_take_align(&l->models, ".", l->config->lines[job->line], &take);
-		booth_take_keys(&l->models, &take, ch, params, &raw, "raw.keys", &keys, "line.keys");
+		booth_take_keys(&l->models, &take, ch, params, l->config->fps, &raw, "raw.keys", &keys, "line.keys");
 		note_steps(&v, &take);
 		render_video(&v, &keys, &take.audio);
 		break;
@@ -216,13 +215,13 @@ void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
 		booth_event("@ready");
 		wait_for_go(&v, params);
 		refresh_settings(ch);
-		booth_take_keys(&l->models, &take, ch, params, &raw, NULL, &keys, NULL);
+		booth_take_keys(&l->models, &take, ch, params, l->config->fps, &raw, NULL, &keys, NULL);
 		render_video(&v, &keys, &take.audio);
 		break;
 	case BOOTH_JOB_PLOT: {
 		refresh_settings(ch);
 		booth_take_read(".", &take);
-		booth_take_keys(&l->models, &take, ch, params, &raw, NULL, &keys, NULL);
+		booth_take_keys(&l->models, &take, ch, params, l->config->fps, &raw, NULL, &keys, NULL);
 		struct key_seq streams[2] = { raw, keys };
 		char titles[2][512];
 		const char *t[2] = { titles[0], titles[1] };
@@ -236,7 +235,7 @@ void booth_worker_run(struct booth_loaded *l, const struct booth_job *job)
 	case BOOTH_JOB_ALIGN:
 		refresh_settings(ch);
 		booth_take_align(&l->models, ".", NULL, &take);
-		booth_take_keys(&l->models, &take, ch, params, &raw, "raw.keys", &keys, "line.keys");
+		booth_take_keys(&l->models, &take, ch, params, l->config->fps, &raw, "raw.keys", &keys, "line.keys");
 		booth_event("@take %.3f %ld", take.seconds, 0L);
 		break;
 	}

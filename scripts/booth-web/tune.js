@@ -53,7 +53,7 @@ function makeSliders() {
 		input.addEventListener('change', () => { tune.values[p.name] = Number(input.value); render(); });
 		const help = document.createElement('div');
 		help.className = 'help';
-		help.textContent = p.help;
+		help.textContent = p.saved ? p.help : `${p.help} (not kept by Save: ${p.program} reads it from its command line only)`;
 		div.append(label, input, help);
 		box.append(div);
 	}

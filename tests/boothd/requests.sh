@@ -68,6 +68,7 @@ expect 400 bad-request POST "/api/prepare?line=3" --data-binary @take.wav
 expect 404 not-found GET "/api/tune/plot?take=../take-0001"
 expect 404 not-found POST "/api/tune/render?take=take-9999"
 expect 400 bad-request POST "/api/tune/save?character=0&cut=150"
+expect 400 bad-request POST "/api/tune/save?character=0&min-frames=2.5"
 expect 400 bad-request POST "/api/tune/save?character=0"
 expect 400 bad-request POST "/api/tune/upload?character=0" --data-binary @take.wav
 # and a good take still works after all that, at 16 kHz mono, in stereo at
