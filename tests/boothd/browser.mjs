@@ -104,10 +104,18 @@ try {
 	check(Math.abs(first.videoSeconds - first.takeSeconds) <= 0.1,
 		`the video lasts ${first.videoSeconds.toFixed(3)} s, the take ${first.takeSeconds.toFixed(3)} s`);
 	await page.waitForFunction(() => document.getElementById('video').ended, { timeout: 60000 });
+	// the fake microphone loops its file from wherever it was when the
+	// recording started, so the line's words are somewhere in the take, a
+	// pause maybe at any one moment: the frame most unlike the rest
 	const rest = await frameAt(page, 0.05, MOUTH);
-	const speaking = await frameAt(page, 1.2, MOUTH);
-	await page.screenshot({ path: screenshot });   // the character in the middle of the line
-	check(differs(rest, speaking) > 20, `the mouth moves (${differs(rest, speaking)} pixels differ between 0.05 s and 1.2 s)`);
+	let most = { t: 0, n: -1 };
+	for (let t = 0.3; t < first.videoSeconds - 0.2; t += 0.3) {
+		const n = differs(rest, await frameAt(page, t, MOUTH));
+		if (n > most.n) most = { t, n };
+	}
+	await frameAt(page, most.t, MOUTH);
+	await page.screenshot({ path: screenshot });   // the character in the middle of a word
+	check(most.n > 20, `the mouth moves (${most.n} pixels differ between 0.05 s and ${most.t.toFixed(1)} s)`);
 	const faceNone = await frameAt(page, 0.05, FACE);
 
 	const name = await page.evaluate(() => document.getElementById('character-name').textContent);
