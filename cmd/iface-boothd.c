@@ -116,7 +116,7 @@ static char *installed(const char *name)
 
 int main(int argc, char **argv)
 {
-	enum { OPT_LISTEN = 256, OPT_LINES, OPT_OUT, OPT_SIZE, OPT_FPS, OPT_SAMPLES, OPT_THREADS, OPT_WEB, OPT_NO_TUNING,
+	enum { OPT_LISTEN = CLI_OPT_LONG, OPT_LINES, OPT_OUT, OPT_SIZE, OPT_FPS, OPT_SAMPLES, OPT_THREADS, OPT_WEB, OPT_NO_TUNING,
 	       OPT_VERSION };
 	static const struct option options[] = {
 		{ "listen", required_argument, 0, OPT_LISTEN },
