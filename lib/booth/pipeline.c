@@ -127,7 +127,7 @@ void booth_take_align(struct booth_models *m, const char *dir, const char *text,
 	audio_free(&raw16);
 	t->cpu_check = cpu_seconds();
 	if (snr < BOOTH_MIN_SNR_DB)
-		booth_refuse(BOOTH_E_TOO_NOISY, "the voice is %.1f dB above the noise; at least %.0f dB is needed", snr, BOOTH_MIN_SNR_DB);
+		booth_refuse(BOOTH_E_TOO_NOISY, "the noise drowns the voice: %.1f dB of speech to noise, at least %.0f dB is needed", snr, BOOTH_MIN_SNR_DB);
 
 	free(phones);
 	free(transcript);
