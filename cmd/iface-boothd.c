@@ -116,8 +116,8 @@ static char *installed(const char *name)
 
 int main(int argc, char **argv)
 {
-	enum { OPT_LISTEN = CLI_OPT_LONG, OPT_LINES, OPT_OUT, OPT_SIZE, OPT_FPS, OPT_SAMPLES, OPT_THREADS, OPT_WEB, OPT_NO_TUNING,
-	       OPT_VERSION };
+	enum { OPT_LISTEN = CLI_OPT_LONG, OPT_LINES, OPT_OUT, OPT_SIZE, OPT_FPS, OPT_SAMPLES, OPT_THREADS, OPT_WEB,
+	       OPT_NO_TUNING };
 	static const struct option options[] = {
 		{ "listen", required_argument, 0, OPT_LISTEN },
 		{ "lines", required_argument, 0, OPT_LINES },
@@ -130,9 +130,7 @@ int main(int argc, char **argv)
 		{ "web", required_argument, 0, OPT_WEB },
 		{ "no-tuning", no_argument, 0, OPT_NO_TUNING },
 		{ "verbose", no_argument, 0, 'v' },
-		{ "help", no_argument, 0, 'h' },
-		{ "version", no_argument, 0, OPT_VERSION },
-		{ 0, 0, 0, 0 },
+		CLI_OPTIONS_END,
 	};
 	static struct booth_config c;
 	c.render = (struct render_options){ RENDER_DEFAULT_WIDTH, RENDER_DEFAULT_HEIGHT, RENDER_DEFAULT_SAMPLES, false };
@@ -163,9 +161,7 @@ int main(int argc, char **argv)
 		case OPT_WEB: web = optarg; break;
 		case OPT_NO_TUNING: c.tuning = false; break;
 		case 'v': c.verbose = true; break;
-		case 'h': cli_help(usage);
-		case OPT_VERSION: cli_version();
-		default: cli_bad_option(argv);
+		CLI_OPTIONS_CASES(usage, argv);
 		}
 	}
 	if (optind < argc)
