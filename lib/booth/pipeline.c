@@ -8,6 +8,7 @@
 
 #include "booth/booth.h"
 #include "booth/events.h"
+#include "render/fmp4.h"
 #include "text/g2p.h"
 #include "util/clock.h"
 #include "util/datadir.h"
@@ -86,12 +87,24 @@ static double take_snr_db(const struct audio *a, const struct phone_seq *phones)
 	return 10 * log10(fmax(ps / pn - 1, 1e-6));
 }
 
+/* The take at its own rate, or where the video's sound (AAC) cannot take
+ * that rate, converted once to one it takes (fmp4_sound_rate). */
+static void read_take(struct audio *a, const char *path)
+{
+	audio_read(a, path, 0);
+	int rate = fmp4_sound_rate(a->rate);
+	if (rate != a->rate) {
+		audio_free(a);
+		audio_read(a, path, rate);
+	}
+}
+
 void booth_take_align(struct booth_models *m, const char *dir, const char *text, struct booth_take *t)
 {
 	memset(t, 0, sizeof *t);
 	char *take = path_join(dir, "take.wav"), *clean = path_join(dir, "clean.wav");
 	char *transcript = path_join(dir, "line.txt");
-	audio_read(&t->audio, take, 0);
+	read_take(&t->audio, take);
 	t->seconds = audio_duration(&t->audio);
 	if (t->seconds < BOOTH_MIN_SECONDS)
 		booth_refuse(BOOTH_E_TOO_SHORT, "the take lasts %.2f s, less than %.1f s", t->seconds, BOOTH_MIN_SECONDS);
@@ -139,7 +152,7 @@ void booth_take_read(const char *dir, struct booth_take *t)
 {
 	memset(t, 0, sizeof *t);
 	char *take = path_join(dir, "take.wav"), *phones = path_join(dir, "line.phonemes");
-	audio_read(&t->audio, take, 0);
+	read_take(&t->audio, take);
 	t->seconds = audio_duration(&t->audio);
 	phonemes_read(&t->phones, phones);
 	free(phones);

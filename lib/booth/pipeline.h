@@ -44,7 +44,7 @@ void booth_check_line(const char *text, const char *source, long line);
 
 /* What a take gives. */
 struct booth_take {
-	struct audio audio;           /* the recording as sent (its own rate) */
+	struct audio audio;           /* the recording as sent (its own rate, unless AAC lacks it) */
 	double seconds;
 	struct phone_seq phones;      /* iface-align's */
 	/* CPU seconds of this process when each step ended: reading the take,

@@ -107,22 +107,13 @@ static void render_video(struct video_job *v, const struct key_seq *keys, const 
 	v->aligned = wall_seconds();
 	v->aligned_cpu = cpu_seconds();
 	booth_event("@take %.3f %ld", seconds, frames);
-	struct audio copy = *sound;
-	int rate = fmp4_sound_rate(sound->rate);
-	if (rate != sound->rate) {
-		copy.samples = xmalloc(sizeof(float) * (sound->count ? sound->count : 1));
-		memcpy(copy.samples, sound->samples, sizeof(float) * sound->count);
-		audio_resample(&copy, rate);
-	}
 	/* (the samples are encoded as the frames need them: kept until the end) */
-	if (!fmp4_sound(v->stream, copy.samples, copy.count, copy.rate))
+	if (!fmp4_sound(v->stream, sound->samples, sound->count, sound->rate))
 		die("the video's reader went away before its first frame");
 	render_job_run(v->render, c->threads, v->tl.first, v->tl.last, frame_weights, frame_out, v);
 	render_job_close(v->render);
 	if (!fmp4_close(v->stream))
 		die("the video stream was cut off (the page went away?)");
-	if (copy.samples != sound->samples)
-		audio_free(&copy);
 	if (c->verbose)
 		fprintf(stderr, "%s: %s: %.2f s of take: keys %.0f ms after it came (%.0f ms CPU%s), the first frame sent "
 		        "%.0f ms (%.0f ms CPU), %ld frames in %.2f s\n", progname(), v->id, seconds,
