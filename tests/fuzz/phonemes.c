@@ -15,10 +15,12 @@
 #include "util/jsonparse.h"
 
 
+/* no control characters: bytes below 0x20 but a tab (which a provenance
+ * line or a word's text may hold: man 5 iface-formats, Limits), and 0x7F */
 static void check_name(const char *s)
 {
 	for (const unsigned char *p = (const unsigned char *)s; *p; p++)
-		fuzz_require(*p >= 0x20 && *p != 0x7f, "a name with a control character was accepted");
+		fuzz_require((*p >= 0x20 || *p == '\t') && *p != 0x7f, "a name with a control character was accepted");
 }
 
 static void check_json(const char *text, size_t len)
