@@ -43,8 +43,15 @@ for n in 0 2147483647 2147483648 2147479552 4294967295; do
 	wav "rec-$n.wav" 16000 1 16 "$n" "$silence"
 	accept "rec-$n.wav"
 done
-# a 2.6 KB FLAC whose header claims 2^30 frames: 4 GB were reserved for it
-(ulimit -v 1500000; "$BIN/iface-denoise" -m logmmse "$TESTS/denoise/huge-frames.flac" >"$TMP/out.wav" 2>"$TMP/err")
+# a 2.6 KB FLAC whose header claims 2^30 frames: 4 GB were reserved for it.
+# Under the sanitizers (make SAN=1: AddressSanitizer maps terabytes of
+# shadow memory, beyond any ulimit -v) no single allocation may pass 1.5 GB.
+case $BIN in
+*/build/san/bin)
+	(ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=1500 \
+		"$BIN/iface-denoise" -m logmmse "$TESTS/denoise/huge-frames.flac" >"$TMP/out.wav" 2>"$TMP/err") ;;
+*) (ulimit -v 1500000; "$BIN/iface-denoise" -m logmmse "$TESTS/denoise/huge-frames.flac" >"$TMP/out.wav" 2>"$TMP/err") ;;
+esac
 st=$?
 [ $st = 0 ] && [ -s "$TMP/out.wav" ] || { echo "FAIL huge-frames.flac (1.5 GB of address space): exit $st: $(cat "$TMP/err")"; status=1; }
 exit $status

@@ -41,11 +41,12 @@ for args in "-m logmmse -E x.est mix.wav" "-E no/such/dir/x.est mix.wav" "-E - m
 	echo "  $(cat err.txt)"
 done
 
+# the benchmarks' helper as make bench-tools built it (a prerequisite of
+# make check), with the build's flags: the sanitizers' under make SAN=1
 units=${IFACE_UNITS:-build/release/tests}
-lib=$TESTS/../$units/../libiface.a
-[ -f "$lib" ] || { echo "FAIL no $lib to build scripts/tracking-error.c against"; exit 1; }
-cc -std=c11 -D_GNU_SOURCE -I"$TESTS/../lib" -o tracking-error "$TESTS/../scripts/tracking-error.c" "$lib" \
-	$(pkg-config --libs sndfile soxr fftw3f) -lm || { echo "FAIL scripts/tracking-error.c does not build"; exit 1; }
+tool=$TESTS/../$units/../bench/tracking-error
+[ -x "$tool" ] || { echo "FAIL no $tool (make bench-tools builds it)"; exit 1; }
+ln -s "$tool" tracking-error
 ./tracking-error mix.est mix.est noise.wav clean.wav >table.txt || fails=$((fails + 1))
 cat table.txt
 check "same estimates twice: bins with a leak of 0" "$(awk 'NR > 2 && $NF == "+0.00"' table.txt | wc -l)" '==' 4
