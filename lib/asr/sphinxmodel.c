@@ -303,6 +303,10 @@ static void read_bin_mdef_names(struct sphinx_model *m, struct buf *b)
 		b->r.pos += (size_t)(z - s) + 1;
 	}
 	b->r.pos = names + ((b->r.pos - names + 3) & ~(size_t)3);
+	/* (the padding may reach past the end of a cut-off file: the sizes
+	 * left below are size - pos) */
+	if (b->r.pos > b->r.size)
+		truncated(b);
 }
 
 /* The context tree (nodes of int16 ctx, int16 n_down, int32 pid/down) and

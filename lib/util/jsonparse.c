@@ -2,6 +2,7 @@
 #include "util/jsonparse.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -195,15 +196,22 @@ static void parse_value(struct parser *p, struct jp_value *v)
 		v->type = JP_STRING;
 		v->string = parse_string(p);
 	} else if (c == '-' || (c >= '0' && c <= '9')) {
-		char buf[64];
+		/* the number's characters, however many (%.2f of 1e77 writes 78
+		 * digits), copied for strtod */
 		size_t n = 0;
-		while (p->s < p->end && n < sizeof buf - 1 && strchr("+-0123456789.eE", *p->s))
-			buf[n++] = *p->s++;
+		while (p->s + n < p->end && p->s[n] && strchr("+-0123456789.eE", p->s[n]))
+			n++;
+		char small[64], *buf = n < sizeof small ? small : xmalloc(n + 1);
+		memcpy(buf, p->s, n);
 		buf[n] = '\0';
+		p->s += n;
 		char *e;
 		v->type = JP_NUMBER;
 		v->number = strtod(buf, &e);
-		if (*e)
+		bool bad = *e;
+		if (buf != small)
+			free(buf);
+		if (bad)
 			fail(p, "bad number");
 		else if (!isfinite(v->number))
 			fail(p, "a number too large for a double");
