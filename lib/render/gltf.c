@@ -612,9 +612,12 @@ static void append_primitive(const struct gltf *g, struct character *ch, const s
 		GROW(mesh->corners, mesh->cap_c, 3 * (mesh->ntriangles + 1));
 		GROW(mesh->tri_material, mesh->cap_m, mesh->ntriangles + 1);
 		for (int c = 0; c < 3; c++) {
-			size_t v = idx ? (size_t)idx[t + (size_t)c] : t + (size_t)c;
-			if (v >= n)
-				die_input(g->path, 0, "%s: an index (%zu) beyond its %zu vertices", at, v, n);
+			/* compared as a double before it becomes an index: a
+			 * negative one (-16512 from the fuzzer) made the cast undefined */
+			double d = idx ? idx[t + (size_t)c] : (double)(t + (size_t)c);
+			if (!(d >= 0 && d < (double)n))
+				die_input(g->path, 0, "%s: an index (%g) beyond its %zu vertices", at, d, n);
+			size_t v = (size_t)d;
 			int vi = (int)(base + v);
 			mesh->corners[3 * mesh->ntriangles + (size_t)c] = (struct obj_corner){ vi, vi, vi };
 		}
