@@ -40,7 +40,7 @@ OPT     := -O2 -g
 endif
 
 # Debian packages that provide these: see scripts/setup.
-PKGS_C   := sndfile soxr fftw3f kissfft-float cairo osmesa libmicrohttpd libavformat libavcodec libavutil
+PKGS_C   := sndfile soxr fftw3f kissfft-float cairo osmesa libxxhash libmicrohttpd libavformat libavcodec libavutil
 PKGS_CXX := OpenImageIO
 PKGCFLAGS := $(shell pkg-config --cflags $(PKGS_C) 2>/dev/null)
 PKGLIBS   := $(shell pkg-config --libs $(PKGS_C) 2>/dev/null)

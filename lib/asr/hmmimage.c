@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
+#include <xxhash.h>
 
 #include "util/die.h"
 #include "util/mapfile.h"
@@ -13,7 +14,7 @@
 #include "util/path.h"
 
 #define IMAGE_MAGIC "IFACEHMM"
-#define IMAGE_VERSION 1
+#define IMAGE_VERSION 2   /* 2: the hashes are XXH3-64 (libxxhash) */
 #define IMAGE_BYTE_ORDER 0x01020304u
 #define IMAGE_ALIGN 64
 #define NO_NAME 0xffffffffu
@@ -62,30 +63,9 @@ struct image_trans { uint32_t name; int32_t n; uint32_t p_at, pad; };
 struct image_model { uint32_t name; int32_t n; uint32_t state_at; int32_t trans; };
 struct image_logical { uint32_t name; int32_t model; };
 
-static uint64_t hash_round(uint64_t acc, uint64_t w)
-{
-	acc += w * 14029467366897019727ull;
-	acc = acc << 31 | acc >> 33;
-	return acc * 11400714785074694791ull;
-}
-
 uint64_t hmmimage_hash(const void *data, size_t n)
 {
-	const unsigned char *p = data;
-	uint64_t a = 1, b = 2, c = 3, d = 4;
-	size_t i = 0;
-	for (; i + 32 <= n; i += 32) {   /* four independent lanes: the multiplies overlap */
-		uint64_t w[4];
-		memcpy(w, p + i, sizeof w);
-		a = hash_round(a, w[0]);
-		b = hash_round(b, w[1]);
-		c = hash_round(c, w[2]);
-		d = hash_round(d, w[3]);
-	}
-	uint64_t h = hash_round(hash_round(hash_round(hash_round(n, a), b), c), d);
-	for (; i < n; i++)
-		h = hash_round(h, p[i]);
-	return h ^ h >> 29;
+	return XXH3_64bits(data, n);
 }
 
 bool hmmimage_sniff(const char *path) { return file_has_magic(path, IMAGE_MAGIC, 8); }

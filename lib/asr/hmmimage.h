@@ -55,10 +55,9 @@ char *hmmimage_path_for(const char *model_path);
  * records) are still the files it was compiled from: true, or false with
  * why in msg (one line). */
 bool hmmimage_check(const char *path, char *msg, size_t msg_size);
-/* The 64-bit hash of the images and their sources' bytes: four
- * interleaved lanes of 8-byte words, each a multiply, rotate and multiply
- * (the rounds of xxHash64, 32 bytes a step), joined with the length and
- * the tail bytes.  Detects damage, not tampering. */
+/* The 64-bit hash of the images and their sources' bytes: XXH3-64 of
+ * libxxhash (the field's fast non-cryptographic hash, vectorised).
+ * Detects damage, not tampering. */
 uint64_t hmmimage_hash(const void *data, size_t n);
 
 #endif
