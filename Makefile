@@ -176,7 +176,7 @@ $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libiface.a
 # coverage instrumentation, ASan and UBSan into build/fuzz/, whatever SAN
 # says.  The wrapped functions turn a reader's exit() into a return to the
 # harness and give back what the rejected input had taken.  make check
-# runs each for a few seconds (tests/fuzz/smoke.sh); make fuzz for
+# runs each on 1000 inputs from a fixed seed (tests/fuzz/smoke.sh); make fuzz for
 # FUZZ_SECONDS each, FUZZ_JOBS at a time.
 FUZZ_CC      ?= clang
 FUZZ_BUILD   := build/fuzz
