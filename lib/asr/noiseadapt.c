@@ -180,14 +180,7 @@ static void fit_noise(const float *frames, size_t nframes, int dim, const bool *
 		comps = (int)(n / 5) > 0 ? (int)(n / 5) : 1;
 	gmm_train(g, data, n, dim, comps, 10, 1e-6, 1);
 	double *var = xcalloc((size_t)dim, sizeof(double)), *mean = xcalloc((size_t)dim, sizeof(double));
-	for (size_t i = 0; i < n; i++)
-		for (int d = 0; d < dim; d++)
-			mean[d] += data[i * (size_t)dim + d] / (double)n;
-	for (size_t i = 0; i < n; i++)
-		for (int d = 0; d < dim; d++) {
-			double e = data[i * (size_t)dim + d] - mean[d];
-			var[d] += e * e / (double)n;
-		}
+	gmm_data_moments(data, n, dim, mean, var);
 	for (int j = 0; j < g->k; j++)
 		for (int d = 0; d < dim; d++)
 			g->var[j * dim + d] = fmax(g->var[j * dim + d], fmax(opt->var_share * var[d], 1e-6));

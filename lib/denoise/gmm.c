@@ -87,6 +87,20 @@ static double sqdist(const float *a, const double *b, int dim)
 	return s;
 }
 
+void gmm_data_moments(const float *data, size_t n, int dim, double *mean, double *var)
+{
+	for (int d = 0; d < dim; d++)
+		mean[d] = var[d] = 0;
+	for (size_t i = 0; i < n; i++)
+		for (int d = 0; d < dim; d++)
+			mean[d] += data[i * (size_t)dim + d] / (double)n;
+	for (size_t i = 0; i < n; i++)
+		for (int d = 0; d < dim; d++) {
+			double e = data[i * (size_t)dim + d] - mean[d];
+			var[d] += e * e / (double)n;
+		}
+}
+
 void gmm_train(struct gmm *g, const float *data, size_t n, int dim, int k,
                int iters, double var_floor, unsigned long seed)
 {
@@ -123,14 +137,7 @@ void gmm_train(struct gmm *g, const float *data, size_t n, int dim, int k,
 	free(best);
 	/* global variance as the start for every component */
 	double *gmean = xcalloc((size_t)dim, sizeof(double)), *gvar = xcalloc((size_t)dim, sizeof(double));
-	for (size_t i = 0; i < n; i++)
-		for (int d = 0; d < dim; d++)
-			gmean[d] += data[i * (size_t)dim + d] / (double)n;
-	for (size_t i = 0; i < n; i++)
-		for (int d = 0; d < dim; d++) {
-			double e = data[i * (size_t)dim + d] - gmean[d];
-			gvar[d] += e * e / (double)n;
-		}
+	gmm_data_moments(data, n, dim, gmean, gvar);
 	for (int j = 0; j < k; j++) {
 		g->weight[j] = 1.0 / k;
 		for (int d = 0; d < dim; d++)

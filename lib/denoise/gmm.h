@@ -33,6 +33,9 @@ struct gmm {
  * with iters EM iterations; var_floor is the smallest variance allowed. */
 void gmm_train(struct gmm *g, const float *data, size_t n, int dim, int k,
                int iters, double var_floor, unsigned long seed);
+/* The mean and (biased) variance of each of the dim values over n vectors,
+ * into mean[dim] and var[dim]: the global statistics a GMM starts from. */
+void gmm_data_moments(const float *data, size_t n, int dim, double *mean, double *var);
 /* Average log-likelihood per vector of data under g. */
 double gmm_avg_loglik(const struct gmm *g, const float *data, size_t n);
 /* log p(x) under g; post (k values, may be NULL) receives the posteriors. */
