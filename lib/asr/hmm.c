@@ -624,24 +624,31 @@ float hmm_log_sum(const float *v, int n)
 }
 #define log_sum hmm_log_sum
 
+/* Gaussian g (log N in val[g]) into the list top/tv of k <= N, best
+ * first (an equal one after those already there); returns the new k. */
+static int top_insert(int *top, float *tv, int k, int N, int g, const float *val)
+{
+	float v = val[g];
+	if (k == N && !(v > tv[N - 1]))
+		return k;
+	int j = k < N ? k++ : N - 1;
+	for (; j > 0 && v > tv[j - 1]; j--) {
+		tv[j] = tv[j - 1];
+		top[j] = top[j - 1];
+	}
+	tv[j] = v;
+	top[j] = g;
+	return k;
+}
+
 /* The positions of the k <= N largest of val[0..n) (ties: the earlier
  * first), largest first, into top; returns k. */
 static int top_positions(const float *val, int n, int N, int *top)
 {
 	float tv[HMM_TMIX_MAX];
 	int k = 0;
-	for (int i = 0; i < n; i++) {
-		float v = val[i];
-		if (k == N && !(v > tv[N - 1]))
-			continue;
-		int j = k < N ? k++ : N - 1;
-		for (; j > 0 && v > tv[j - 1]; j--) {
-			tv[j] = tv[j - 1];
-			top[j] = top[j - 1];
-		}
-		tv[j] = v;
-		top[j] = i;
-	}
+	for (int i = 0; i < n; i++)
+		k = top_insert(top, tv, k, N, i, val);
 	return k;
 }
 
@@ -816,22 +823,6 @@ static float scorer_mixture(struct hmm_scorer *sc, int state, const struct hmm_s
 	return log_sum(v, n);
 }
 
-/* Gaussian g (log N in val[g]) into the list top/tv of k <= N, best
- * first (an equal one after those already there); returns the new k. */
-static int top_insert(int *top, float *tv, int k, int N, int g, const float *val)
-{
-	float v = val[g];
-	if (k == N && !(v > tv[N - 1]))
-		return k;
-	int j = k < N ? k++ : N - 1;
-	for (; j > 0 && v > tv[j - 1]; j--) {
-		tv[j] = tv[j - 1];
-		top[j] = top[j - 1];
-	}
-	tv[j] = v;
-	top[j] = g;
-	return k;
-}
 
 /* Codebook c's likeliest gaussians for the current frame into the
  * scorer's top list, as Julius 4.6 finds them (its default build's
