@@ -455,16 +455,26 @@ static void adapt_winner(struct job *j, const struct mllr_options *opt, char *no
 
 /* The winner decoded again with its silence and pause models fitted to
  * the take's noise (noiseadapt.h), opt->rounds times, each round's noise
- * frames from the previous round's alignment.  The job keeps the original
- * model and features: MLLR (--adapt), if asked, adapts the original from
- * the noise-adapted segmentation.  Writes what was done into note. */
+ * frames from the previous round's alignment.  A round whose noise frames
+ * are those of the round before it would fit the same model and decode
+ * the same alignment again (accepted, as it changes nothing): it and the
+ * rounds after it are counted as done without decoding.  The job keeps
+ * the original model and features: MLLR (--adapt), if asked, adapts the
+ * original from the noise-adapted segmentation.  Writes what was done
+ * into note. */
 static void noise_adapt_winner(struct job *j, const struct noise_adapt_options *opt, char *note, size_t note_size)
 {
 	int done = 0;
-	size_t frames = 0;
+	size_t frames = 0, nframes = j->feat.nframes;
+	bool *mark = xmalloc(nframes ? nframes : 1), *fitted = xmalloc(nframes ? nframes : 1);
 	for (int it = 0; it < opt->rounds; it++) {
 		struct noise_model nm;
-		if (!noise_adapt_model(j->set, j->feat.data, j->energy, j->feat.nframes, &j->res, opt, &nm))
+		noise_adapt_frames(j->set, j->energy, nframes, &j->res, opt, mark);
+		if (done > 0 && memcmp(mark, fitted, nframes) == 0) {
+			done = opt->rounds;
+			break;
+		}
+		if (!noise_adapt_model(j->set, j->feat.data, j->energy, nframes, mark, opt, &nm))
 			break;
 		struct job again = *j;
 		again.set = &nm.set;
@@ -472,7 +482,7 @@ static void noise_adapt_winner(struct job *j, const struct noise_adapt_options *
 			again.feat.data = nm.frames;
 		memset(&again.res, 0, sizeof again.res);
 		run_job(&again);
-		size_t fitted = nm.noise_frames;
+		size_t fitted_frames = nm.noise_frames;
 		noise_model_free(&nm);
 		if (again.res.fallback || !noise_adapt_plausible(j->set, j->energy, j->feat.nframes, &j->res, &again.res)) {
 			align_result_free(&again.res);
@@ -480,9 +490,12 @@ static void noise_adapt_winner(struct job *j, const struct noise_adapt_options *
 		}
 		align_result_free(&j->res);
 		j->res = again.res;
-		frames = fitted;
+		frames = fitted_frames;
+		memcpy(fitted, mark, nframes);
 		done++;
 	}
+	free(mark);
+	free(fitted);
 	snprintf(note, note_size, "noise_adapt=silence+energy rounds=%d frames=%zu components=%d weight=%.2f energy=%.2f",
 	         done, frames, opt->components, opt->weight, opt->energy_weight);
 }

@@ -338,9 +338,14 @@ static float *with_energy(const float *frames, const float *energy, size_t nfram
 	return x;
 }
 
+size_t noise_adapt_frames(const struct hmm_set *set, const float *energy, size_t nframes,
+                          const struct align_result *r, const struct noise_adapt_options *opt, bool *mark)
+{
+	return nframes ? noise_frames(set, energy, nframes, r, opt, mark) : 0;
+}
+
 bool noise_adapt_model(const struct hmm_set *set, const float *frames, const float *energy, size_t nframes,
-                       const struct align_result *r, const struct noise_adapt_options *opt,
-                       struct noise_model *out)
+                       const bool *mark, const struct noise_adapt_options *opt, struct noise_model *out)
 {
 	if (!noise_adapt_supported(set) || nframes == 0 || set->dim > NOISE_ADAPT_MAX_DIM)
 		return false;
@@ -349,18 +354,16 @@ bool noise_adapt_model(const struct hmm_set *set, const float *frames, const flo
 		any |= hmm_find(set, *n) >= 0;
 	if (!any)
 		return false;
-	bool *mark = xmalloc(sizeof(bool) * nframes);
-	size_t n = noise_frames(set, energy, nframes, r, opt, mark);
-	if (n < (size_t)(opt->min_frames > 1 ? opt->min_frames : 1)) {
-		free(mark);
+	size_t n = 0;
+	for (size_t t = 0; t < nframes; t++)
+		n += mark[t];
+	if (n < (size_t)(opt->min_frames > 1 ? opt->min_frames : 1))
 		return false;
-	}
 	struct gmm g;
 	fit_noise(frames, nframes, set->dim, mark, n, opt, &g);
 	struct energy_classes ec;
 	energy_gaussian(energy, nframes, mark, false, &ec.mean[0], &ec.var[0]);
 	energy_gaussian(energy, nframes, mark, true, &ec.mean[1], &ec.var[1]);
-	free(mark);
 	memset(out, 0, sizeof *out);
 	build_copy(set, &g, &ec, opt, out);
 	out->frames = opt->energy_weight > 0 ? with_energy(frames, energy, nframes, set->dim) : NULL;

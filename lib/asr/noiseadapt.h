@@ -103,13 +103,19 @@ struct noise_model {
 
 /* Whether set can be adapted (its states are Gaussian mixtures of its own). */
 bool noise_adapt_supported(const struct hmm_set *set);
-/* Steps 1-4 from a pass's result r over nframes frames of set->dim values
- * and their log energies (energy: one a frame):
+/* Step 1 from a pass's result r over nframes frames and their log
+ * energies (energy: one a frame): mark[t] for the take's noise frames;
+ * returns how many.  The model steps 2-4 fit is a function of mark alone
+ * (with the same frames, energies and options): a round whose noise frames
+ * are the last round's decodes the same model again. */
+size_t noise_adapt_frames(const struct hmm_set *set, const float *energy, size_t nframes,
+                          const struct align_result *r, const struct noise_adapt_options *opt, bool *mark);
+/* Steps 2-4 from the noise frames mark (noise_adapt_frames) of nframes
+ * frames of set->dim values and their log energies:
  * fills *out and returns true, or returns false (out untouched) when the
  * take has fewer than opt->min_frames noise frames or set has no silence. */
 bool noise_adapt_model(const struct hmm_set *set, const float *frames, const float *energy, size_t nframes,
-                       const struct align_result *r, const struct noise_adapt_options *opt,
-                       struct noise_model *out);
+                       const bool *mark, const struct noise_adapt_options *opt, struct noise_model *out);
 void noise_model_free(struct noise_model *m);
 /* Whether a round's result `after` may replace `before`: false when the
  * frames it newly labels as silence or pause (more than
