@@ -496,6 +496,72 @@ static unsigned block_bounded_avx2(const struct hmm_set *set, size_t b, const fl
 	memcpy(out, &acc, sizeof acc);
 	return (unsigned)_mm256_movemask_ps((__m256)over);
 }
+/* block_bounded_avx2 without the gconst over the blocks bs[0..n), four
+ * side by side: the dimensions outer, so that each dimension's x and th
+ * are broadcast once for four blocks, and a group of four stops (every
+ * HMM_GROUP_CHECK dimensions) when all its lanes are over.  Per lane the
+ * same operations in the same order as block_bounded_avx2; block b's
+ * numbers into cache + b*HMM_BLOCK and its lanes over into pruned[b]
+ * (0xff: all of them, its numbers not written, as when it stops alone). */
+#define HMM_GROUP_CHECK 4
+__attribute__((target("avx2")))
+static void blocks_bounded_avx2(const struct hmm_set *set, const size_t *bs, size_t n, const float *x,
+                                const float *th, unsigned char *pruned, float *cache)
+{
+	size_t d = (size_t)set->dim, k = 0;
+	const size_t stride = d * HMM_BLOCK;
+	for (; k + 4 <= n; k += 4) {
+		const float *m0 = set->bmean + bs[k] * stride, *v0 = set->bivar + bs[k] * stride;
+		const float *m1 = set->bmean + bs[k + 1] * stride, *v1 = set->bivar + bs[k + 1] * stride;
+		const float *m2 = set->bmean + bs[k + 2] * stride, *v2 = set->bivar + bs[k + 2] * stride;
+		const float *m3 = set->bmean + bs[k + 3] * stride, *v3 = set->bivar + bs[k + 3] * stride;
+		vec8 a0 = { 0 }, a1 = { 0 }, a2 = { 0 }, a3 = { 0 };
+		ivec8 o0 = { 0 }, o1 = { 0 }, o2 = { 0 }, o3 = { 0 };
+		bool stopped = false;
+		for (size_t i = 0; i < d && !stopped; i += HMM_GROUP_CHECK) {
+			size_t end = i + HMM_GROUP_CHECK < d ? i + HMM_GROUP_CHECK : d;
+			for (size_t j = i; j < end; j++) {
+				vec8 xj = _mm256_set1_ps(x[j]), tj = _mm256_set1_ps(th[j]), m, v, t;
+				size_t at = j * HMM_BLOCK;
+				memcpy(&m, m0 + at, sizeof m);
+				memcpy(&v, v0 + at, sizeof v);
+				t = xj - m;
+				a0 += t * t * v;
+				o0 |= a0 > tj;
+				memcpy(&m, m1 + at, sizeof m);
+				memcpy(&v, v1 + at, sizeof v);
+				t = xj - m;
+				a1 += t * t * v;
+				o1 |= a1 > tj;
+				memcpy(&m, m2 + at, sizeof m);
+				memcpy(&v, v2 + at, sizeof v);
+				t = xj - m;
+				a2 += t * t * v;
+				o2 |= a2 > tj;
+				memcpy(&m, m3 + at, sizeof m);
+				memcpy(&v, v3 + at, sizeof v);
+				t = xj - m;
+				a3 += t * t * v;
+				o3 |= a3 > tj;
+			}
+			stopped = _mm256_testc_si256((__m256i)(o0 & o1 & o2 & o3), _mm256_set1_epi32(-1));
+		}
+		const vec8 *acc[4] = { &a0, &a1, &a2, &a3 };
+		const ivec8 *over[4] = { &o0, &o1, &o2, &o3 };
+		for (int q = 0; q < 4; q++) {
+			size_t b = bs[k + (size_t)q];
+			pruned[b] = stopped ? 0xff : (unsigned char)_mm256_movemask_ps((__m256)*over[q]);
+			if (pruned[b] == 0xff)
+				continue;
+			vec8 g, r;
+			memcpy(&g, set->gconst + b * HMM_BLOCK, sizeof g);
+			r = -0.5f * (g + *acc[q]);
+			memcpy(cache + b * HMM_BLOCK, &r, sizeof r);
+		}
+	}
+	for (; k < n; k++)
+		pruned[bs[k]] = (unsigned char)block_bounded_avx2(set, bs[k], x, th, false, cache + bs[k] * HMM_BLOCK);
+}
 static bool have_avx2;
 __attribute__((constructor)) static void hmm_cpu_init(void) { have_avx2 = cpu_has_avx2(); }
 #endif
@@ -824,6 +890,51 @@ static float scorer_mixture(struct hmm_scorer *sc, int state, const struct hmm_s
 }
 
 
+/* Julius' gprune_beam thresholds for frame x from the frame before's list
+ * last[0..nlast): th[d] = the largest running sum (x - mean)^2 / variance
+ * over dimensions 0..d of those gaussians, plus HMM_TMIX_BEAM (each sum
+ * formed in dimension order, the largest taken in list order from 0);
+ * INFINITY without a list. */
+static void julius_thresholds(const struct hmm_set *set, const float *restrict x, const int *last, int nlast,
+                              float *restrict th)
+{
+	size_t dim = (size_t)set->dim;
+	if (nlast == 0) {
+		for (size_t d = 0; d < dim; d++)
+			th[d] = INFINITY;
+		return;
+	}
+	const float *m[HMM_TMIX_MAX], *iv[HMM_TMIX_MAX];
+	float acc[HMM_TMIX_MAX];
+	for (int i = 0; i < nlast; i++) {
+		size_t g = (size_t)last[i], at = g / HMM_BLOCK * dim * HMM_BLOCK + g % HMM_BLOCK;
+		m[i] = set->bmean + at;
+		iv[i] = set->bivar + at;
+		acc[i] = 0;
+	}
+	if (nlast == 2) {   /* the default tmix: two chains side by side, in registers */
+		float acc0 = 0, acc1 = 0;
+		for (size_t d = 0; d < dim; d++) {
+			float x0 = x[d] - m[0][d * HMM_BLOCK], x1 = x[d] - m[1][d * HMM_BLOCK], mx = 0;
+			acc0 += x0 * x0 * iv[0][d * HMM_BLOCK];
+			acc1 += x1 * x1 * iv[1][d * HMM_BLOCK];
+			mx = mx < acc0 ? acc0 : mx;
+			mx = mx < acc1 ? acc1 : mx;
+			th[d] = mx + HMM_TMIX_BEAM;
+		}
+		return;
+	}
+	for (size_t d = 0; d < dim; d++) {
+		float mx = 0;
+		for (int i = 0; i < nlast; i++) {
+			float v = x[d] - m[i][d * HMM_BLOCK];
+			acc[i] += v * v * iv[i][d * HMM_BLOCK];
+			mx = mx < acc[i] ? acc[i] : mx;
+		}
+		th[d] = mx + HMM_TMIX_BEAM;
+	}
+}
+
 /* Codebook c's likeliest gaussians for the current frame into the
  * scorer's top list, as Julius 4.6 finds them (its default build's
  * gprune_beam, then the tmix best): when the codebook's list of the frame
@@ -836,28 +947,21 @@ static void codebook_top_julius(struct hmm_scorer *sc, int c)
 {
 	const struct hmm_set *set = sc->set;
 	int N = sc->tmix, *top = sc->ctop + (size_t)c * HMM_TMIX_MAX, nlast = 0, last[HMM_TMIX_MAX];
-	size_t dim = (size_t)set->dim;
 	float *th = sc->tmp, tv[HMM_TMIX_MAX];
 	if (sc->frame > 0 && sc->cstamp[c] == sc->frame - 1)
 		nlast = sc->ctop_n[c];
 	memcpy(last, top, sizeof(int) * (size_t)nlast);
-	for (size_t d = 0; d < dim; d++)
-		th[d] = nlast ? 0 : INFINITY;
-	for (int i = 0; i < nlast; i++) {
-		size_t g = (size_t)last[i], at = g / HMM_BLOCK * dim * HMM_BLOCK + g % HMM_BLOCK;
-		float acc = 0;
-		for (size_t d = 0; d < dim; d++) {
-			float x = sc->x[d] - set->bmean[at + d * HMM_BLOCK];
-			acc += x * x * set->bivar[at + d * HMM_BLOCK];
-			if (th[d] < acc) th[d] = acc;
+	julius_thresholds(set, sc->x, last, nlast, th);
+	size_t b0 = set->codebook_block_at[c], b1 = set->codebook_block_at[c + 1];
+#ifdef HMM_AVX2
+	if (have_avx2)
+		blocks_bounded_avx2(set, set->codebook_block + b0, b1 - b0, sc->x, th, sc->bpruned, sc->gcache);
+	else
+#endif
+		for (size_t kb = b0; kb < b1; kb++) {
+			size_t b = set->codebook_block[kb];
+			sc->bpruned[b] = (uint8_t)block_bounded(set, b, sc->x, th, false, sc->gcache + b * HMM_BLOCK);
 		}
-	}
-	for (size_t d = 0; d < dim && nlast; d++)
-		th[d] += HMM_TMIX_BEAM;
-	for (size_t kb = set->codebook_block_at[c]; kb < set->codebook_block_at[c + 1]; kb++) {
-		size_t b = set->codebook_block[kb];
-		sc->bpruned[b] = (uint8_t)block_bounded_any(set, b, sc->x, th, false, sc->gcache + b * HMM_BLOCK);
-	}
 	/* the candidates, best first: the frame before's list is never dropped */
 	int k = 0;
 	for (int i = 0; i < nlast; i++) {
