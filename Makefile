@@ -89,7 +89,9 @@ BENCH_TOOLS := $(BENCH_SRC:scripts/%.c=$(BUILD)/bench/%)
 # .binhmm and logicalTri (the triphone model: 2-5 ms instead of ~35).  Made
 # with the programs and by `make models`; build outputs, not committed.
 SEGKIT := acoustic-models/julius-segkit
-MODEL_IMAGES := $(SEGKIT)/hmmdefs_ptm_gid.ifhmm $(SEGKIT)/hmmdefs_monof_mix16_gid.ifhmm
+# Free mode's grammar compiled the same way (lib/asr/grammarimage.h): mapped
+# instead of parsing acoustic-models/mora-bigram.txt and building it.
+MODEL_IMAGES := $(SEGKIT)/hmmdefs_ptm_gid.ifhmm $(SEGKIT)/hmmdefs_monof_mix16_gid.ifhmm acoustic-models/mora-bigram.ifgram
 
 .PHONY: all check bench bench-tools install models characters contact-sheets booth-screenshot clean gmm bigram fuzz fuzzers
 # keep the programs' object files: make would delete them as intermediates,
@@ -100,6 +102,8 @@ all: $(PROGS) $(SCRIPT_PROGS) $(UNITS) $(MKCHAR) $(IMAGEIO_PLUGIN) $(MODEL_IMAGE
 $(SEGKIT)/hmmdefs_ptm_gid.ifhmm: $(SEGKIT)/logicalTri
 $(SEGKIT)/%.ifhmm: $(SEGKIT)/%.binhmm $(BIN)/iface-mkmodel
 	$(BIN)/iface-mkmodel -o $@ $<
+acoustic-models/%.ifgram: acoustic-models/%.txt $(BIN)/iface-mkmodel
+	$(BIN)/iface-mkmodel -o $@ $<
 
 $(SCRIPT_PROGS): $(BIN)/%: scripts/% Makefile
 	@mkdir -p $(@D)
@@ -107,6 +111,12 @@ $(SCRIPT_PROGS): $(BIN)/%: scripts/% Makefile
 
 $(BUILD)/lib/util/cli.o: ALL_CFLAGS += -DIFACE_VERSION='"$(VERSION)"'
 $(BUILD)/lib/util/cli.o: Makefile
+
+# The grammar builder's id (lib/asr/phonegrammar.h): a hash of its source,
+# recorded in every compiled grammar, so that an image made by another
+# version of the builder is refused instead of read as this one's.
+GRAMMAR_BUILDER_ID := 0x$(shell cat lib/asr/phonegrammar.c lib/asr/phonegrammar.h | sha256sum | cut -c1-16)ULL
+$(BUILD)/lib/asr/phonegrammar.o: ALL_CFLAGS += -DPHONEGRAMMAR_BUILDER_ID=$(GRAMMAR_BUILDER_ID)
 
 $(BUILD)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
@@ -197,6 +207,7 @@ $(FUZZ_BUILD)/lib/%.o: lib/%.c
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -c -o $@ $<
 
 $(FUZZ_BUILD)/lib/util/cli.o: FUZZ_CFLAGS += -DIFACE_VERSION='"$(VERSION)"'
+$(FUZZ_BUILD)/lib/asr/phonegrammar.o: FUZZ_CFLAGS += -DPHONEGRAMMAR_BUILDER_ID=$(GRAMMAR_BUILDER_ID)
 
 $(FUZZ_BUILD)/harness/%.o: tests/fuzz/%.c
 	@mkdir -p $(@D)

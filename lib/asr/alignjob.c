@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "asr/acmodel.h"
+#include "asr/grammarimage.h"
 #include "audio/audio.h"
 #include "text/cmudict.h"
 #include "util/cli.h"
@@ -290,12 +291,7 @@ static void free_grammar(struct align_request *req, struct phone_grammar *g)
 		return;
 	}
 	char *installed = req->bigram ? NULL : data_path_or_die(DEFAULT_BIGRAM);
-	const char *path = installed ? installed : req->bigram;
-	struct phone_counts pc;
-	phone_counts_read(&pc, path);
-	const char *slash = strrchr(path, '/');
-	phone_grammar_build(g, &pc, slash ? slash + 1 : path);
-	phone_counts_free(&pc);
+	grammarimage_load(g, installed ? installed : req->bigram);   /* its compiled image when there is one */
 	free(installed);
 }
 

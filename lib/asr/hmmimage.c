@@ -2,20 +2,18 @@
 #include "asr/hmmimage.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <stdio.h>
-#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
-#include <xxhash.h>
 
 #include "util/die.h"
+#include "util/imagefile.h"
 #include "util/mapfile.h"
 #include "util/output.h"
-#include "util/path.h"
 
 #define IMAGE_MAGIC "IFACEHMM"
 #define IMAGE_VERSION 2   /* 2: the hashes are XXH3-64 (libxxhash) */
-#define IMAGE_BYTE_ORDER 0x01020304u
 #define IMAGE_ALIGN 64
 #define NO_NAME 0xffffffffu
 
@@ -29,13 +27,6 @@ static const char *const sec_name[NSEC] = {
 	"codebooks", "codebook gaussians", "codebook blocks", "codebook block list", "codebook flags",
 	"state blocks", "state block list", "transitions", "transition values", "HMMs", "HMM states",
 	"logical names", "names",
-};
-
-struct image_source {
-	uint64_t size, hash;
-	int64_t mtime_sec, mtime_nsec;   /* when it was compiled: the same size and time need no hash */
-	uint32_t name;       /* pool offset of its name (relative to the image's folder when beside it) */
-	uint32_t pad;
 };
 
 struct image_header {
@@ -63,22 +54,9 @@ struct image_trans { uint32_t name; int32_t n; uint32_t p_at, pad; };
 struct image_model { uint32_t name; int32_t n; uint32_t state_at; int32_t trans; };
 struct image_logical { uint32_t name; int32_t model; };
 
-uint64_t hmmimage_hash(const void *data, size_t n)
-{
-	return XXH3_64bits(data, n);
-}
-
 bool hmmimage_sniff(const char *path) { return file_has_magic(path, IMAGE_MAGIC, 8); }
 
-char *hmmimage_path_for(const char *model_path)
-{
-	const char *slash = strrchr(model_path, '/'), *dot = strrchr(model_path, '.');
-	size_t stem = dot && (!slash || dot > slash + 1) ? (size_t)(dot - model_path) : strlen(model_path);
-	char *out = xmalloc(stem + sizeof HMMIMAGE_SUFFIX);
-	memcpy(out, model_path, stem);
-	memcpy(out + stem, HMMIMAGE_SUFFIX, sizeof HMMIMAGE_SUFFIX);
-	return out;
-}
+char *hmmimage_path_for(const char *model_path) { return image_path_beside(model_path, HMMIMAGE_SUFFIX); }
 
 /* ---- writing ---- */
 
@@ -111,23 +89,9 @@ static void source_of(struct image_source *src, struct pool *pool, const char *p
 	src->name = NO_NAME;
 	if (!path)
 		return;
-	struct mapfile m;
-	if (!mapfile_open(&m, path))
-		die_input(path, 0, "cannot read: %s", strerror(errno));
-	src->size = m.size;
-	src->hash = hmmimage_hash(m.data, m.size);
-	mapfile_close(&m);
-	struct stat st;
-	if (stat(path, &st) == 0) {
-		src->mtime_sec = (int64_t)st.st_mtim.tv_sec;
-		src->mtime_nsec = (int64_t)st.st_mtim.tv_nsec;
-	}
-	/* beside the image: its base name, else as given */
-	char *dir_src = path_dirname(path), *dir_out = path_dirname(out);
-	const char *slash = strrchr(path, '/');
-	src->name = pool_add(pool, strcmp(dir_src, dir_out) == 0 ? (slash ? slash + 1 : path) : path);
-	free(dir_src);
-	free(dir_out);
+	char *name = image_source_record(src, path, out);
+	src->name = pool_add(pool, name);
+	free(name);
 }
 
 static int cmp_logical_names(const void *a, const void *b, void *pool)
@@ -243,10 +207,10 @@ void hmmimage_write(const struct hmm_set *set, const char *model_path, const cha
 			memcpy(img + h.sec_off[k], sec[k].data, sec[k].len);
 	size_t hsize = (size_t)h.sec_off[0];
 	size_t tab = (size_t)h.sec_off[SEC_STATE];
-	h.param_hash = hmmimage_hash(img + hsize, tab - hsize);
-	h.table_hash = hmmimage_hash(img + tab, total - tab);
+	h.param_hash = image_hash(img + hsize, tab - hsize);
+	h.table_hash = image_hash(img + tab, total - tab);
 	h.header_hash = 0;
-	h.header_hash = hmmimage_hash(&h, sizeof h);
+	h.header_hash = image_hash(&h, sizeof h);
 	memcpy(img, &h, sizeof h);
 	write_file_atomic(out, img, total);
 	free(img);
@@ -257,18 +221,15 @@ void hmmimage_write(const struct hmm_set *set, const char *model_path, const cha
 
 /* ---- reading ---- */
 
-static _Noreturn void bad_image(const char *path, const char *why)
-{
-	die_input(path, 0, "corrupt or truncated model image (%s): run 'make models' or iface-mkmodel again", why);
-}
+static _Noreturn void bad_image(const char *path, const char *why) { image_bad(path, "model", why); }
 
 /* Section k as n entries of elem bytes (the length must be that). */
 static const void *section(const struct image_header *h, const struct mapfile *m, const char *path, int k, size_t n,
                            size_t elem)
 {
-	if (h->sec_off[k] > m->size || h->sec_len[k] > m->size - h->sec_off[k] || h->sec_off[k] % IMAGE_ALIGN)
+	if (!image_section_fits(h->sec_off[k], h->sec_len[k], m->size, IMAGE_ALIGN, 0, 0))
 		bad_image(path, sec_name[k]);
-	if (elem && (n > SIZE_MAX / elem || h->sec_len[k] != n * elem)) {
+	if (!image_section_fits(h->sec_off[k], h->sec_len[k], m->size, IMAGE_ALIGN, n, elem)) {
 		char why[96];
 		snprintf(why, sizeof why, "the %s have the wrong length", sec_name[k]);
 		bad_image(path, why);
@@ -327,31 +288,20 @@ static void check_offsets(const size_t *at, size_t n, size_t total, const char *
 
 void hmmimage_read(struct hmm_set *set, const char *path)
 {
-	struct mapfile *m = xmalloc(sizeof *m);
-	if (!mapfile_open(m, path))
-		die_input(path, 0, "cannot open acoustic model: %s", strerror(errno));
 	struct image_header h;
-	if (m->size < sizeof h || memcmp(m->data, IMAGE_MAGIC, 8) != 0)
-		bad_image(path, "no image header");
-	memcpy(&h, m->data, sizeof h);
-	uint64_t hh = h.header_hash;
-	h.header_hash = 0;
-	if (hmmimage_hash(&h, sizeof h) != hh)
-		bad_image(path, "its header does not match its hash");
-	if (h.version != IMAGE_VERSION)
-		die_input(path, 0, "model image version %u (this iface-align reads version %d): run 'make models' or iface-mkmodel again",
-		          h.version, IMAGE_VERSION);
-	if (h.byte_order != IMAGE_BYTE_ORDER || h.size_of_size_t != sizeof(size_t) || h.size_of_int != sizeof(int)
-	    || h.size_of_bool != sizeof(bool) || h.size_of_float != sizeof(float))
+	struct mapfile *m = image_open(path, "model", IMAGE_MAGIC, IMAGE_VERSION, &h, sizeof h,
+	                               offsetof(struct image_header, header_hash));
+	if (h.size_of_size_t != sizeof(size_t) || h.size_of_int != sizeof(int) || h.size_of_bool != sizeof(bool)
+	    || h.size_of_float != sizeof(float))
 		die_input(path, 0, "the model image was compiled on another kind of machine: compile it here (iface-mkmodel)");
 	size_t hsize = (size_t)h.sec_off[0];
 	uint64_t end = h.sec_off[NSEC - 1] + h.sec_len[NSEC - 1];
 	if (end < h.sec_off[NSEC - 1] || end > m->size)
 		bad_image(path, "the file ends before its last section: truncated");
 	size_t tab = (size_t)h.sec_off[SEC_STATE];
-	if (hsize < sizeof h || tab < hsize || tab > m->size || hmmimage_hash(m->data + tab, m->size - tab) != h.table_hash)
+	if (hsize < sizeof h || tab < hsize || tab > m->size || image_hash(m->data + tab, m->size - tab) != h.table_hash)
 		bad_image(path, "its table does not match its hash");
-	if (hmmimage_hash(m->data + hsize, tab - hsize) != h.param_hash)
+	if (image_hash(m->data + hsize, tab - hsize) != h.param_hash)
 		bad_image(path, "its gaussians do not match their hash");
 	size_t dim = (size_t)h.dim, gcap = (size_t)h.gauss_cap;
 	if (h.dim <= 0 || h.dim > 1024 || gcap % HMM_BLOCK || h.ngauss > gcap || h.tmix < 0 || h.tmix > HMM_TMIX_MAX
@@ -463,36 +413,10 @@ void hmmimage_read(struct hmm_set *set, const char *path)
 	set->nlogical = nl;
 }
 
-/* How source k recorded in the image compares with the file at full: 0
- * the same, 1 another file, -1 unreadable (errno set).  Without thorough,
- * a file of the recorded size and modification time is taken as the same
- * (no hash: start-up stays short); otherwise its bytes are hashed. */
-static int source_differs(const struct image_source *src, const char *full, bool thorough)
-{
-	struct stat st;
-	if (stat(full, &st) != 0)
-		return -1;
-	if ((uint64_t)st.st_size != src->size)
-		return 1;
-	if (!thorough && (int64_t)st.st_mtim.tv_sec == src->mtime_sec && (int64_t)st.st_mtim.tv_nsec == src->mtime_nsec)
-		return 0;
-	struct mapfile mf;
-	if (!mapfile_open(&mf, full))
-		return -1;
-	int differs = hmmimage_hash(mf.data, mf.size) != src->hash;
-	mapfile_close(&mf);
-	return differs;
-}
-
 /* Source k's recorded name, as a path from here (beside the image or as recorded). */
 static char *source_path(const struct hmm_set *set, const struct image_source *src, const char *image_path)
 {
-	const char *name = set->ltab_pool + src->name;
-	if (name[0] == '/')
-		return xstrdup(name);
-	char *dir = path_dirname(image_path), *full = path_join(dir, name);
-	free(dir);
-	return full;
+	return image_source_path(set->ltab_pool + src->name, image_path);
 }
 
 static const char *const source_kind[2] = { "model", "logical list" };
@@ -521,7 +445,7 @@ void hmmimage_verify_sources(const struct hmm_set *set, const char *path, const 
 		if (src->name == NO_NAME)
 			continue;
 		char *full = source_path(set, src, path);
-		int d = source_differs(src, full, false);
+		int d = image_source_differs(src, full, false);
 		if (d > 0)
 			die_input(path, 0, "this model image was compiled from another %s than %s: run 'make models' or iface-mkmodel again",
 			          source_kind[k], full);
@@ -540,7 +464,7 @@ bool hmmimage_check(const char *path, char *msg, size_t msg_size)
 		if (src->name == NO_NAME)
 			continue;
 		char *full = source_path(&set, src, path);
-		int d = source_differs(src, full, true);
+		int d = image_source_differs(src, full, true);
 		if (d < 0)
 			snprintf(msg, msg_size, "%s: its %s %s cannot be read (%s)", path, source_kind[k], full, strerror(errno));
 		else if (d > 0)

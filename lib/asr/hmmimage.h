@@ -55,9 +55,5 @@ char *hmmimage_path_for(const char *model_path);
  * records) are still the files it was compiled from: true, or false with
  * why in msg (one line). */
 bool hmmimage_check(const char *path, char *msg, size_t msg_size);
-/* The 64-bit hash of the images and their sources' bytes: XXH3-64 of
- * libxxhash (the field's fast non-cryptographic hash, vectorised).
- * Detects damage, not tampering. */
-uint64_t hmmimage_hash(const void *data, size_t n);
 
 #endif

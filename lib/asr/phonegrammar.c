@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "util/die.h"
+#include "util/mapfile.h"
 #include "util/textin.h"
 
 #define SMOOTH 0.5
@@ -236,7 +237,7 @@ static int cmp_unsigned(const void *a, const void *b)
 
 void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment, double min_tri)
 {
-	fprintf(out, "# iface-mora-bigram 1\n%s", comment);
+	fprintf(out, MORA_BIGRAM_MAGIC "\n%s", comment);
 	for (int i = 0; i <= pc->n; i++)
 		for (int j = 0; j <= pc->n; j++)
 			if (C(pc, i, j) > 0)
@@ -298,8 +299,8 @@ void phone_counts_read(struct phone_counts *pc, const char *path)
 	bool header = false;
 	while ((line = textin_next(&in))) {
 		if (!header) {
-			if (strcmp(line, "# iface-mora-bigram 1") != 0)
-				die_input(in.name, in.line, "not a mora bigram (no '# iface-mora-bigram 1' header)");
+			if (strcmp(line, MORA_BIGRAM_MAGIC) != 0)
+				die_input(in.name, in.line, "not a mora bigram (no '" MORA_BIGRAM_MAGIC "' header)");
 			header = true;
 			continue;
 		}
@@ -416,6 +417,8 @@ static void build_trigram(struct phone_grammar *g, const struct phone_counts *pc
 	free(keys);
 	free(to);
 	g->trigram = npair > 0;
+	g->npairs = (int)npair;
+	g->ntri = nt;
 }
 
 void phone_grammar_row(const struct phone_grammar *g, int w, int u, float *row)
@@ -508,8 +511,19 @@ void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *pc,
 	free(from);
 }
 
+#ifndef PHONEGRAMMAR_BUILDER_ID
+#error "PHONEGRAMMAR_BUILDER_ID comes from the Makefile (a hash of this file and phonegrammar.h)"
+#endif
+unsigned long long phone_grammar_builder_id(void) { return PHONEGRAMMAR_BUILDER_ID; }
+
 void phone_grammar_free(struct phone_grammar *g)
 {
+	if (g->image) {   /* its arrays lie in the image */
+		mapfile_close(g->image);
+		free(g->image);
+		memset(g, 0, sizeof *g);
+		return;
+	}
 	free(g->units);
 	free(g->logp);
 	free(g->pair);

@@ -46,6 +46,8 @@
 
 #include "text/pron.h"
 
+struct mapfile;
+
 enum syl_state { SYL_START, SYL_BOUND, SYL_ONSET, SYL_NUCLEUS, SYL_CODA_N, SYL_CODA_Q, SYL_PAUSE, SYL_END, SYL_NSTATES };
 enum syl_class { SYLC_CONS, SYLC_VOWEL, SYLC_N, SYLC_Q, SYLC_SILB, SYLC_SILE, SYLC_PAUSE, SYLC_NCLASSES };
 
@@ -88,6 +90,8 @@ void phone_counts_scale(struct phone_counts *pc, double f);
 /* Write the counts as a bigram file, with the comment lines given, and
  * the trigrams of weight min_tri or more (none: min_tri = INFINITY). */
 void phone_counts_write(const struct phone_counts *pc, FILE *out, const char *comment, double min_tri);
+/* The first line of a bigram file. */
+#define MORA_BIGRAM_MAGIC "# iface-mora-bigram 1"
 /* Read a bigram file; dies with file:line on a malformed one. */
 void phone_counts_read(struct phone_counts *pc, const char *path);
 
@@ -113,11 +117,20 @@ struct phone_grammar {
 	float *tri_p;                /* their P_in(v | w u) */
 	float *start_p;              /* n: P(v | <w>) (1 for a pause and silE) */
 	float *p2;                   /* n x n: P(next | prev), 0: not allowed */
+	int npairs;                  /* entries of pairs */
+	size_t ntri;                 /* entries of tri_next and tri_p */
+	/* a grammar mapped from a compiled image (grammarimage.h): its arrays
+	 * lie in the image, read-only; NULL when they are its own */
+	struct mapfile *image;
 };
 
 /* Build the grammar, weighted by counts (NULL: uniform over allowed arcs). */
 void phone_grammar_build(struct phone_grammar *g, const struct phone_counts *counts, const char *source);
 void phone_grammar_free(struct phone_grammar *g);
+/* The id of this builder (a hash of phonegrammar.c and .h, given by the
+ * Makefile): a compiled grammar records the id of the builder that made
+ * it, and one made by another is refused (grammarimage.h). */
+unsigned long long phone_grammar_builder_id(void);
 int phone_grammar_index(const struct phone_grammar *g, const char *unit_name);
 /* log P(v | w u) for every v into row (n values, -INFINITY: not allowed):
  * the bigram's row of u when w < 0 or the pair has no trigram.  For a pair

@@ -69,7 +69,7 @@ bool file_has_magic(const char *path, const char *magic, size_t n)
 	FILE *f = fopen(path, "rb");
 	if (!f)
 		return false;
-	char head[16] = { 0 };
+	char head[64] = { 0 };
 	size_t got = n <= sizeof head ? fread(head, 1, n, f) : 0;
 	fclose(f);
 	return n <= sizeof head && got == n && memcmp(head, magic, n) == 0;

@@ -33,18 +33,7 @@ for x in ptm_gid monof_mix16_gid; do
 done
 "$BIN/iface-mkmodel" --check "$m/hmmdefs_ptm_gid.ifhmm" "$m/hmmdefs_monof_mix16_gid.ifhmm"
 
-refused() {  # pattern args...: exit 2, one line on stderr matching pattern, no stdout
-	local pattern=$1 s
-	shift
-	set +e
-	"$@" >"$TMP/out" 2>"$TMP/err"
-	s=$?
-	set -e
-	[ $s = 2 ] || { echo "exit $s, not 2: $*"; cat "$TMP/err"; return 1; }
-	[ ! -s "$TMP/out" ] || { echo "stdout written: $*"; return 1; }
-	[ "$(wc -l <"$TMP/err")" = 1 ] || { echo "not one line: $*"; cat "$TMP/err"; return 1; }
-	grep -q "$pattern" "$TMP/err" || { echo "message: $(cat "$TMP/err")"; return 1; }
-}
+. "$TESTS/align/refused.bash"
 img=$m/hmmdefs_ptm_gid.ifhmm
 size=$(stat -c %s "$img")
 # truncated, at the end and in the header
