@@ -13,8 +13,10 @@ static const char usage[] =
 "\n"
 "Compare the vowel onsets of each estimated phoneme stream EST with its\n"
 "reference REF (any format iface-visemes reads) and print, over all pairs:\n"
-"vowels, matched, correct-% (error in [-125, +45] ms), MAE in ms and the\n"
-"share within 20 ms.\n"
+"vowels, matched, correct-% (error in [-125, +45] ms), MAE in ms, the\n"
+"share within 20 ms, and the paper's accuracy (N-S-D-I)/N over the vowels\n"
+"(a vowel right only in the window) with its substitutions, deletions and\n"
+"insertions.\n"
 "\n"
 "  -d, --detail        also one line per reference vowel: ref est error phone\n"
 "  -o, --output OUT    write to OUT (atomically) instead of stdout\n"
@@ -52,8 +54,9 @@ int main(int argc, char **argv)
 		phonemes_free(&ref);
 		phonemes_free(&est);
 	}
-	fprintf(out.mem, "vowels %zu matched %zu correct %.1f%% mae %.1f ms within20 %.1f%%\n",
-	        st.vowels, st.matched, sync_correct_pct(&st), sync_mae_ms(&st), sync_tight_pct(&st));
+	fprintf(out.mem, "vowels %zu matched %zu correct %.1f%% mae %.1f ms within20 %.1f%% accuracy %.1f%% sub %zu del %zu ins %zu\n",
+	        st.vowels, st.matched, sync_correct_pct(&st), sync_mae_ms(&st), sync_tight_pct(&st),
+	        sync_accuracy_pct(&st), st.subs, st.dels, st.ins);
 	output_commit(&out);
 	return 0;
 }

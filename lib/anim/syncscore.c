@@ -24,6 +24,49 @@ static size_t vowels_of(const struct phone_seq *s, const struct phone **out)
 /* the vowel's quality without length: "o:" and "o" match */
 static bool same_vowel(const struct phone *a, const struct phone *b) { return a->name[0] == b->name[0]; }
 
+static bool in_window(double err_ms)
+{
+	/* times have 3 decimals: a hair of tolerance for binary rounding */
+	return err_ms >= -SYNC_LEAD_MS - 1e-6 && err_ms <= SYNC_LAG_MS + 1e-6;
+}
+
+/* The paper's errors (syncscore.h): a minimum-cost edit alignment of the
+ * vowel sequences, a pair costing 0 when its vowel and onset are right. */
+static void count_errors(const struct phone **r, size_t nr, const struct phone **e, size_t ne, struct sync_stats *acc)
+{
+	size_t W = ne + 1;
+	unsigned *C = xmalloc(sizeof *C * (nr + 1) * W);
+	for (size_t i = 0; i <= nr; i++) C[i * W] = (unsigned)i;
+	for (size_t j = 0; j <= ne; j++) C[j] = (unsigned)j;
+	for (size_t i = 1; i <= nr; i++)
+		for (size_t j = 1; j <= ne; j++) {
+			bool right = same_vowel(r[i - 1], e[j - 1]) && in_window(1000.0 * (e[j - 1]->start - r[i - 1]->start));
+			unsigned best = C[(i - 1) * W + j - 1] + !right;
+			if (C[(i - 1) * W + j] + 1 < best) best = C[(i - 1) * W + j] + 1;
+			if (C[i * W + j - 1] + 1 < best) best = C[i * W + j - 1] + 1;
+			C[i * W + j] = best;
+		}
+	size_t i = nr, j = ne;
+	while (i > 0 || j > 0) {
+		if (i > 0 && j > 0) {
+			bool right = same_vowel(r[i - 1], e[j - 1]) && in_window(1000.0 * (e[j - 1]->start - r[i - 1]->start));
+			if (C[i * W + j] == C[(i - 1) * W + j - 1] + !right) {
+				acc->subs += !right;
+				i--, j--;
+				continue;
+			}
+		}
+		if (i > 0 && C[i * W + j] == C[(i - 1) * W + j] + 1) {
+			acc->dels++;
+			i--;
+		} else {
+			acc->ins++;
+			j--;
+		}
+	}
+	free(C);
+}
+
 void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail)
 {
 	const struct phone **r = xmalloc(sizeof *r * (ref->count + 1)), **e = xmalloc(sizeof *e * (est->count + 1));
@@ -41,8 +84,7 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 			double err = 1000.0 * (e[j]->start - r[i]->start);
 			acc->matched++;
 			acc->sum_abs_ms += fabs(err);
-			/* times have 3 decimals: a hair of tolerance for binary rounding */
-			if (err >= -SYNC_LEAD_MS - 1e-6 && err <= SYNC_LAG_MS + 1e-6) acc->correct++;
+			if (in_window(err)) acc->correct++;
 			if (fabs(err) <= SYNC_TIGHT_MS + 1e-6) acc->tight++;
 			if (detail) fprintf(detail, "%.3f %.3f %+.1f %s\n", r[i]->start, e[j]->start, err, r[i]->name);
 			i++, j++;
@@ -54,6 +96,7 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 		}
 	}
 	acc->vowels += nr;
+	count_errors(r, nr, e, ne, acc);
 	free(L);
 	free(r);
 	free(e);
@@ -61,4 +104,8 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 
 double sync_correct_pct(const struct sync_stats *s) { return s->vowels ? 100.0 * s->correct / s->vowels : 0; }
 double sync_tight_pct(const struct sync_stats *s) { return s->vowels ? 100.0 * s->tight / s->vowels : 0; }
+double sync_accuracy_pct(const struct sync_stats *s)
+{
+	return s->vowels ? 100.0 * ((double)s->vowels - (double)(s->subs + s->dels + s->ins)) / s->vowels : 0;
+}
 double sync_mae_ms(const struct sync_stats *s) { return s->matched ? s->sum_abs_ms / s->matched : 0; }

@@ -11,6 +11,16 @@
  * vowel sequences (so one inserted or missing vowel does not shift all the
  * others); reference vowels without a match count as errors of +-infinity
  * (incorrect, left out of the MAE).
+ *
+ * Also the paper's free-mode measure (§6.1, Tables 5-6: "phone alignment
+ * accuracy by the detection limit", vowels only): (N - I - D - S) / N,
+ * where a reference vowel is right only when it is mapped to an estimated
+ * vowel of the same quality whose onset error is in the window above; any
+ * other mapped pair is a substitution, an unmapped reference vowel a
+ * deletion, an unmapped estimated one an insertion, and the mapping is the
+ * one that maximises the accuracy (a minimum-cost edit alignment, every
+ * error costing 1).  Unlike correct-%, it charges inserted vowels, so it
+ * can be negative.
  */
 #ifndef IFACE_SYNCSCORE_H
 #define IFACE_SYNCSCORE_H
@@ -31,6 +41,7 @@ struct sync_stats {
 	size_t correct;      /* error in [-125, +45] ms */
 	size_t tight;        /* |error| <= 20 ms */
 	double sum_abs_ms;   /* over matched vowels */
+	size_t subs, dels, ins;   /* the paper's errors (above) */
 };
 
 /* a i u e o and the long a: i: u: e: o: (Julius), plus "-" is not one. */
@@ -41,5 +52,7 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 double sync_correct_pct(const struct sync_stats *s);
 double sync_tight_pct(const struct sync_stats *s);
 double sync_mae_ms(const struct sync_stats *s);
+/* The paper's (N - I - D - S) / N in %. */
+double sync_accuracy_pct(const struct sync_stats *s);
 
 #endif
