@@ -38,6 +38,10 @@ static const char usage[] =
 "                       alignment accuracy)\n"
 "  -l, --lookahead N    pf: per band the largest gain of the frame and the\n"
 "                       next N (0-10 frames of 10 ms, default 2; 0 = off)\n"
+"  -x, --mix FRACTION   pf: near speech (where the floor is --speech-floor),\n"
+"                       pass FRACTION of the input unsuppressed: the gain is\n"
+"                       FRACTION + (1 - FRACTION) x the floored gain (0-1,\n"
+"                       default 0; noise-only stretches are not mixed)\n"
 "  -1, --forward-only   pf: one sweep forward in time instead of a forward\n"
 "                       and a backward sweep (per band the larger noise\n"
 "                       estimate of the two; less accurate alignment at 0 dB)\n"
@@ -71,6 +75,7 @@ int main(int argc, char **argv)
 		{ "speech-floor", required_argument, 0, 'F' },
 		{ "seed", required_argument, 0, 's' },
 		{ "lookahead", required_argument, 0, 'l' },
+		{ "mix", required_argument, 0, 'x' },
 		{ "forward-only", no_argument, 0, '1' },
 		{ "known-noise", required_argument, 0, 'N' },
 		{ "estimates", required_argument, 0, 'E' },
@@ -85,7 +90,7 @@ int main(int argc, char **argv)
 	pf_default_options(&pf);
 	logmmse_default_options(&lm);
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:s:1N:E:o:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "m:g:p:w:a:r:f:F:l:x:s:1N:E:o:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'm': method = optarg; break;
 		case 'g': gmm_path = optarg; break;
@@ -97,6 +102,7 @@ int main(int argc, char **argv)
 		case 'F': pf.speech_floor_db = cli_number("--speech-floor", optarg, -80, 0); break;
 		case 's': pf.seed = (unsigned long)cli_integer("--seed", optarg, 0, 4294967295L); break;
 		case 'l': pf.lookahead = (int)cli_integer("--lookahead", optarg, 0, 10); break;
+		case 'x': pf.raw_mix = cli_number("--mix", optarg, 0, 1); break;
 		case '1': pf.smooth = 0; break;
 		case 'N': noise_path = optarg; break;
 		case 'E': estimates_path = optarg; break;

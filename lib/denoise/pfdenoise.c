@@ -31,6 +31,7 @@ void pf_default_options(struct pf_options *o)
 	o->floor_db = -25;
 	o->speech_floor_db = -16;
 	o->lookahead = 2;
+	o->raw_mix = 0;
 	o->smooth = 1;
 	o->seed = 1;
 	o->known_span = PF_KNOWN_SPAN;
@@ -619,8 +620,11 @@ static void pf_run(struct stft_take *k, struct audio_writer *out, const float *n
 		double top = -INFINITY;
 		for (size_t u = t > PF_CONTEXT ? t - PF_CONTEXT : 0; u < T && u <= t + PF_CONTEXT; u++)
 			top = fmax(top, smooth[u]);
-		double mix = fmin(fmax((top - PF_NOISE_SNR) / (PF_SPEECH_SNR - PF_NOISE_SNR), 0), 1);
-		double gmin = pow(10.0, (o->floor_db + mix * (o->speech_floor_db - o->floor_db)) / 20.0);
+		/* presence: 1 near speech, 0 in stretches of noise only */
+		double presence = fmin(fmax((top - PF_NOISE_SNR) / (PF_SPEECH_SNR - PF_NOISE_SNR), 0), 1);
+		double gmin = pow(10.0, (o->floor_db + presence * (o->speech_floor_db - o->floor_db)) / 20.0);
+		/* the share of the input passed on unsuppressed (--mix), near speech */
+		double keep = presence * o->raw_mix;
 		for (int d = 0; d < PF_BANDS; d++) {
 			/* the look-ahead: the largest gain of this frame and the next
 			 * o->lookahead ones.  The gain rises before a vowel's onset
@@ -631,6 +635,7 @@ static void pf_run(struct stft_take *k, struct audio_writer *out, const float *n
 			for (size_t u = t + 1; u < T && u <= t + (size_t)o->lookahead; u++)
 				gain = fmax(gain, wiener_gain(nf, xf, noise_var, u, d));
 			band[d] = fmax(gain, gmin);
+			band[d] = keep + (1 - keep) * band[d];
 		}
 		melbank_to_bins(&mb, band, bins);
 		if (!stft_take_analyze(k, &s, t))

@@ -16,8 +16,9 @@
  * The MMSE clean log-mel estimate x^ and noise estimate n^ give a Wiener gain
  * e^x^ / (e^x^ + e^n^) per band, raised to the largest of the next two
  * frames' (the look-ahead), floored (shallow near speech, deep in long
- * noise-only stretches), spread onto the FFT bins, applied to the STFT and
- * overlap-added.  man/iface-denoise.1 writes the model out in full.
+ * noise-only stretches), optionally mixed with 1 near speech (raw_mix,
+ * --mix: a share of the input passed unsuppressed), spread onto the FFT
+ * bins, applied to the STFT and overlap-added.  man/iface-denoise.1 writes the model out in full.
  */
 #ifndef IFACE_PFDENOISE_H
 #define IFACE_PFDENOISE_H
@@ -43,6 +44,7 @@ struct pf_options {
 	double floor_db;      /* lowest gain (dB) in stretches of noise only, -25 */
 	double speech_floor_db; /* lowest gain (dB) within 1.5 s of speech, -16 */
 	int lookahead;        /* per band the largest gain of the frame and the next N, 2 */
+	double raw_mix;       /* near speech, this fraction of the input passed unsuppressed, 0 */
 	int smooth;           /* 1: forward and backward sweeps (default); 0: forward only */
 	unsigned long seed;   /* random-number seed, 1 */
 	int known_span;       /* known noise: averaged over +-known_span frames, PF_KNOWN_SPAN */
