@@ -504,6 +504,17 @@ static unsigned block_bounded_avx2(const struct hmm_set *set, size_t b, const fl
  * numbers into cache + b*HMM_BLOCK and its lanes over into pruned[b]
  * (0xff: all of them, its numbers not written, as when it stops alone). */
 #define HMM_GROUP_CHECK 4
+/* one dimension of one block: the running sum and the lanes over */
+__attribute__((target("avx2"), always_inline))
+static inline void bounded_step(vec8 *acc, ivec8 *over, const float *m, const float *v, vec8 xj, vec8 tj)
+{
+	vec8 mj, vj, t;
+	memcpy(&mj, m, sizeof mj);
+	memcpy(&vj, v, sizeof vj);
+	t = xj - mj;
+	*acc += t * t * vj;
+	*over |= *acc > tj;
+}
 __attribute__((target("avx2")))
 static void blocks_bounded_avx2(const struct hmm_set *set, const size_t *bs, size_t n, const float *x,
                                 const float *th, unsigned char *pruned, float *cache)
@@ -521,28 +532,12 @@ static void blocks_bounded_avx2(const struct hmm_set *set, const size_t *bs, siz
 		for (size_t i = 0; i < d && !stopped; i += HMM_GROUP_CHECK) {
 			size_t end = i + HMM_GROUP_CHECK < d ? i + HMM_GROUP_CHECK : d;
 			for (size_t j = i; j < end; j++) {
-				vec8 xj = _mm256_set1_ps(x[j]), tj = _mm256_set1_ps(th[j]), m, v, t;
+				vec8 xj = _mm256_set1_ps(x[j]), tj = _mm256_set1_ps(th[j]);
 				size_t at = j * HMM_BLOCK;
-				memcpy(&m, m0 + at, sizeof m);
-				memcpy(&v, v0 + at, sizeof v);
-				t = xj - m;
-				a0 += t * t * v;
-				o0 |= a0 > tj;
-				memcpy(&m, m1 + at, sizeof m);
-				memcpy(&v, v1 + at, sizeof v);
-				t = xj - m;
-				a1 += t * t * v;
-				o1 |= a1 > tj;
-				memcpy(&m, m2 + at, sizeof m);
-				memcpy(&v, v2 + at, sizeof v);
-				t = xj - m;
-				a2 += t * t * v;
-				o2 |= a2 > tj;
-				memcpy(&m, m3 + at, sizeof m);
-				memcpy(&v, v3 + at, sizeof v);
-				t = xj - m;
-				a3 += t * t * v;
-				o3 |= a3 > tj;
+				bounded_step(&a0, &o0, m0 + at, v0 + at, xj, tj);
+				bounded_step(&a1, &o1, m1 + at, v1 + at, xj, tj);
+				bounded_step(&a2, &o2, m2 + at, v2 + at, xj, tj);
+				bounded_step(&a3, &o3, m3 + at, v3 + at, xj, tj);
 			}
 			stopped = _mm256_testc_si256((__m256i)(o0 & o1 & o2 & o3), _mm256_set1_epi32(-1));
 		}
