@@ -8,6 +8,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "util/bigalloc.h"
 #include "util/cpu.h"
 #include "util/die.h"
 #include "util/mapfile.h"
@@ -87,8 +88,13 @@ void hmm_reserve_gauss(struct hmm_set *set, size_t n)
 		return;
 	size_t d = (size_t)set->dim, cap = (n + HMM_BLOCK - 1) / HMM_BLOCK * HMM_BLOCK;
 	size_t was = set->gauss_cap * d, now = cap * d;
-	set->bmean = xrealloc(set->bmean, now * sizeof(float));
-	set->bivar = xrealloc(set->bivar, now * sizeof(float));
+	if (!set->bmean) {   /* a set built at once (a copy: noiseadapt.h): huge pages where they pay */
+		set->bmean = xmalloc_big(now * sizeof(float));
+		set->bivar = xmalloc_big(now * sizeof(float));
+	} else {
+		set->bmean = xrealloc(set->bmean, now * sizeof(float));
+		set->bivar = xrealloc(set->bivar, now * sizeof(float));
+	}
 	/* the lanes past the last gaussian: zeros, never garbage */
 	memset(set->bmean + was, 0, (now - was) * sizeof(float));
 	memset(set->bivar + was, 0, (now - was) * sizeof(float));
@@ -217,6 +223,22 @@ static int cmp_logical(const void *a, const void *b)
 	return strcmp(((const struct hmm_logical *)a)->name, ((const struct hmm_logical *)b)->name);
 }
 
+/* The distinct gaussian blocks of the list g[0..len), in the order of
+ * first use, appended to (*block)[*nb ..) (of *cap). */
+static void append_blocks(const int *g, size_t len, size_t **block, size_t *nb, size_t *cap)
+{
+	size_t from = *nb;
+	for (size_t m = 0; m < len; m++) {
+		size_t b = (size_t)g[m] / HMM_BLOCK, k = from;
+		while (k < *nb && (*block)[k] != b)
+			k++;
+		if (k == *nb) {
+			GROW(*block, *cap, *nb + 1);
+			(*block)[(*nb)++] = b;
+		}
+	}
+}
+
 /* The distinct gaussian blocks of each of n gaussian lists, in the order
  * of first use, list i's at (*block)[(*at)[i] .. (*at)[i+1]): the lists
  * are the states' components (states), the codebooks' members (set), or
@@ -233,17 +255,32 @@ static void block_lists(size_t n, const struct hmm_state *states, const struct h
 		(*at)[i] = nb;
 		const int *g = states ? states[i].gauss : set ? set->codebook_gauss + set->codebook_at[i] : NULL;
 		size_t len = states ? (size_t)states[i].ncomp : set ? set->codebook_at[i + 1] - set->codebook_at[i] : 0;
-		for (size_t m = 0; m < len; m++) {
-			size_t b = (size_t)g[m] / HMM_BLOCK, k = (*at)[i];
-			while (k < nb && (*block)[k] != b)
-				k++;
-			if (k == nb) {
-				GROW(*block, cap, nb + 1);
-				(*block)[nb++] = b;
-			}
-		}
+		append_blocks(g, len, block, &nb, &cap);
 	}
 	(*at)[n] = nb;
+}
+
+void hmm_index_blocks_like(struct hmm_set *set, const struct hmm_set *like, const bool *changed)
+{
+	size_t n = set->nstates, nb = 0, cap = 0;
+	for (size_t i = 0; i < n; i++)
+		cap += changed[i] ? (size_t)set->states[i].ncomp : like->state_block_at[i + 1] - like->state_block_at[i];
+	free(set->state_block_at);
+	free(set->state_block);
+	set->state_block_at = xmalloc(sizeof(size_t) * (n + 1));
+	size_t *block = xmalloc(sizeof(size_t) * (cap ? cap : 1));
+	for (size_t i = 0; i < n; i++) {
+		set->state_block_at[i] = nb;
+		if (changed[i]) {
+			append_blocks(set->states[i].gauss, (size_t)set->states[i].ncomp, &block, &nb, &cap);
+		} else {
+			size_t from = like->state_block_at[i], len = like->state_block_at[i + 1] - from;
+			memcpy(block + nb, like->state_block + from, sizeof(size_t) * len);
+			nb += len;
+		}
+	}
+	set->state_block_at[n] = nb;
+	set->state_block = block;
 }
 
 void hmm_index_blocks(struct hmm_set *set)
@@ -796,7 +833,8 @@ void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set)
 	memset(sc, 0, sizeof *sc);
 	sc->set = set;
 	sc->frame = -1;
-	sc->gstamp = xmalloc(sizeof(long) * (set->ngauss + 1));
+	size_t nblocks = (set->ngauss + HMM_BLOCK - 1) / HMM_BLOCK;
+	sc->gstamp = xmalloc(sizeof(long) * (nblocks + 1));
 	sc->gcache = xmalloc(sizeof(float) * (set->ngauss + HMM_BLOCK));
 	sc->sstamp = xmalloc(sizeof(long) * (set->nstates + 1));
 	sc->scache = xmalloc(sizeof(float) * (set->nstates + 1));
@@ -813,8 +851,8 @@ void hmm_scorer_init(struct hmm_scorer *sc, const struct hmm_set *set)
 		if (set->codebook_at[c + 1] - set->codebook_at[c] > most) most = set->codebook_at[c + 1] - set->codebook_at[c];
 	sc->tmp = xmalloc(sizeof(float) * (most + (size_t)set->dim));
 	sc->bpruned = xcalloc(set->ngauss / HMM_BLOCK + 1, 1);
-	for (size_t i = 0; i < set->ngauss; i++)
-		sc->gstamp[i] = -1;
+	for (size_t b = 0; b < nblocks; b++)
+		sc->gstamp[b] = -1;
 	for (size_t i = 0; i < set->nstates; i++)
 		sc->sstamp[i] = -1;
 	if (set->hooks && set->hooks->scratch_new)

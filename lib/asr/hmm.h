@@ -226,6 +226,11 @@ void hmm_finish(struct hmm_set *set);
  * of first use: hmm_finish calls it; a copy whose states changed
  * (noiseadapt.h) calls it again. */
 void hmm_index_blocks(struct hmm_set *set);
+/* The same for a set whose states are those of like (a finished set with
+ * the same number of states) but for the states with changed[i]: their
+ * lists computed, the others copied from like (a copy's 200,000
+ * components are not looked at again). */
+void hmm_index_blocks_like(struct hmm_set *set, const struct hmm_set *like, const bool *changed);
 
 /* Model index of a physical name (linear: for readers), or -1. */
 int hmm_find_physical(const struct hmm_set *set, const char *name);

@@ -84,10 +84,12 @@ static void quiet_frames(const float *energy, size_t nframes, double split, bool
 	free(e);
 	for (int it = 0; it < 20; it++) {
 		double n[2] = { 0, 0 }, s[2] = { 0, 0 }, q[2] = { 0, 0 };
+		/* the class's constant, as class_loglik forms it */
+		double lc[2] = { log(w[0]) - 0.5 * log(var[0]), log(w[1]) - 0.5 * log(var[1]) };
 		for (size_t t = 0; t < nframes; t++) {
 			double l[2];
 			for (int c = 0; c < 2; c++)
-				l[c] = log(w[c]) - 0.5 * log(var[c]) - 0.5 * (energy[t] - mu[c]) * (energy[t] - mu[c]) / var[c];
+				l[c] = lc[c] - 0.5 * (energy[t] - mu[c]) * (energy[t] - mu[c]) / var[c];
 			double p0 = 1 / (1 + exp(l[1] - l[0]));
 			double p[2] = { p0, 1 - p0 };
 			for (int c = 0; c < 2; c++) {
@@ -324,7 +326,11 @@ static void build_copy(const struct hmm_set *set, const struct gmm *g, const str
 	free(gi);
 	c->state_block_at = NULL;
 	c->state_block = NULL;
-	hmm_index_blocks(c);
+	bool *changed = xcalloc(set->nstates ? set->nstates : 1, sizeof *changed);
+	for (size_t i = 0; i < nadapt; i++)
+		changed[sil[i]] = true;
+	hmm_index_blocks_like(c, set, changed);
+	free(changed);
 }
 
 /* The features with the log energy after each frame's own. */
