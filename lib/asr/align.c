@@ -46,6 +46,17 @@ static const char *first_known(const struct hmm_set *set, const char *const *nam
 	return NULL;
 }
 
+const char *const align_silence_names[] = { "silB", "silE", "sil", "SIL", "sp", NULL };
+
+bool align_silence_name(const char *name)
+{
+	for (const char *const *n = align_silence_names; *n; n++)
+		if (!strcmp(*n, name))
+			return true;
+	return false;
+}
+
+/* the graph's choice among them, first that the model has */
 static const char *const begin_names[] = { "silB", "sil", "SIL", "sp", NULL };
 static const char *const end_names[] = { "silE", "sil", "SIL", "sp", NULL };
 static const char *const pause_names[] = { "sp", "sil", "SIL", "silE", NULL };
@@ -573,7 +584,7 @@ void align_run(const struct hmm_set *set, const float *frames, size_t nframes,
 	struct graph g;
 	graph_build(&g, set, phones, n);
 	int *path = xmalloc(sizeof(int) * (nframes ? nframes : 1));
-	double beam = opt && opt->beam > 0 ? opt->beam : 600;
+	double beam = opt && opt->beam > 0 ? opt->beam : ALIGN_DEFAULT_BEAM;
 	int retries = opt && opt->retries > 0 ? opt->retries : 3;
 	double rate = !opt || opt->duration == 0 ? ALIGN_DEFAULT_DURATION : opt->duration;
 	int cap = rate > 0 ? duration_cap(&g, nframes, rate) : 0;

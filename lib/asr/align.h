@@ -48,6 +48,20 @@
 #define ALIGN_DEFAULT_DURATION 4.0
 #define ALIGN_DURATION_MIN 6
 #define ALIGN_DURATION_PENALTY 2.0
+/* The search's initial beam (natural log; doubled on each retry): wide
+ * enough that the Viterbi path is Julius 4.6's on the recordings measured
+ * (a beam of 200 changed 8 of 30 decodings: doc/benchmarks.md). */
+#define ALIGN_DEFAULT_BEAM 600.0
+
+/* The names of the silence and pause models a set may have: the
+ * silences of the ends first (silB, silE, and sil/SIL of models that have
+ * no silB/silE: ALIGN_EDGE_SILENCES of them), then the short pause sp;
+ * NULL-terminated.  The one list of them (the graph below, the noise
+ * adaptation, MLLR's regression classes, the booth's pauses). */
+#define ALIGN_EDGE_SILENCES 4
+extern const char *const align_silence_names[];
+/* Whether name is one of align_silence_names. */
+bool align_silence_name(const char *name);
 
 struct align_seg {
 	char name[16];       /* phone as given (silB, sp, silE for the added ones) */
@@ -69,7 +83,7 @@ struct align_result {
 };
 
 struct align_options {
-	double beam;         /* initial beam, natural log (default 600) */
+	double beam;         /* initial beam, natural log (<= 0: ALIGN_DEFAULT_BEAM) */
 	int retries;         /* beam doublings before the fallback (default 3) */
 	double duration;     /* the duration prior's rate: 0 the default
 	                      * (ALIGN_DEFAULT_DURATION), < 0 none */

@@ -143,15 +143,6 @@ void mllr_stats_add_result(struct mllr_stats *st, const struct hmm_set *set, con
 	free(path);
 }
 
-/* A silence or pause HMM (the second regression class). */
-static bool silence_name(const char *name)
-{
-	static const char *const names[] = { "silB", "silE", "sp", "sil", "SIL", NULL };
-	for (int i = 0; names[i]; i++)
-		if (strcmp(name, names[i]) == 0)
-			return true;
-	return false;
-}
 
 /* Solve G w = k (G symmetric positive definite, n x n) by Cholesky, in
  * place; false when G is not positive definite. */
@@ -260,7 +251,7 @@ void mllr_estimate(const struct hmm_set *set, const struct mllr_stats *st, const
 	xf->nblocks = mllr_blocks(set, xf->block_at);
 	xf->gclass = xcalloc(set->ngauss ? set->ngauss : 1, sizeof *xf->gclass);
 	for (size_t m = 0; m < set->nmodels && xf->classes == 2; m++) {
-		if (!silence_name(set->models[m].name))
+		if (!align_silence_name(set->models[m].name))
 			continue;
 		for (int s = 0; s < set->models[m].n - 2; s++) {
 			const struct hmm_state *hs = &set->states[set->models[m].state[s]];

@@ -13,10 +13,10 @@
 #define NOISE_ADAPT_MAX_DIM 128
 
 /* the models whose states are the take's silences and pauses (the noise
- * frames come from all of them); the first NOISE_ADAPT_EDGE_MODELS are the
- * begin and end silences, the only ones adapted when opt->pauses is false */
-static const char *const silence_names[] = { "silB", "silE", "sil", "SIL", "sp", NULL };
-enum { NOISE_ADAPT_EDGE_MODELS = 4 };
+ * frames come from all of them): align_silence_names; its first
+ * ALIGN_EDGE_SILENCES are the begin and end silences, the only ones
+ * adapted when opt->pauses is false */
+#define silence_names align_silence_names
 
 void noise_adapt_options_default(struct noise_adapt_options *opt)
 {
@@ -252,7 +252,7 @@ static void build_copy(const struct hmm_set *set, const struct gmm *g, const str
 	for (int pass = 0; pass < 2; pass++)
 		for (int i = 0; silence_names[i]; i++) {
 			int m = hmm_find(set, silence_names[i]);
-			bool adapt = i < NOISE_ADAPT_EDGE_MODELS || opt->pauses;
+			bool adapt = i < ALIGN_EDGE_SILENCES || opt->pauses;
 			if (m < 0 || adapt != (pass == 0))
 				continue;
 			const struct hmm_model *hm = &set->models[m];

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "asr/align.h"
 #include "booth/booth.h"
 #include "booth/events.h"
 #include "render/fmp4.h"
@@ -47,14 +48,6 @@ static void write_stream(const char *path, void (*write)(FILE *, const void *), 
 static void write_phones(FILE *f, const void *p) { phonemes_write(f, p); }
 static void write_keys(FILE *f, const void *k) { keys_write(f, k); }
 
-static bool is_pause(const char *phone)
-{
-	static const char *const pauses[] = { "silB", "silE", "sp", "sil", "SIL", NULL };
-	for (int i = 0; pauses[i]; i++)
-		if (!strcmp(phone, pauses[i]))
-			return true;
-	return false;
-}
 
 /* The speech's power over the noise's, in dB, with the noise measured in
  * the pauses (away from their ends: the aligner's boundaries are 10 ms
@@ -66,7 +59,7 @@ static double take_snr_db(const struct audio *a, const struct phone_seq *phones)
 	double noise = 0, noise_t = 0, speech = 0, speech_t = 0;
 	for (size_t i = 0; i < phones->count; i++) {
 		const struct phone *p = &phones->phones[i];
-		bool pause = is_pause(p->name);
+		bool pause = align_silence_name(p->name);
 		double from = p->start + (pause ? margin : 0), to = p->end - (pause ? margin : 0);
 		if (to <= from)
 			continue;
