@@ -631,6 +631,14 @@ static float max_of(const float *v, int n)
 	return mx;
 }
 
+/* A term of the log-add, d = v - max <= 0: below -24 it adds < 4e-11 of
+ * the sum and is left out; the largest term's expf(0) is 1 exactly (a
+ * tied state's two likeliest gaussians: one expf call, not two). */
+static inline float exp_term(float d)
+{
+	return d == 0 ? 1.0f : d > -24.0f ? expf(d) : 0.0f;
+}
+
 static float log_sum_scalar(const float *v, int n)
 {
 	float mx = max_of(v, n);
@@ -638,8 +646,7 @@ static float log_sum_scalar(const float *v, int n)
 		return mx;
 	float s = 0;
 	for (int i = 0; i < n; i++)
-		if (v[i] - mx > -24.0f)  /* below that a term adds < 4e-11 of the sum */
-			s += expf(v[i] - mx);
+		s += exp_term(v[i] - mx);
 	return mx + logf(s);
 }
 
@@ -704,8 +711,7 @@ static float log_sum_avx2(const float *v, int n)
 		s += e[3];
 	}
 	for (; i < n; i++)
-		if (v[i] - mx > -24.0f)
-			s += expf(v[i] - mx);
+		s += exp_term(v[i] - mx);
 	return mx + logf(s);
 }
 static bool have_fma;
@@ -724,7 +730,8 @@ float hmm_log_sum(const float *v, int n)
 
 /* Gaussian g (log N in val[g]) into the list top/tv of k <= N, best
  * first (an equal one after those already there); returns the new k. */
-static int top_insert(int *top, float *tv, int k, int N, int g, const float *val)
+__attribute__((always_inline))
+static inline int top_insert(int *top, float *tv, int k, int N, int g, const float *val)
 {
 	float v = val[g];
 	if (k == N && !(v > tv[N - 1]))
