@@ -1054,6 +1054,8 @@ static float senone_from_top(const struct sphinx_model *m, int s, int f, const i
 		v[j] = sphinx_logw(m, s, f, cw[j]) + score[j];
 		if (v[j] > mx) mx = v[j];
 	}
+	if (mx == -INFINITY)
+		return mx;   /* every gaussian out of reach (a mean far beyond x): not -inf - -inf */
 	float sum = 0;
 	for (int j = 0; j < n; j++)
 		sum += expf(v[j] - mx);
