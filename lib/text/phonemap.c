@@ -86,7 +86,7 @@ static const char *geminate(const char *next)
 	for (size_t i = 0; next && i < sizeof closure / sizeof closure[0]; i++)
 		if (!strcmp(closure[i].next, next))
 			return closure[i].en;
-	return "SIL";
+	return PHONE_EN_GLOTTAL_STOP;
 }
 
 void phonemap_ja_to_en(const struct pron *ja, struct pron *en, size_t **origin)

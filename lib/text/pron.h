@@ -27,6 +27,10 @@ void pron_add(struct pron *p, const char *phone);
 void pron_trim(struct pron *p);
 /* True when name is a phone of the set (not "|"). */
 bool phone_valid(const char *name, enum phone_set set);
+/* The ARPAbet stand-in for a glottal stop (q before a vowel, a pause or the
+ * end in the Japanese-to-English map): the English model's silence; a
+ * phone string with --lang en may hold it too, so the map's output reads back. */
+#define PHONE_EN_GLOTTAL_STOP "SIL"
 /* The phones of a set, space-separated, for messages and --help. */
 const char *phone_set_list(enum phone_set set);
 /* Write the units separated by single spaces (no newline). */
