@@ -160,14 +160,7 @@ static void check_indices(const int *list, size_t n, int limit, bool none_ok, co
 
 static void check_numbers(const float *v, size_t n, const char *path, const char *what)
 {
-	bool nan = false;
-	for (size_t i = 0; i < n; i++)
-		nan |= isnan(v[i]);
-	if (nan) {
-		char why[96];
-		snprintf(why, sizeof why, "%s not a number", what);
-		bad_image(path, why);
-	}
+	image_check_numbers(v, n, path, "grammar", what);
 }
 
 /* A unit's names must end inside their fields, and it has one or two phones. */
@@ -182,7 +175,7 @@ static void read_image(struct phone_grammar *g, const char *path, const struct i
 {
 	struct image_header h;
 	struct mapfile *m = image_open(path, "grammar", IMAGE_MAGIC, IMAGE_VERSION, &h, sizeof h,
-	                               offsetof(struct image_header, header_hash));
+	                               offsetof(struct image_header, header_hash), 0);
 	if (h.size_of_int != sizeof(int) || h.size_of_float != sizeof(float)
 	    || h.size_of_unit != sizeof(struct pg_unit) || h.size_of_pair != sizeof(struct pg_pair))
 		die_input(path, 0, "the grammar image was compiled on another kind of machine: compile it here (iface-mkmodel)");

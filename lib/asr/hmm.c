@@ -8,10 +8,10 @@
 #include <string.h>
 #include <strings.h>
 
+#include "asr/hmmimage.h"
 #include "util/bigalloc.h"
 #include "util/cpu.h"
 #include "util/die.h"
-#include "util/mapfile.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -28,12 +28,8 @@ void hmm_init(struct hmm_set *set, const char *source)
 
 void hmm_free(struct hmm_set *set)
 {
-	if (set->image) {   /* everything but these three lies in the image */
-		free(set->states);
-		free(set->trans);
-		free(set->models);
-		mapfile_close(set->image);
-		free(set->image);
+	if (set->image) {   /* its arrays lie in the image (hmmimage.h) */
+		hmmimage_close(set);
 		free(set->source);
 		memset(set, 0, sizeof *set);
 		return;

@@ -2,7 +2,9 @@
 #include "asr/hmmimage.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,7 +15,7 @@
 #include "util/output.h"
 
 #define IMAGE_MAGIC "IFACEHMM"
-#define IMAGE_VERSION 2   /* 2: the hashes are XXH3-64 (libxxhash) */
+#define IMAGE_VERSION 3   /* 2: the hashes are XXH3-64 (libxxhash); 3: the tables as they lie in memory, linked */
 #define IMAGE_ALIGN 64
 #define NO_NAME 0xffffffffu
 
@@ -45,14 +47,70 @@ struct image_header {
 	 * (gconst, means, variances), the rest (the table of states, HMMs and
 	 * names), so that a message can say which is damaged */
 	uint64_t param_hash, table_hash;
+	/* the address the tables' pointers were written for (image_link_base)
+	 * and the layout of the structs they are (table_layout()) */
+	uint64_t link_base, layout;
 	uint64_t header_hash;            /* of the header with this field 0 */
 };
 enum { IMG_ANALYSIS = 1, IMG_TIED = 2 };
 
-struct image_state { uint32_t name; int32_t codebook, ncomp; uint32_t comp_at; uint32_t ascending, pad; };
-struct image_trans { uint32_t name; int32_t n; uint32_t p_at, pad; };
-struct image_model { uint32_t name; int32_t n; uint32_t state_at; int32_t trans; };
+/* Where an image asks to be mapped, so that its tables' pointers are
+ * right as they lie: one of 1024 slots of 4 GiB from 32 TiB up, picked by
+ * its model's hash (two images loaded together rarely share one), far
+ * from where Linux puts programs, libraries, the heap and the stack on
+ * x86-64 and AArch64.  Mapped elsewhere (the slot taken, another kind of
+ * system), the tables are copied with their pointers moved. */
+#define LINK_REGION 0x200000000000ull
+#define LINK_SLOT 0x100000000ull
+static uint64_t image_link_base(uint64_t model_hash)
+{
+	return UINTPTR_MAX > LINK_REGION + 1024 * LINK_SLOT ? LINK_REGION + model_hash % 1024 * LINK_SLOT : 0;
+}
+
+/* Where the writer put each table entry's name and lists (the tables
+ * themselves are struct hmm_state, hmm_trans and hmm_model, linked once
+ * the sections are laid out). */
+struct state_at { uint32_t name, gauss, logw; };   /* gauss NO_NAME: its codebook's gaussians */
+struct list_at { uint32_t name, at; };
 struct image_logical { uint32_t name; int32_t model; };
+
+/* The sizes and field offsets of the structs the tables are, hashed: an
+ * image of another layout (hmm.h changed) is refused. */
+static uint64_t table_layout(void)
+{
+	const uint16_t layout[] = {
+		sizeof(struct hmm_state), offsetof(struct hmm_state, name), offsetof(struct hmm_state, codebook),
+		offsetof(struct hmm_state, ascending), offsetof(struct hmm_state, ncomp), offsetof(struct hmm_state, gauss),
+		offsetof(struct hmm_state, logw),
+		sizeof(struct hmm_trans), offsetof(struct hmm_trans, name), offsetof(struct hmm_trans, n),
+		offsetof(struct hmm_trans, logp),
+		sizeof(struct hmm_model), offsetof(struct hmm_model, name), offsetof(struct hmm_model, n),
+		offsetof(struct hmm_model, state), offsetof(struct hmm_model, trans),
+	};
+	return image_hash(layout, sizeof layout);
+}
+
+/* The pointer to entry at (elem bytes each) of section sec of an image
+ * mapped at h->link_base, as the tables store it. */
+static void *linked(const struct image_header *h, int sec, size_t at, size_t elem)
+{
+	return (void *)(uintptr_t)(h->link_base + h->sec_off[sec] + at * elem);
+}
+
+static char *linked_name(const struct image_header *h, uint32_t name)
+{
+	return name == NO_NAME ? NULL : linked(h, SEC_POOL, name, 1);
+}
+
+/* A tied state whose components are its codebook's gaussians in order
+ * (all of the triphone model's): its list is not stored again. */
+static bool shares_codebook(const struct hmm_set *set, const struct hmm_state *s)
+{
+	if (s->codebook < 0)
+		return false;
+	size_t at = set->codebook_at[s->codebook], n = set->codebook_at[s->codebook + 1] - at;
+	return (size_t)s->ncomp <= n && memcmp(s->gauss, set->codebook_gauss + at, sizeof(int) * (size_t)s->ncomp) == 0;
+}
 
 bool hmmimage_sniff(const char *path) { return file_has_magic(path, IMAGE_MAGIC, 8); }
 
@@ -100,6 +158,21 @@ static int cmp_logical_names(const void *a, const void *b, void *pool)
 	return strcmp((const char *)pool + x->name, (const char *)pool + y->name);
 }
 
+void hmmimage_seal(unsigned char *img, size_t size)
+{
+	struct image_header h;
+	if (size < sizeof h)
+		return;
+	memcpy(&h, img, sizeof h);
+	size_t hsize = (size_t)h.sec_off[0], tab = (size_t)h.sec_off[SEC_STATE];
+	if (hsize < sizeof h || tab < hsize || tab > size)
+		return;
+	h.table_hash = image_hash(img + tab, size - tab);
+	h.header_hash = 0;
+	h.header_hash = image_hash(&h, sizeof h);
+	memcpy(img, &h, sizeof h);
+}
+
 void hmmimage_write(const struct hmm_set *set, const char *model_path, const char *list_path, const char *out)
 {
 	if (set->hooks)
@@ -134,21 +207,26 @@ void hmmimage_write(const struct hmm_set *set, const char *model_path, const cha
 	sec[SEC_GCONST] = (struct section){ set->gconst, sizeof(float) * gcap, NULL };
 	sec[SEC_BMEAN] = (struct section){ set->bmean, sizeof(float) * gcap * dim, NULL };
 	sec[SEC_BIVAR] = (struct section){ set->bivar, sizeof(float) * gcap * dim, NULL };
-	size_t ncomp = 0;
-	for (size_t i = 0; i < set->nstates; i++)
+	size_t ncomp = 0, ns = set->nstates, nt = set->ntrans, nm = set->nmodels;
+	for (size_t i = 0; i < ns; i++)
 		ncomp += (size_t)set->states[i].ncomp;
-	struct image_state *st = xcalloc(set->nstates + 1, sizeof *st);
+	struct state_at *st = xcalloc(ns + 1, sizeof *st);
 	int *cg = xmalloc(sizeof(int) * (ncomp + 1));
 	float *cw = xmalloc(sizeof(float) * (ncomp + 1));
-	for (size_t i = 0, at = 0; i < set->nstates; i++) {
+	size_t ng = 0;
+	for (size_t i = 0, at = 0; i < ns; i++) {
 		const struct hmm_state *s = &set->states[i];
-		st[i] = (struct image_state){ pool_add(&pool, s->name), s->codebook, s->ncomp, (uint32_t)at, s->ascending, 0 };
-		memcpy(cg + at, s->gauss, sizeof(int) * (size_t)s->ncomp);
+		st[i] = (struct state_at){ pool_add(&pool, s->name), NO_NAME, (uint32_t)at };
+		if (!shares_codebook(set, s)) {
+			st[i].gauss = (uint32_t)ng;
+			memcpy(cg + ng, s->gauss, sizeof(int) * (size_t)s->ncomp);
+			ng += (size_t)s->ncomp;
+		}
 		memcpy(cw + at, s->logw, sizeof(float) * (size_t)s->ncomp);
 		at += (size_t)s->ncomp;
 	}
-	sec[SEC_STATE] = (struct section){ st, sizeof *st * set->nstates, st };
-	sec[SEC_COMP_GAUSS] = (struct section){ cg, sizeof(int) * ncomp, cg };
+	sec[SEC_STATE] = (struct section){ NULL, sizeof(struct hmm_state) * ns, NULL };   /* linked below */
+	sec[SEC_COMP_GAUSS] = (struct section){ cg, sizeof(int) * ng, cg };
 	sec[SEC_COMP_LOGW] = (struct section){ cw, sizeof(float) * ncomp, cw };
 	size_t ncb = set->ncodebooks;
 	sec[SEC_CB_AT] = (struct section){ set->codebook_at, ncb ? sizeof(size_t) * (ncb + 1) : 0, NULL };
@@ -161,28 +239,28 @@ void hmmimage_write(const struct hmm_set *set, const char *model_path, const cha
 	size_t np = 0;
 	for (size_t i = 0; i < set->ntrans; i++)
 		np += (size_t)set->trans[i].n * (size_t)set->trans[i].n;
-	struct image_trans *tr = xcalloc(set->ntrans + 1, sizeof *tr);
+	struct list_at *tr = xcalloc(nt + 1, sizeof *tr);
 	float *tp = xmalloc(sizeof(float) * (np + 1));
-	for (size_t i = 0, at = 0; i < set->ntrans; i++) {
+	for (size_t i = 0, at = 0; i < nt; i++) {
 		const struct hmm_trans *t = &set->trans[i];
-		tr[i] = (struct image_trans){ pool_add(&pool, t->name), t->n, (uint32_t)at, 0 };
+		tr[i] = (struct list_at){ pool_add(&pool, t->name), (uint32_t)at };
 		memcpy(tp + at, t->logp, sizeof(float) * (size_t)t->n * (size_t)t->n);
 		at += (size_t)t->n * (size_t)t->n;
 	}
-	sec[SEC_TRANS] = (struct section){ tr, sizeof *tr * set->ntrans, tr };
+	sec[SEC_TRANS] = (struct section){ NULL, sizeof(struct hmm_trans) * nt, NULL };
 	sec[SEC_TRANS_P] = (struct section){ tp, sizeof(float) * np, tp };
 	size_t nms = 0;
 	for (size_t i = 0; i < set->nmodels; i++)
 		nms += (size_t)set->models[i].n - 2;
-	struct image_model *mo = xcalloc(set->nmodels + 1, sizeof *mo);
+	struct list_at *mo = xcalloc(nm + 1, sizeof *mo);
 	int *ms = xmalloc(sizeof(int) * (nms + 1));
-	for (size_t i = 0, at = 0; i < set->nmodels; i++) {
+	for (size_t i = 0, at = 0; i < nm; i++) {
 		const struct hmm_model *m = &set->models[i];
-		mo[i] = (struct image_model){ pool_add(&pool, m->name), m->n, (uint32_t)at, m->trans };
+		mo[i] = (struct list_at){ pool_add(&pool, m->name), (uint32_t)at };
 		memcpy(ms + at, m->state, sizeof(int) * (size_t)(m->n - 2));
 		at += (size_t)m->n - 2;
 	}
-	sec[SEC_MODEL] = (struct section){ mo, sizeof *mo * set->nmodels, mo };
+	sec[SEC_MODEL] = (struct section){ NULL, sizeof(struct hmm_model) * nm, NULL };
 	sec[SEC_MODEL_STATE] = (struct section){ ms, sizeof(int) * nms, ms };
 	struct image_logical *lg = xcalloc(set->nlogical + 1, sizeof *lg);
 	for (size_t i = 0; i < set->nlogical; i++)
@@ -201,17 +279,47 @@ void hmmimage_write(const struct hmm_set *set, const char *model_path, const cha
 		at = (at + sec[k].len + IMAGE_ALIGN - 1) / IMAGE_ALIGN * IMAGE_ALIGN;
 	}
 	size_t total = at;
+	if (total >= LINK_SLOT)
+		die_usage("%s: a model image of %zu bytes is too large (at most %llu)", model_path, total, (unsigned long long)LINK_SLOT);
+	h.link_base = image_link_base(h.source[0].hash);
+	h.layout = table_layout();
+
+	/* the tables, their pointers linked for an image mapped at link_base */
+	struct hmm_state *ts = xcalloc(ns + 1, sizeof *ts);
+	for (size_t i = 0; i < ns; i++) {
+		const struct hmm_state *s = &set->states[i];
+		memcpy(&ts[i], s, sizeof *s);
+		ts[i].name = linked_name(&h, st[i].name);
+		ts[i].gauss = st[i].gauss == NO_NAME ? linked(&h, SEC_CB_GAUSS, set->codebook_at[s->codebook], sizeof(int))
+		                                     : linked(&h, SEC_COMP_GAUSS, st[i].gauss, sizeof(int));
+		ts[i].logw = linked(&h, SEC_COMP_LOGW, st[i].logw, sizeof(float));
+	}
+	struct hmm_trans *tt = xcalloc(nt + 1, sizeof *tt);
+	for (size_t i = 0; i < nt; i++) {
+		memcpy(&tt[i], &set->trans[i], sizeof *tt);
+		tt[i].name = linked_name(&h, tr[i].name);
+		tt[i].logp = linked(&h, SEC_TRANS_P, tr[i].at, sizeof(float));
+	}
+	struct hmm_model *tm = xcalloc(nm + 1, sizeof *tm);
+	for (size_t i = 0; i < nm; i++) {
+		memcpy(&tm[i], &set->models[i], sizeof *tm);
+		tm[i].name = linked_name(&h, mo[i].name);
+		tm[i].state = linked(&h, SEC_MODEL_STATE, mo[i].at, sizeof(int));
+	}
+	sec[SEC_STATE] = (struct section){ ts, sizeof *ts * ns, ts };
+	sec[SEC_TRANS] = (struct section){ tt, sizeof *tt * nt, tt };
+	sec[SEC_MODEL] = (struct section){ tm, sizeof *tm * nm, tm };
+	free(st);
+	free(tr);
+	free(mo);
+
 	unsigned char *img = xcalloc(total, 1);
 	for (int k = 0; k < NSEC; k++)
 		if (sec[k].len)
 			memcpy(img + h.sec_off[k], sec[k].data, sec[k].len);
-	size_t hsize = (size_t)h.sec_off[0];
-	size_t tab = (size_t)h.sec_off[SEC_STATE];
-	h.param_hash = image_hash(img + hsize, tab - hsize);
-	h.table_hash = image_hash(img + tab, total - tab);
-	h.header_hash = 0;
-	h.header_hash = image_hash(&h, sizeof h);
+	h.param_hash = image_hash(img + h.sec_off[0], h.sec_off[SEC_STATE] - h.sec_off[0]);
 	memcpy(img, &h, sizeof h);
+	hmmimage_seal(img, total);
 	write_file_atomic(out, img, total);
 	free(img);
 	for (int k = 0; k < NSEC; k++)
@@ -286,11 +394,58 @@ static void check_offsets(const size_t *at, size_t n, size_t total, const char *
 			bad_image(path, what);
 }
 
+/* No NaN among v[0..n) (a weight or transition of a damaged table). */
+static void check_numbers(const float *v, size_t n, const char *path, const char *what)
+{
+	image_check_numbers(v, n, path, "model", what);
+}
+
+/* What relinking a table's pointers needs: the image as mapped. */
+struct linking {
+	const struct image_header *h;
+	const struct mapfile *m;
+	const char *path;
+};
+
+/* Whether p, a pointer as the tables store it, points into section k. */
+static bool points_into(const struct image_header *h, const void *p, int k)
+{
+	uint64_t v = (uint64_t)(uintptr_t)p - h->link_base;   /* wraps below link_base: out of every section */
+	return v >= h->sec_off[k] && v - h->sec_off[k] < h->sec_len[k];
+}
+
+/* p, a pointer as the tables store it, as a pointer into the image as
+ * mapped: it must point at an entry of section k (elem bytes each) with n
+ * entries from there, else the image is refused naming what. */
+static void *relink(const struct linking *lk, const void *p, int k, size_t n, size_t elem, const char *what)
+{
+	const struct image_header *h = lk->h;
+	uint64_t v = (uint64_t)(uintptr_t)p - h->link_base - h->sec_off[k];
+	if (v >= h->sec_len[k] || v % elem || n > (h->sec_len[k] - v) / elem) {
+		char why[96];
+		snprintf(why, sizeof why, "%s out of range", what);
+		bad_image(lk->path, why);
+	}
+	return (void *)(lk->m->data + h->sec_off[k] + v);
+}
+
+/* A name pointer (NULL: none) relinked into the pool, which ends with a NUL. */
+static char *linked_name_at(const struct linking *lk, const char *p)
+{
+	return p ? relink(lk, p, SEC_POOL, 1, 1, "a name") : NULL;
+}
+
 void hmmimage_read(struct hmm_set *set, const char *path)
 {
 	struct image_header h;
+	uint64_t link_base = 0;   /* the address to ask for (a hint: checked with the header once mapped) */
+	if (file_read_head(path, &h, sizeof h))
+		link_base = h.link_base;
 	struct mapfile *m = image_open(path, "model", IMAGE_MAGIC, IMAGE_VERSION, &h, sizeof h,
-	                               offsetof(struct image_header, header_hash));
+	                               offsetof(struct image_header, header_hash), (uintptr_t)link_base);
+	if (h.layout != table_layout())
+		die_input(path, 0, "the model image was compiled by another version of iface-mkmodel (another layout of its tables):"
+		          " run 'make models' or iface-mkmodel again");
 	if (h.size_of_size_t != sizeof(size_t) || h.size_of_int != sizeof(int) || h.size_of_bool != sizeof(bool)
 	    || h.size_of_float != sizeof(float))
 		die_input(path, 0, "the model image was compiled on another kind of machine: compile it here (iface-mkmodel)");
@@ -329,22 +484,35 @@ void hmmimage_read(struct hmm_set *set, const char *path)
 	if (pool_len == 0 || pool[pool_len - 1] != 0)
 		bad_image(path, "the names do not end");
 
+	/* the tables: in place when the image lies where they were linked for,
+	 * else copied with their pointers moved; every pointer checked */
+	bool in_place = h.link_base && (uintptr_t)m->data == h.link_base;
+	struct linking lk = { &h, m, path };
 	size_t ns = (size_t)h.nstates;
-	const struct image_state *st = section(&h, m, path, SEC_STATE, ns, sizeof *st);
-	size_t ncomp = (size_t)h.sec_len[SEC_COMP_GAUSS] / sizeof(int);
-	const int *cg = section(&h, m, path, SEC_COMP_GAUSS, ncomp, sizeof(int));
-	const float *cw = section(&h, m, path, SEC_COMP_LOGW, ncomp, sizeof(float));
-	check_indices(cg, ncomp, set->ngauss, path, "a component's gaussian");
+	const struct hmm_state *st = section(&h, m, path, SEC_STATE, ns, sizeof *st);
+	size_t ncomp = (size_t)h.sec_len[SEC_COMP_GAUSS] / sizeof(int), nw = (size_t)h.sec_len[SEC_COMP_LOGW] / sizeof(float);
+	check_indices(section(&h, m, path, SEC_COMP_GAUSS, ncomp, sizeof(int)), ncomp, set->ngauss, path, "a component's gaussian");
+	section(&h, m, path, SEC_COMP_LOGW, nw, sizeof(float));
+	section(&h, m, path, SEC_CB_GAUSS, h.sec_len[SEC_CB_GAUSS] / sizeof(int), sizeof(int));   /* checked below */
 	set->nstates = set->states_cap = ns;
-	set->states = xcalloc(ns + 1, sizeof *set->states);
+	set->states = in_place ? (struct hmm_state *)st : xcalloc(ns + 1, sizeof *set->states);
 	for (size_t i = 0; i < ns; i++) {
-		if (st[i].ncomp <= 0 || st[i].comp_at > ncomp || (size_t)st[i].ncomp > ncomp - st[i].comp_at)
+		unsigned char ascending;
+		memcpy(&ascending, (const char *)&st[i] + offsetof(struct hmm_state, ascending), 1);
+		struct hmm_state s;
+		memcpy(&s, &st[i], sizeof s);
+		if (s.ncomp <= 0 || ascending > 1)
 			bad_image(path, "a state's components out of range");
-		if (st[i].codebook >= 0 && (size_t)st[i].codebook >= h.ncodebooks)
+		if (s.codebook >= 0 && (size_t)s.codebook >= h.ncodebooks)
 			bad_image(path, "a state's codebook out of range");
-		set->states[i] = (struct hmm_state){ (char *)pool_name(pool, pool_len, st[i].name, path), st[i].codebook,
-		                                      st[i].ascending != 0, st[i].ncomp, (int *)cg + st[i].comp_at,
-		                                      (float *)cw + st[i].comp_at };
+		size_t n = (size_t)s.ncomp;
+		s.name = linked_name_at(&lk, s.name);
+		s.gauss = relink(&lk, s.gauss, points_into(&h, s.gauss, SEC_COMP_GAUSS) ? SEC_COMP_GAUSS : SEC_CB_GAUSS, n,
+		                 sizeof(int), "a state's components");
+		s.logw = relink(&lk, s.logw, SEC_COMP_LOGW, n, sizeof(float), "a state's weights");
+		check_numbers(s.logw, n, path, "a state's weight");
+		if (!in_place)
+			set->states[i] = s;
 	}
 
 	size_t ncb = (size_t)h.ncodebooks;
@@ -361,6 +529,10 @@ void hmmimage_read(struct hmm_set *set, const char *path)
 	set->codebook_block = (size_t *)section(&h, m, path, SEC_CB_BLOCK, ncbb, sizeof(size_t));
 	check_offsets(set->codebook_block_at, ncb, ncbb, path, "the codebooks' blocks");
 	set->codebook_dense = (bool *)section(&h, m, path, SEC_CB_DENSE, ncb, sizeof(bool));
+	const unsigned char *flag = (const unsigned char *)set->codebook_dense;   /* a bool is 0 or 1, read as bytes first */
+	for (size_t i = 0; i < ncb; i++)
+		if (flag[i] > 1)
+			bad_image(path, "a codebook's flag");
 	set->state_block_at = (size_t *)section(&h, m, path, SEC_ST_BLOCK_AT, ns + 1, sizeof(size_t));
 	size_t nsb = (size_t)h.sec_len[SEC_ST_BLOCK] / sizeof(size_t);
 	set->state_block = (size_t *)section(&h, m, path, SEC_ST_BLOCK, nsb, sizeof(size_t));
@@ -372,33 +544,39 @@ void hmmimage_read(struct hmm_set *set, const char *path)
 			bad_image(path, "a codebook's flag");
 
 	size_t nt = (size_t)h.ntrans, np = (size_t)h.sec_len[SEC_TRANS_P] / sizeof(float);
-	const struct image_trans *tr = section(&h, m, path, SEC_TRANS, nt, sizeof *tr);
-	const float *tp = section(&h, m, path, SEC_TRANS_P, np, sizeof(float));
+	const struct hmm_trans *tr = section(&h, m, path, SEC_TRANS, nt, sizeof *tr);
+	section(&h, m, path, SEC_TRANS_P, np, sizeof(float));
 	set->ntrans = set->trans_cap = nt;
-	set->trans = xcalloc(nt + 1, sizeof *set->trans);
+	set->trans = in_place ? (struct hmm_trans *)tr : xcalloc(nt + 1, sizeof *set->trans);
 	for (size_t i = 0; i < nt; i++) {
-		if (tr[i].n < 3 || tr[i].n > 64 || tr[i].p_at > np || (size_t)tr[i].n * (size_t)tr[i].n > np - tr[i].p_at)
+		struct hmm_trans t = tr[i];
+		if (t.n < 3 || t.n > 64)
 			bad_image(path, "a transition matrix out of range");
-		set->trans[i] = (struct hmm_trans){ (char *)pool_name(pool, pool_len, tr[i].name, path), tr[i].n,
-		                                     (float *)tp + tr[i].p_at };
+		t.name = linked_name_at(&lk, t.name);
+		t.logp = relink(&lk, t.logp, SEC_TRANS_P, (size_t)t.n * (size_t)t.n, sizeof(float), "a transition matrix");
+		check_numbers(t.logp, (size_t)t.n * (size_t)t.n, path, "a transition");
+		if (!in_place)
+			set->trans[i] = t;
 	}
 
 	size_t nm = (size_t)h.nmodels, nms = (size_t)h.sec_len[SEC_MODEL_STATE] / sizeof(int);
-	const struct image_model *mo = section(&h, m, path, SEC_MODEL, nm, sizeof *mo);
-	const int *ms = section(&h, m, path, SEC_MODEL_STATE, nms, sizeof(int));
-	check_indices(ms, nms, ns, path, "an HMM's state");
+	const struct hmm_model *mo = section(&h, m, path, SEC_MODEL, nm, sizeof *mo);
+	check_indices(section(&h, m, path, SEC_MODEL_STATE, nms, sizeof(int)), nms, ns, path, "an HMM's state");
 	set->nmodels = set->models_cap = nm;
-	set->models = xcalloc(nm + 1, sizeof *set->models);
+	set->models = in_place ? (struct hmm_model *)mo : xcalloc(nm + 1, sizeof *set->models);
 	for (size_t i = 0; i < nm; i++) {
-		if (mo[i].n < 3 || mo[i].n > 64 || mo[i].state_at > nms || (size_t)mo[i].n - 2 > nms - mo[i].state_at)
+		struct hmm_model md = mo[i];
+		if (md.n < 3 || md.n > 64)
 			bad_image(path, "an HMM's states out of range");
-		check_index(mo[i].trans, nt, path, "an HMM's transitions");
-		if (set->trans[mo[i].trans].n != mo[i].n)
+		check_index(md.trans, nt, path, "an HMM's transitions");
+		if (set->trans[md.trans].n != md.n)
 			bad_image(path, "an HMM's transition matrix of the wrong size");
-		const char *name = pool_name(pool, pool_len, mo[i].name, path);
-		if (!name)
+		md.name = linked_name_at(&lk, md.name);
+		if (!md.name)
 			bad_image(path, "an HMM without a name");
-		set->models[i] = (struct hmm_model){ (char *)name, mo[i].n, (int *)ms + mo[i].state_at, mo[i].trans };
+		md.state = relink(&lk, md.state, SEC_MODEL_STATE, (size_t)md.n - 2, sizeof(int), "an HMM's states");
+		if (!in_place)
+			set->models[i] = md;
 	}
 
 	size_t nl = (size_t)h.nlogical;
@@ -417,6 +595,18 @@ void hmmimage_read(struct hmm_set *set, const char *path)
 static char *source_path(const struct hmm_set *set, const struct image_source *src, const char *image_path)
 {
 	return image_source_path(set->ltab_pool + src->name, image_path);
+}
+
+void hmmimage_close(struct hmm_set *set)
+{
+	const unsigned char *lo = set->image->data, *tables = (const unsigned char *)set->models;
+	if (tables < lo || tables >= lo + set->image->size) {   /* copied: the image lay elsewhere */
+		free(set->states);
+		free(set->trans);
+		free(set->models);
+	}
+	mapfile_close(set->image);
+	free(set->image);
 }
 
 static const char *const source_kind[2] = { "model", "logical list" };

@@ -2,6 +2,8 @@
 #include "util/imagefile.h"
 
 #include <errno.h>
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -21,14 +23,31 @@ _Noreturn void image_bad(const char *path, const char *kind, const char *why)
 	die_input(path, 0, "corrupt or truncated %s image (%s): run 'make models' or iface-mkmodel again", kind, why);
 }
 
+void image_check_numbers(const float *v, size_t n, const char *path, const char *kind, const char *what)
+{
+	bool nan = false;
+	for (size_t i = 0; i < n; i++)
+		nan |= isnan(v[i]);
+	if (nan) {
+		char why[96];
+		snprintf(why, sizeof why, "%s not a number", what);
+		image_bad(path, kind, why);
+	}
+}
+
 struct mapfile *image_open(const char *path, const char *kind, const char *magic, uint32_t version, void *header,
-                           size_t header_size, size_t hash_at)
+                           size_t header_size, size_t hash_at, uintptr_t at)
 {
 	struct mapfile *m = xmalloc(sizeof *m);
-	if (!mapfile_open(m, path))
+	if (!mapfile_open_at(m, path, at))
 		die_input(path, 0, "cannot open the %s image: %s", kind, strerror(errno));
 	if (m->size < header_size || memcmp(m->data, magic, 8) != 0)
 		image_bad(path, kind, "no image header");
+	struct image_prefix pre;   /* the version first: an older image's header is of another size */
+	memcpy(&pre, m->data, sizeof pre);
+	if (pre.version != version)
+		die_input(path, 0, "%s image version %u (this program reads version %u): run 'make models' or iface-mkmodel again",
+		          kind, pre.version, version);
 	memcpy(header, m->data, header_size);
 	uint64_t want, zero = 0;
 	memcpy(&want, (char *)header + hash_at, sizeof want);
@@ -37,11 +56,6 @@ struct mapfile *image_open(const char *path, const char *kind, const char *magic
 	memcpy((char *)header + hash_at, &want, sizeof want);
 	if (!ok)
 		image_bad(path, kind, "its header does not match its hash");
-	struct image_prefix pre;
-	memcpy(&pre, header, sizeof pre);
-	if (pre.version != version)
-		die_input(path, 0, "%s image version %u (this program reads version %u): run 'make models' or iface-mkmodel again",
-		          kind, pre.version, version);
 	if (pre.byte_order != IMAGE_BYTE_ORDER)
 		die_input(path, 0, "the %s image was compiled on another kind of machine: compile it here (iface-mkmodel)", kind);
 	return m;

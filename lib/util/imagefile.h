@@ -34,12 +34,17 @@ struct mapfile;
  * at hash_at, taken as 0 when hashed) into header.  Dies with one line,
  * exit 2, naming the kind ("model", "grammar") when the file cannot be
  * read, is shorter than the header, lacks the magic, its header does not
- * match its hash, or it has another version or byte order. */
+ * match its hash, or it has another version or byte order.  at: the
+ * address to map it at when that is free (mapfile_open_at), 0 anywhere. */
 struct mapfile *image_open(const char *path, const char *kind, const char *magic, uint32_t version, void *header,
-                           size_t header_size, size_t hash_at);
+                           size_t header_size, size_t hash_at, uintptr_t at);
 /* "corrupt or truncated KIND image (why): run 'make models' or
  * iface-mkmodel again", exit 2. */
 _Noreturn void image_bad(const char *path, const char *kind, const char *why);
+
+/* Refuse the image (image_bad: "WHAT not a number") when v[0..n) holds a
+ * NaN. */
+void image_check_numbers(const float *v, size_t n, const char *path, const char *kind, const char *what);
 
 /* The 64-bit hash of the images and their sources' bytes: XXH3-64 of
  * libxxhash (the field's fast non-cryptographic hash, vectorised).

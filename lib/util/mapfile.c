@@ -12,7 +12,7 @@
 
 #include "util/die.h"
 
-static bool open_file(struct mapfile *m, const char *path, int map_flags)
+static bool open_file(struct mapfile *m, const char *path, int map_flags, uintptr_t at)
 {
 	memset(m, 0, sizeof *m);
 	int fd = open(path, O_RDONLY);
@@ -20,7 +20,13 @@ static bool open_file(struct mapfile *m, const char *path, int map_flags)
 		return false;
 	struct stat st;
 	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-		void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | map_flags, fd, 0);
+		void *p = MAP_FAILED;
+#ifdef MAP_FIXED_NOREPLACE
+		if (at)   /* fails when something lies there (an older kernel takes it as a hint) */
+			p = mmap((void *)at, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | MAP_FIXED_NOREPLACE | map_flags, fd, 0);
+#endif
+		if (p == MAP_FAILED)
+			p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE | map_flags, fd, 0);
 		if (p != MAP_FAILED) {
 			close(fd);
 			m->data = p;
@@ -51,9 +57,11 @@ static bool open_file(struct mapfile *m, const char *path, int map_flags)
 	return true;
 }
 
-bool mapfile_open(struct mapfile *m, const char *path) { return open_file(m, path, MAP_POPULATE); }
+bool mapfile_open(struct mapfile *m, const char *path) { return open_file(m, path, MAP_POPULATE, 0); }
 
-bool mapfile_open_sparse(struct mapfile *m, const char *path) { return open_file(m, path, 0); }
+bool mapfile_open_at(struct mapfile *m, const char *path, uintptr_t at) { return open_file(m, path, MAP_POPULATE, at); }
+
+bool mapfile_open_sparse(struct mapfile *m, const char *path) { return open_file(m, path, 0, 0); }
 
 void mapfile_close(struct mapfile *m)
 {
@@ -64,13 +72,18 @@ void mapfile_close(struct mapfile *m)
 	memset(m, 0, sizeof *m);
 }
 
-bool file_has_magic(const char *path, const char *magic, size_t n)
+bool file_read_head(const char *path, void *buf, size_t n)
 {
 	FILE *f = fopen(path, "rb");
 	if (!f)
 		return false;
-	char head[64] = { 0 };
-	size_t got = n <= sizeof head ? fread(head, 1, n, f) : 0;
+	size_t got = fread(buf, 1, n, f);
 	fclose(f);
-	return n <= sizeof head && got == n && memcmp(head, magic, n) == 0;
+	return got == n;
+}
+
+bool file_has_magic(const char *path, const char *magic, size_t n)
+{
+	char head[64];
+	return n <= sizeof head && file_read_head(path, head, n) && memcmp(head, magic, n) == 0;
 }

@@ -610,3 +610,13 @@ const char *fuzz_file(const uint8_t *data, size_t size, const char *name)
 	}
 	return path[i];
 }
+
+const char *fuzz_image_file(const uint8_t *data, size_t size, const char *name, void (*seal)(unsigned char *, size_t))
+{
+	unsigned char *copy = malloc(size ? size : 1);
+	memcpy(copy, data, size);
+	seal(copy, size);
+	const char *path = fuzz_file(copy, size, name);
+	free(copy);
+	return path;
+}

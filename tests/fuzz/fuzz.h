@@ -33,6 +33,10 @@ int LLVMFuzzerInitialize(int *argc, char ***argv);
  * "input.obj"); returns the full path (valid until the next call with the
  * same name). */
 const char *fuzz_file(const uint8_t *data, size_t size, const char *name);
+/* The same for a compiled image: a copy of data with its hashes set again
+ * by seal (hmmimage_seal, grammarimage_seal) first, so that the reader's
+ * checks behind the hashes are reached. */
+const char *fuzz_image_file(const uint8_t *data, size_t size, const char *name, void (*seal)(unsigned char *, size_t));
 /* The temporary folder (made at the first fuzz_file call). */
 const char *fuzz_dir(void);
 

@@ -32,11 +32,7 @@ static void load(void *unused)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	unsigned char *copy = malloc(size ? size : 1);
-	memcpy(copy, data, size);
-	grammarimage_seal(copy, size);
-	path = fuzz_file(copy, size, "input.ifgram");
-	free(copy);
+	path = fuzz_image_file(data, size, "input.ifgram", grammarimage_seal);
 	fuzz_call(load, NULL);
 	return 0;
 }
