@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "asr/align.h"
 #include "util/die.h"
 
 #define HMM_MAX 8            /* emitting states of one HMM */
@@ -129,14 +130,9 @@ void free_check_model(const struct hmm_set *set)
 			die_input(set->source, 0, "the model has no HMM '%s' (free mode needs context-free phones)", need[i]);
 }
 
-static bool is_sil(const char *p)
-{
-	return strcmp(p, "silB") == 0 || strcmp(p, "silE") == 0 || strcmp(p, "sp") == 0;
-}
-
 static int ctx_index(struct free_net *n, const char *p)
 {
-	if (is_sil(p))
+	if (align_silence_name(p))
 		return n->sil;
 	for (int i = 0; i < n->nph; i++)
 		if (strcmp(n->ph[i], p) == 0)
@@ -277,7 +273,7 @@ static int make_lasts(struct free_net *n, const struct hmm_set *set, int u, int 
 	const struct pg_unit *un = &n->g->units[u];
 	int k = un->nph - 1, cnt = 0;
 	uint64_t rs = right_contexts(n, u);
-	if (is_sil(un->ph[0])) {
+	if (align_silence_name(un->ph[0])) {
 		int h = hmm_find(set, un->ph[0]), sg;
 		if (h >= 0 && (sg = add_seg(n, set, u, h, SEG_LAST, rs, un->ph[0])) >= 0)
 			out[cnt++] = sg;
@@ -390,7 +386,7 @@ static int unit_entry(struct free_net *n, const struct hmm_set *set, int u, int 
 			return -1;
 		return group_of(n, &sg, 1, group0);
 	}
-	cnt = make_lasts(n, set, u, is_sil(un->ph[0]) ? n->sil : l, segs);
+	cnt = make_lasts(n, set, u, align_silence_name(un->ph[0]) ? n->sil : l, segs);
 	if (cnt == 0)
 		return -1;
 	int gi = group_of(n, segs, cnt, group0);
