@@ -514,10 +514,6 @@ static void phones_token(struct pron *out, char *tok, size_t col, bool first, bo
 		size_t n = strlen(tok);
 		if (n > 1 && tok[n - 1] >= '0' && tok[n - 1] <= '2')
 			tok[n - 1] = '\0';   /* stress */
-		if (!strcmp(tok, PHONE_EN_GLOTTAL_STOP)) {
-			pron_add(out, tok);   /* --english writes it (q before a vowel or the end) */
-			return;
-		}
 	}
 	if (!phone_valid(tok, set))
 		die_input(source, 0, "unknown phone '%s' at column %zu (the %s phones are: %s)", tok, col,

@@ -24,6 +24,8 @@ bool phone_valid(const char *name, enum phone_set set)
 	size_t n = strlen(name);
 	if (n == 0 || strchr(name, ' '))
 		return false;
+	if (set == PHONESET_ARPABET && !strcmp(name, PHONE_EN_GLOTTAL_STOP))
+		return true;   /* the English model's silence, which the Japanese map writes */
 	for (const char *p = list; (p = strstr(p, name)); p += n)
 		if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
 			return true;

@@ -28,8 +28,8 @@ void pron_trim(struct pron *p);
 /* True when name is a phone of the set (not "|"). */
 bool phone_valid(const char *name, enum phone_set set);
 /* The ARPAbet stand-in for a glottal stop (q before a vowel, a pause or the
- * end in the Japanese-to-English map): the English model's silence; a
- * phone string with --lang en may hold it too, so the map's output reads back. */
+ * end in the Japanese-to-English map): the English model's silence;
+ * phone_valid accepts it in the ARPAbet set, so the map's output reads back. */
 #define PHONE_EN_GLOTTAL_STOP "SIL"
 /* The phones of a set, space-separated, for messages and --help. */
 const char *phone_set_list(enum phone_set set);

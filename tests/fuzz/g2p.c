@@ -25,8 +25,7 @@ static struct cmudict *dict;
 static void check(const struct pron *p, enum phone_set set)
 {
 	for (size_t i = 0; i < p->count; i++)
-		fuzz_require(!strcmp(p->units[i].phone, "|") || phone_valid(p->units[i].phone, set) ||
-		             (set == PHONESET_ARPABET && !strcmp(p->units[i].phone, PHONE_EN_GLOTTAL_STOP)),
+		fuzz_require(!strcmp(p->units[i].phone, "|") || phone_valid(p->units[i].phone, set),
 		             "a unit out of the phone set");
 }
 
