@@ -60,7 +60,7 @@ enum { IMG_ANALYSIS = 1, IMG_TIED = 2 };
  * from where Linux puts programs, libraries, the heap and the stack on
  * x86-64 and AArch64.  Mapped elsewhere (the slot taken, another kind of
  * system), the tables are copied with their pointers moved. */
-#define LINK_REGION 0x200000000000ull
+#define LINK_REGION HMMIMAGE_LINK_REGION
 #define LINK_SLOT 0x100000000ull
 static uint64_t image_link_base(uint64_t model_hash)
 {

@@ -47,6 +47,11 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+/* The lowest link base (hmmimage.c: 1024 slots of 4 GiB from here); a
+ * system whose address space does not reach it (a 39-bit AArch64 kernel)
+ * always relocates. */
+#define HMMIMAGE_LINK_REGION 0x200000000000ull
+
 #include "asr/hmm.h"
 
 #define HMMIMAGE_SUFFIX ".ifhmm"

@@ -4,10 +4,13 @@
  * read twice in one process: the first image lies where its tables were
  * linked for and is used in place, the second cannot lie there and is
  * relocated; both must hold the parsed set's states, transitions, HMMs and
- * logical names exactly. */
+ * logical names exactly.  Where the system cannot map anything at the
+ * link region at all (an address space of 39 bits), the first is
+ * relocated too, and that is not a failure. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include "asr/acmodel.h"
@@ -56,6 +59,22 @@ static bool in_place(const struct hmm_set *s)
 	return p >= lo && p < lo + s->image->size;
 }
 
+/* Whether a page can be mapped at the link region here (the product falls
+ * back to relocating where it cannot). */
+static bool link_region_mappable(void)
+{
+#ifdef MAP_FIXED_NOREPLACE
+	void *at = (void *)(uintptr_t)HMMIMAGE_LINK_REGION;
+	void *p = mmap(at, 4096, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
+	if (p == MAP_FAILED)
+		return false;
+	munmap(p, 4096);
+	return p == at;
+#else
+	return false;
+#endif
+}
+
 static void one_model(const char *model, const char *name)
 {
 	char out[] = "/tmp/iface-hmmimage-XXXXXX", msg[128];
@@ -67,7 +86,10 @@ static void one_model(const char *model, const char *name)
 	hmmimage_read(&first, out);
 	hmmimage_read(&second, out);
 	snprintf(msg, sizeof msg, "%s: the first image read is used in place", name);
-	CHECK(msg, in_place(&first));
+	if (in_place(&first) || link_region_mappable())
+		CHECK(msg, in_place(&first));
+	else
+		printf("ok %s # skip: nothing can be mapped at the link region here\n", msg);
 	snprintf(msg, sizeof msg, "%s: the second, mapped elsewhere, is relocated", name);
 	CHECK(msg, !in_place(&second) && second.image->data != first.image->data);
 	snprintf(msg, sizeof msg, "%s: in place, the parsed set exactly", name);
