@@ -9,7 +9,7 @@
 #include "util/output.h"
 
 static const char usage[] =
-"usage: iface-syncscore [-d] [-o OUT] REF EST [REF EST]...\n"
+"usage: iface-syncscore [-d] [-e] [-o OUT] REF EST [REF EST]...\n"
 "\n"
 "Compare the vowel onsets of each estimated phoneme stream EST with its\n"
 "reference REF (any format iface-visemes reads) and print, over all pairs:\n"
@@ -19,6 +19,9 @@ static const char usage[] =
 "insertions.\n"
 "\n"
 "  -d, --detail        also one line per reference vowel: ref est error phone\n"
+"  -e, --errors        also one line per edit of the paper's accuracy: op ref est\n"
+"                      error ref-vowel est-vowel ref-before est-before\n"
+"                      (op C right, S substituted, D deleted, I inserted)\n"
 "  -o, --output OUT    write to OUT (atomically) instead of stdout\n"
 "  -h, --help          show this help\n"
 "      --version       show the version\n";
@@ -27,15 +30,17 @@ int main(int argc, char **argv)
 {
 	static const struct option options[] = {
 		{ "detail", no_argument, 0, 'd' },
+		{ "errors", no_argument, 0, 'e' },
 		{ "output", required_argument, 0, 'o' },
 		CLI_OPTIONS_END,
 	};
 	const char *out_path = "-";
-	int detail = 0;
+	int detail = 0, errors = 0;
 	cli_start(argc, argv);
-	for (int c; (c = getopt_long(argc, argv, "do:h", options, NULL)) != -1;) {
+	for (int c; (c = getopt_long(argc, argv, "deo:h", options, NULL)) != -1;) {
 		switch (c) {
 		case 'd': detail = 1; break;
+		case 'e': errors = 1; break;
 		case 'o': out_path = optarg; break;
 		CLI_OPTIONS_CASES(usage, argv);
 		}
@@ -50,7 +55,7 @@ int main(int argc, char **argv)
 		struct phone_seq ref, est;
 		phonemes_read(&ref, argv[i]);
 		phonemes_read(&est, argv[i + 1]);
-		sync_score(&ref, &est, &st, detail ? out.mem : NULL);
+		sync_score(&ref, &est, &st, detail ? out.mem : NULL, errors ? out.mem : NULL);
 		phonemes_free(&ref);
 		phonemes_free(&est);
 	}

@@ -32,7 +32,27 @@ static bool in_window(double err_ms)
 
 /* The paper's errors (syncscore.h): a minimum-cost edit alignment of the
  * vowel sequences, a pair costing 0 when its vowel and onset are right. */
-static void count_errors(const struct phone **r, size_t nr, const struct phone **e, size_t ne, struct sync_stats *acc)
+/* The phone before p in seq, or "-" at its start. */
+static const char *phone_before(const struct phone_seq *seq, const struct phone *p)
+{
+	return p > seq->phones ? p[-1].name : "-";
+}
+
+/* One edit of the paper's alignment as a line of sync_score's errors
+ * output (syncscore.h); ri, ej: the reference and estimated vowel, NULL
+ * for a deletion's or an insertion's missing side. */
+static void print_edit(FILE *out, char op, const struct phone_seq *ref, const struct phone *ri,
+                       const struct phone_seq *est, const struct phone *ej)
+{
+	if (ri) fprintf(out, "%c %.3f ", op, ri->start); else fprintf(out, "%c - ", op);
+	if (ej) fprintf(out, "%.3f ", ej->start); else fputs("- ", out);
+	if (ri && ej) fprintf(out, "%+.1f ", 1000.0 * (ej->start - ri->start)); else fputs("- ", out);
+	fprintf(out, "%s %s %s %s\n", ri ? ri->name : "-", ej ? ej->name : "-", ri ? phone_before(ref, ri) : "-",
+	        ej ? phone_before(est, ej) : "-");
+}
+
+static void count_errors(const struct phone **r, size_t nr, const struct phone **e, size_t ne, struct sync_stats *acc,
+                         const struct phone_seq *ref, const struct phone_seq *est, FILE *errors)
 {
 	size_t W = ne + 1;
 	unsigned *C = xmalloc(sizeof *C * (nr + 1) * W);
@@ -46,28 +66,38 @@ static void count_errors(const struct phone **r, size_t nr, const struct phone *
 			if (C[i * W + j - 1] + 1 < best) best = C[i * W + j - 1] + 1;
 			C[i * W + j] = best;
 		}
-	size_t i = nr, j = ne;
+	/* the traceback, its edits kept (last first) for the errors output:
+	 * op C S D I, and the reference and estimated vowel of each */
+	struct edit { char op; size_t i, j; } *ed = xmalloc(sizeof *ed * (nr + ne + 1));
+	size_t ned = 0, i = nr, j = ne;
 	while (i > 0 || j > 0) {
 		if (i > 0 && j > 0) {
 			bool right = same_vowel(r[i - 1], e[j - 1]) && in_window(1000.0 * (e[j - 1]->start - r[i - 1]->start));
 			if (C[i * W + j] == C[(i - 1) * W + j - 1] + !right) {
 				acc->subs += !right;
+				ed[ned++] = (struct edit){ right ? 'C' : 'S', i - 1, j - 1 };
 				i--, j--;
 				continue;
 			}
 		}
 		if (i > 0 && C[i * W + j] == C[(i - 1) * W + j] + 1) {
 			acc->dels++;
+			ed[ned++] = (struct edit){ 'D', i - 1, 0 };
 			i--;
 		} else {
 			acc->ins++;
+			ed[ned++] = (struct edit){ 'I', 0, j - 1 };
 			j--;
 		}
 	}
+	for (size_t k = ned; errors && k-- > 0;)
+		print_edit(errors, ed[k].op, ref, ed[k].op == 'I' ? NULL : r[ed[k].i], est, ed[k].op == 'D' ? NULL : e[ed[k].j]);
+	free(ed);
 	free(C);
 }
 
-void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail)
+void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail,
+                FILE *errors)
 {
 	const struct phone **r = xmalloc(sizeof *r * (ref->count + 1)), **e = xmalloc(sizeof *e * (est->count + 1));
 	size_t nr = vowels_of(ref, r), ne = vowels_of(est, e);
@@ -96,7 +126,7 @@ void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct
 		}
 	}
 	acc->vowels += nr;
-	count_errors(r, nr, e, ne, acc);
+	count_errors(r, nr, e, ne, acc, ref, est, errors);
 	free(L);
 	free(r);
 	free(e);

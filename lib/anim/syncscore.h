@@ -47,8 +47,15 @@ struct sync_stats {
 /* a i u e o and the long a: i: u: e: o: (Julius), plus "-" is not one. */
 bool sync_is_vowel(const char *phone);
 /* Add the vowel onsets of est against ref to acc; with detail, one line per
- * reference vowel ("ref_onset est_onset error_ms phone"). */
-void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail);
+ * reference vowel ("ref_onset est_onset error_ms phone"); with errors, one
+ * line per edit of the paper's alignment, in time order:
+ * "OP ref_onset est_onset error_ms ref_vowel est_vowel ref_before
+ * est_before", OP C (right), S (substituted: another vowel, or the same
+ * outside the window), D (deleted), I (inserted), "-" for what an edit
+ * lacks, the before fields the phone before each vowel in its stream
+ * ("-" at its start). */
+void sync_score(const struct phone_seq *ref, const struct phone_seq *est, struct sync_stats *acc, FILE *detail,
+                FILE *errors);
 double sync_correct_pct(const struct sync_stats *s);
 double sync_tight_pct(const struct sync_stats *s);
 double sync_mae_ms(const struct sync_stats *s);
