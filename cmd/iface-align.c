@@ -81,6 +81,10 @@ static const char usage[] =
 "      --lm-weight W     scale of the bigram's log probabilities (default 4,\n"
 "                        6 with a triphone model)\n"
 "      --penalty P       log score added at each recognised mora (default 0)\n"
+"      --vowel-penalty P log score added at each mora that is a vowel alone,\n"
+"                        on top of --penalty (default -24)\n"
+"      --stay-cap N      a phone state's stay costs 2 (log) per frame past N\n"
+"                        frames (default 6; 0: none)\n"
 "      --pseudo-contexts with a triphone model, score a mora's right context\n"
 "                        by pseudo-phones instead of a copy of the mora per\n"
 "                        context (--exact-contexts, the default)\n"
@@ -95,7 +99,7 @@ static const char usage[] =
 int main(int argc, char **argv)
 {
 	enum { OPT_TEXT = CLI_OPT_LONG, OPT_DICT, OPT_HMMLIST, OPT_WARP, OPT_CHILD, OPT_BEAM, OPT_DURATION_PRIOR,
-	       OPT_FREE, OPT_BIGRAM, OPT_LM_WEIGHT, OPT_PENALTY, OPT_EXACT_CONTEXTS, OPT_PSEUDO_CONTEXTS,
+	       OPT_FREE, OPT_BIGRAM, OPT_LM_WEIGHT, OPT_PENALTY, OPT_VOWEL_PENALTY, OPT_STAY_CAP, OPT_EXACT_CONTEXTS, OPT_PSEUDO_CONTEXTS,
 	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING,
 	       OPT_NOISE_ADAPT, OPT_NO_NOISE_ADAPT, OPT_NOISE_WEIGHT, OPT_NOISE_COMPONENTS, OPT_NOISE_ROUNDS,
 	       OPT_NOISE_ENERGY, OPT_NOISE_SPLIT, OPT_NOISE_PAUSES };
@@ -115,6 +119,8 @@ int main(int argc, char **argv)
 		{ "bigram", required_argument, 0, OPT_BIGRAM },
 		{ "lm-weight", required_argument, 0, OPT_LM_WEIGHT },
 		{ "penalty", required_argument, 0, OPT_PENALTY },
+		{ "vowel-penalty", required_argument, 0, OPT_VOWEL_PENALTY },
+		{ "stay-cap", required_argument, 0, OPT_STAY_CAP },
 		{ "exact-contexts", no_argument, 0, OPT_EXACT_CONTEXTS },
 		{ "pseudo-contexts", no_argument, 0, OPT_PSEUDO_CONTEXTS },
 		{ "adapt", no_argument, 0, OPT_ADAPT },
@@ -160,6 +166,8 @@ int main(int argc, char **argv)
 		case OPT_BIGRAM: req.bigram = optarg; break;
 		case OPT_LM_WEIGHT: req.free_opt.lm_weight = cli_number("--lm-weight", optarg, 0, 100); break;
 		case OPT_PENALTY: req.free_opt.penalty = cli_number("--penalty", optarg, -1000, 1000); break;
+		case OPT_VOWEL_PENALTY: req.free_opt.vowel_penalty = cli_number("--vowel-penalty", optarg, -1000, 1000); break;
+		case OPT_STAY_CAP: req.free_opt.stay_cap = (int)cli_integer("--stay-cap", optarg, 0, 1000); break;
 		case OPT_EXACT_CONTEXTS: req.free_opt.pseudo_contexts = false; break;
 		case OPT_PSEUDO_CONTEXTS: req.free_opt.pseudo_contexts = true; break;
 		case OPT_ADAPT: req.adapt = 1; break;

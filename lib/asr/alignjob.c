@@ -741,9 +741,10 @@ static void report_sequence(const struct align_request *req, const struct align_
 		seq->phones[seq->count - 1].has_score = true;
 	}
 	if (req->free_mode)
-		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f contexts=%s beam=%.0f%s",
+		phonemes_add_meta(seq, "mode=free grammar=syllable bigram=%s lm_weight=%.2f penalty=%.2f vowel_penalty=%.2f "
+		                  "stay_cap=%d contexts=%s beam=%.0f%s",
 		                  w->grammar.source, free_lm_weight(&req->free_opt, j->set), req->free_opt.penalty,
-		                  req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
+		                  req->free_opt.vowel_penalty, req->free_opt.stay_cap, req->free_opt.pseudo_contexts ? "pseudo" : "exact", free_beam(&req->free_opt, j->set),
 		                  w->silent ? " silent=yes" : "");
 	phonemes_add_meta(seq, "model=%s warp=%.2f loglik=%.1f", base_name(req->model_paths[j->model_index]), j->warp, r->total);
 	if (w->noise_note[0])

@@ -80,6 +80,7 @@ struct token {
 	double score;            /* path score */
 	float ac, acmid;         /* acoustic score since the unit's entry; at its last phone's entry */
 	int rec, mid, head;      /* record of the unit before; frame its last phone began; head seg */
+	int stay;                /* frames in this state so far (the duration cap's count) */
 };
 
 void free_options_default(struct free_options *opt)
@@ -89,6 +90,8 @@ void free_options_default(struct free_options *opt)
 	opt->penalty = FREE_DEFAULT_PENALTY;
 	opt->pseudo_contexts = false;
 	opt->max_active = FREE_DEFAULT_MAX_ACTIVE;
+	opt->stay_cap = FREE_DEFAULT_STAY_CAP;
+	opt->vowel_penalty = FREE_DEFAULT_VOWEL_PENALTY;
 }
 
 static bool context_dependent(const struct hmm_set *set)
@@ -602,6 +605,12 @@ static const float *lm_row(struct lm_cache *c, const struct phone_grammar *g, in
 	return c->mem + (size_t)*r * (size_t)g->n;
 }
 
+/* A unit that is a vowel alone (V: a, i:, ...), which --vowel-penalty costs. */
+static bool vowel_unit(const struct pg_unit *u)
+{
+	return u->nph == 1 && syl_class_of(u->ph[0]) == SYLC_VOWEL;
+}
+
 /* One decoding's search (after Julius' FSBeam, the work area of its
  * first pass): the two token sets of the frame before and the frame being
  * made, the segments holding tokens, the entries that exits reach, the
@@ -618,6 +627,8 @@ struct search {
 	const struct free_net *net;
 	const struct free_options *opt;
 	double beam, lmw;
+	int cap;                         /* the stay cap of a phone state, frames (0: none) */
+	float *unit_pen;                 /* per unit: the penalties added at its entry */
 	struct hmm_scorer sc;
 	long t;                          /* the frame being made */
 	long *pstamp;                    /* per pseudo-state set: frame its cache is for */
@@ -687,6 +698,10 @@ static void search_init(struct search *s, const struct hmm_set *set, const struc
 	s->opt = opt;
 	s->beam = free_beam(opt, set);
 	s->lmw = free_lm_weight(opt, set);
+	s->cap = opt->stay_cap;
+	s->unit_pen = xmalloc(sizeof(float) * (size_t)(net->nunit + 1));
+	for (int u = 0; u < net->nunit; u++)
+		s->unit_pen[u] = (float)(opt->penalty + (vowel_unit(&s->g->units[u]) ? opt->vowel_penalty : 0));
 	int nseg = net->nseg, S = net->S, nu = net->nunit;
 	s->pstamp = xmalloc(sizeof(long) * (size_t)(net->npset + 1));
 	s->pcache = xmalloc(sizeof(float) * (size_t)(net->npset + 1));
@@ -731,6 +746,7 @@ static void search_free(struct search *s)
 	free(s->exr);
 	free(s->uh);
 	free(s->uh_list);
+	free(s->unit_pen);
 	free(s->lmc.row);
 	free(s->lmc.mem);
 	free(s->cur);
@@ -754,7 +770,7 @@ static void search_start(struct search *s, const float *x)
 			if (h->entry[j] > -INFINITY) {
 				int v = sg->base + j;
 				float l = state_loglik(s, v);
-				s->cur[v] = (struct token){ h->entry[j] + l, l, 0, -1, -1, sg->kind == SEG_HEAD ? q : -1 };
+				s->cur[v] = (struct token){ h->entry[j] + l, l, 0, -1, -1, sg->kind == SEG_HEAD ? q : -1, 1 };
 				if (s->cur[v].score > s->best) s->best = s->cur[v].score;
 			}
 		s->active[s->nactive++] = q;
@@ -803,7 +819,7 @@ static void search_exits(struct search *s)
 {
 	const struct free_net *n = s->net;
 	const struct phone_grammar *g = s->g;
-	double floor_ = s->best_prev - s->beam, pen = s->opt->penalty;
+	double floor_ = s->best_prev - s->beam;
 	s->ntodo = s->nepl = s->nuh = 0;
 	s->nold = s->nactive;
 	for (int a = 0; a < s->nactive; a++) {
@@ -832,7 +848,7 @@ static void search_exits(struct search *s)
 		int u = sg->unit, w = tb->rec >= 0 ? n->segs[s->recs[tb->rec].seg].unit : -1;
 		const float *lp = g->trigram ? lm_row(&s->lmc, g, w, u) : NULL;
 		for (int i = sg->succ_at; i < sg->succ_at + sg->nsucc; i++) {
-			double x = e + s->lmw * (lp ? lp[n->succ_unit[i]] : n->succ_elp[i]) + pen;
+			double x = e + s->lmw * (lp ? lp[n->succ_unit[i]] : n->succ_elp[i]) + s->unit_pen[n->succ_unit[i]];
 			if (x >= floor_)
 				enter_group(s, n->succ_ep[i], x, p);
 		}
@@ -870,23 +886,27 @@ static void propagate(struct search *s, int q)
 	const struct token *cs = s->cur + sg->base;
 	/* the entry: a token to start from, with its score before the entry
 	 * transition */
-	struct token in = { -INFINITY, 0, 0, -1, -1, -1 };
+	struct token in = { -INFINITY, 0, 0, -1, -1, -1, 0 };
 	if (sg->group >= 0 && s->ep_score[sg->group] > -INFINITY) {
 		int from = s->ep_from[sg->group];
-		in = (struct token){ s->ep_score[sg->group], 0, 0, exit_record(s, from), -1, sg->kind == SEG_HEAD ? q : -1 };
+		in = (struct token){ s->ep_score[sg->group], 0, 0, exit_record(s, from), -1, sg->kind == SEG_HEAD ? q : -1, 0 };
 	} else if (sg->group < 0 && s->uh[sg->unit].score > -INFINITY) {
 		in = s->uh[sg->unit];
 		in.acmid = in.ac;
 		in.mid = (int)s->t;
 	}
 	double floor_ = s->best_prev - s->beam;
+	int cap = s->cap > 0 && !align_silence_name(s->g->units[sg->unit].ph[0]) ? s->cap : 0;
 	for (int j = 0; j < sg->nem; j++) {
 		double sb = in.score + h->entry[j];
 		int bi = -1;
 		for (int k = 0; k < h->npred[j]; k++) {
 			int i = h->pred[j][k];
-			if (cs[i].score + h->trans[i][j] > sb) {
-				sb = cs[i].score + h->trans[i][j];
+			double x = cs[i].score + h->trans[i][j];
+			if (i == j && cap > 0 && cs[i].stay >= cap)
+				x -= ALIGN_DURATION_PENALTY;   /* past the stay cap */
+			if (x > sb) {
+				sb = x;
 				bi = i;
 			}
 		}
@@ -897,7 +917,8 @@ static void propagate(struct search *s, int q)
 		}
 		float l = state_loglik(s, v);
 		const struct token *from = bi >= 0 ? &cs[bi] : &in;
-		s->nxt[v] = (struct token){ sb + l, from->ac + l, from->acmid, from->rec, from->mid, from->head };
+		s->nxt[v] = (struct token){ sb + l, from->ac + l, from->acmid, from->rec, from->mid, from->head,
+		                            bi == j ? from->stay + 1 : 1 };
 		if (s->nxt[v].score > s->best) s->best = s->nxt[v].score;
 	}
 }

@@ -27,7 +27,12 @@
  * A token that leaves unit p at frame t-1 enters unit q at frame t with
  *     lm_weight * log P(q | p) + penalty
  * added to its score (penalty < 0 is the insertion penalty, per mora),
- * where P(q | p) is the grammar's (-INFINITY: no arc).  The path starts in
+ * where P(q | p) is the grammar's (-INFINITY: no arc), and vowel_penalty
+ * more when q is a vowel alone (V).  Each frame that a token stays in a
+ * state of a phone (not a silence or pause) past stay_cap frames costs
+ * ALIGN_DURATION_PENALTY, the stay counted on the token's path (as forced
+ * alignment's duration prior, align.h, counts it; its cap there comes
+ * from the transcript, here it is fixed).  The path starts in
  * silB at frame 0 and must leave silE at the last frame (when pruning or a
  * too-short input leaves no such path, the best token of any unit is
  * taken).  Pruning: every frame, states more than `beam` below the best are
@@ -65,6 +70,14 @@
 #define FREE_DEFAULT_LM_WEIGHT_CD 6.0     /* models with triphones or biphones */
 #define FREE_DEFAULT_PENALTY 0.0
 #define FREE_DEFAULT_MAX_ACTIVE 250       /* phone HMMs holding tokens a frame, at most */
+/* A phone state's stay past FREE_DEFAULT_STAY_CAP frames costs
+ * ALIGN_DURATION_PENALTY (align.h) a frame, and a mora that is a vowel
+ * alone (V) FREE_DEFAULT_VOWEL_PENALTY more than --penalty: chosen on the
+ * tuning set by the paper's measure (doc/benchmarks.md, issue 17), where
+ * most insertions were vowels after vowels and most deletions a short
+ * vowel swallowed by a long phone beside it. */
+#define FREE_DEFAULT_STAY_CAP 6
+#define FREE_DEFAULT_VOWEL_PENALTY (-24.0)
 /* A tied state (the PTM model) scores the FREE_TMIX likeliest gaussians of
  * its codebook, found exactly: every component gave the same phones on the
  * test set, Julius' beam Gaussian pruning (forced alignment's, for its
@@ -77,6 +90,8 @@ struct free_options {
 	double penalty;       /* natural log added at every phone entry */
 	bool pseudo_contexts; /* pseudo-phones for the right context instead of a node per HMM */
 	int max_active;       /* at most this many phone HMMs hold tokens a frame; 0: the beam alone */
+	int stay_cap;         /* a phone state's stay past this many frames costs; 0: free */
+	double vowel_penalty; /* natural log added at every entry of a vowel-alone mora, on top of penalty */
 };
 
 void free_options_default(struct free_options *opt);

@@ -2,12 +2,16 @@
 # transcript: the recognised phones (silences and pauses left out) must be
 # close to the transcript's "ky o: w a i i t e N k i d a".  Phone accuracy
 # (N - S - D - I)/N by minimum edit distance, with the monophone model
-# (-m; measured 84.6%: "ky o: w a r i e N k i d a"; asserted >= 75%) and the
-# triphone model (the default, and the shared copy named), contexts across morae exact (the default) and by
-# pseudo-phones (both 84.6%: "ky o: w a r i g e N k i d a"; asserted
-# >= 84%), with --adapt, free mode's default (without it the same, but
-# 92.3% with pseudo-phones: "ky o: w a i q t e N k i d a").  Decoded with both models
-# at once, the triphone model wins, compared at its language-model weight.
+# (-m; measured 76.9%: "ky o: w a r i q t e N ch i d a"; asserted >= 75%) and the
+# triphone model (the default, and the shared copy named), contexts across
+# morae exact (the default: 76.9%, "ky o: w a h i q k e N k i d a";
+# asserted >= 75%) and by pseudo-phones (84.6%: "ky o: w a r i g e N k i
+# d a"; asserted >= 84%), with --adapt, free mode's default, and its stay
+# cap and vowel penalty (before them, chosen by the paper's measure on the
+# tuning set, exact contexts gave 84.6%, "... w a i q t e ...": the vowel
+# penalty turns the second i of "i i" into "h i"; the paper's measure on
+# this sample, 6 of 7 vowels, is the same).  Decoded with both models at
+# once, the triphone model wins, compared at its language-model weight.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 set -e
 ptm=$SHARED/acoustic-models/julius-segkit/hmmdefs_ptm_gid.binhmm
@@ -37,12 +41,12 @@ check() {  # min-accuracy expected-meta args...
 mono=$SHARED/acoustic-models/julius-segkit/hmmdefs_monof_mix16_gid.binhmm
 check 75 "lm_weight=4.00" -m "$mono"
 grep -q '^# model=hmmdefs_monof_mix16_gid.binhmm warp=1.00 ' "$TMP/out"
-check 84 "lm_weight=6.00 penalty=0.00 contexts=exact beam=80"
+check 75 "lm_weight=6.00 penalty=0.00 vowel_penalty=-24.00 stay_cap=6 contexts=exact beam=80"
 grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
 [ -f "$ptm" ] || exit 0
-check 84 "lm_weight=6.00 penalty=0.00 contexts=exact beam=80" -m "$ptm"
+check 75 "lm_weight=6.00 penalty=0.00 vowel_penalty=-24.00 stay_cap=6 contexts=exact beam=80" -m "$ptm"
 grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
 check 84 "contexts=pseudo beam=150" -m "$ptm" --pseudo-contexts
-check 84 "lm_weight=6.00" -m "$mono" -m "$ptm"
+check 75 "lm_weight=6.00" -m "$mono" -m "$ptm"
 grep -q '^# model=hmmdefs_ptm_gid.binhmm warp=1.00 ' "$TMP/out"
 grep -q '^# candidate=hmmdefs_monof_mix16_gid.binhmm .* compared=' "$TMP/out"

@@ -7,7 +7,8 @@
  * take it for i in its cross-mora context (left s in the same mora, right
  * t from the next mora), and the result must be the same.  Also: the path
  * scores add up, a narrower beam and pseudo-contexts give the same answer,
- * and silence alone decodes as silB (and silE). */
+ * silence alone decodes as silB (and silE), the stay cap costs its penalty
+ * for each frame past it, and the vowel penalty each vowel alone. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -139,6 +140,63 @@ int main(void)
 	free_decode(&mono, mnet, sil, 30, &opt, &r);
 	CHECK("silence alone: silB (then silE)", r.count >= 1 && r.count <= 2 && strcmp(r.segs[0].name, "silB") == 0
 	      && (r.count == 1 || strcmp(r.segs[1].name, "silE") == 0));
+	align_result_free(&r);
+
+	/* the stay cap: 3 frames a state.  A cap of 3 charges nothing on the
+	 * exact path (the same phones and total as without a cap); a cap of 2
+	 * charges ALIGN_DURATION_PENALTY for the third frame of each state of
+	 * the six phones, so the path moves frames into the silences (which
+	 * are free) or pays (not always less than the exact path's 6 x 3 x
+	 * the penalty: a stay is its survivor's, as in align.h, not the best
+	 * over all paths) */
+	struct free_options nocap = opt, cap3 = opt, cap2 = opt;
+	nocap.stay_cap = 0;
+	cap3.stay_cap = 3;
+	cap2.stay_cap = 2;
+	struct align_result rc;
+	free_decode(&mono, mnet, x, T, &nocap, &r);
+	free_decode(&mono, mnet, x, T, &cap3, &rc);
+	CHECK("stay cap 3, stays of 3: the same phones, the same total",
+	      exact(&r, seq, sizeof seq) && exact(&rc, seq, sizeof seq) && fabs(rc.total - r.total) < 1e-3);
+	align_result_free(&rc);
+	free_decode(&mono, mnet, x, T, &cap2, &rc);
+	long speech = 0;
+	for (size_t i = 0; i < rc.count; i++)
+		if (strncmp(rc.segs[i].name, "sil", 3) != 0)
+			speech += rc.segs[i].frames;
+	printf("# stay cap 2: total %.3f against %.3f, %ld frames of phones against %d\n", rc.total, r.total, speech,
+	       6 * NST * FR);
+	CHECK("stay cap 2: it costs", rc.total < r.total - 1);
+	CHECK("stay cap 2: frames move from the phones into the free silences", speech < 6 * NST * FR);
+	align_result_free(&r);
+	align_result_free(&rc);
+
+	/* the vowel penalty: "silB a s i silE" has one mora that is a vowel
+	 * alone (a), which costs the penalty; a prohibitive one leaves no
+	 * vowel without a consonant before it */
+	static const int va[] = { 0, 2, 3, 4, 7 };   /* silB a s i silE */
+	enum { NVA = sizeof va / sizeof *va, TVA = NVA * NST * FR };
+	float xv[2 * TVA];
+	for (int k = 0; k < NVA; k++)
+		for (int st = 0; st < NST; st++)
+			for (int f = 0; f < FR; f++)
+				mean_of(va[k], st, xv + 2 * ((k * NST + st) * FR + f));
+	struct free_options v0 = opt, v3 = opt, vbig = opt;
+	v0.vowel_penalty = 0;
+	v3.vowel_penalty = -3;
+	vbig.vowel_penalty = -1000;
+	free_decode(&mono, mnet, xv, TVA, &v0, &r);
+	free_decode(&mono, mnet, xv, TVA, &v3, &rc);
+	CHECK("vowel penalty: a vowel alone costs it", r.count == NVA && rc.count == NVA && strcmp(r.segs[1].name, "a") == 0
+	      && fabs(rc.total - (r.total - 3)) < 1e-3);
+	align_result_free(&r);
+	align_result_free(&rc);
+	free_decode(&mono, mnet, xv, TVA, &vbig, &r);
+	bool alone = false;
+	for (size_t i = 0; i < r.count; i++)
+		alone |= strchr("aiueo", r.segs[i].name[0]) && (i == 0 || strchr("aiueo", r.segs[i - 1].name[0])
+		                                                 || strcmp(r.segs[i - 1].name, "silB") == 0);
+	CHECK("a prohibitive vowel penalty: no vowel alone", r.count > 0 && !alone);
 	align_result_free(&r);
 	free_net_free(mnet);
 	hmm_free(&mono);
