@@ -84,7 +84,7 @@ static const char usage[] =
 "      --vowel-penalty P log score added at each mora that is a vowel alone,\n"
 "                        on top of --penalty (default -24)\n"
 "      --stay-cap N      a phone state's stay costs 2 (log) per frame past N\n"
-"                        frames (default 6; 0: none)\n"
+"                        frames (default 6; 0: none; free mode's duration cap)\n"
 "      --pseudo-contexts with a triphone model, score a mora's right context\n"
 "                        by pseudo-phones instead of a copy of the mora per\n"
 "                        context (--exact-contexts, the default)\n"
