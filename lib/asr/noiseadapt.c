@@ -28,6 +28,8 @@ void noise_adapt_options_default(struct noise_adapt_options *opt)
 	opt->var_share = NOISE_ADAPT_VAR_SHARE;
 	opt->energy_weight = NOISE_ADAPT_ENERGY_WEIGHT;
 	opt->energy_split = NOISE_ADAPT_ENERGY_SPLIT;
+	opt->quiet_context = NOISE_ADAPT_QUIET_CONTEXT;
+	opt->quiet_share = NOISE_ADAPT_QUIET_SHARE;
 	opt->pauses = false;
 }
 
@@ -53,7 +55,7 @@ static int cmp_float(const void *a, const void *b)
 	return x < y ? -1 : x > y;
 }
 
-/* The frames that a two-class model of the log energy puts in its quiet
+/* The frames (quiet[t]) that a two-class model of the log energy puts in its quiet
  * class, when the take's loud and quiet frames are apart (their means at
  * least `split` pooled standard deviations): where the
  * noise is quieter than the line, what is quiet is noise, whatever the
@@ -70,9 +72,10 @@ static double class_loglik(const struct energy_split *es, int c, double e)
 	return log(es->w[c]) - 0.5 * log(es->var[c]) - 0.5 * (e - es->mu[c]) * (e - es->mu[c]) / es->var[c];
 }
 
-static void quiet_frames(const float *energy, size_t nframes, double split, bool *mark, struct energy_split *es)
+static void quiet_frames(const float *energy, size_t nframes, double split, bool *quiet, struct energy_split *es)
 {
 	es->apart = false;
+	memset(quiet, 0, nframes * sizeof *quiet);
 	if (nframes < 20)
 		return;
 	float *e = xmalloc(sizeof(float) * nframes);
@@ -115,8 +118,30 @@ static void quiet_frames(const float *energy, size_t nframes, double split, bool
 		es->var[c] = var[c];
 	}
 	for (size_t t = 0; t < nframes; t++)
-		if (class_loglik(es, 0, energy[t]) > class_loglik(es, 1, energy[t]) && energy[t] < mu[1])
+		quiet[t] = class_loglik(es, 0, energy[t]) > class_loglik(es, 1, energy[t]) && energy[t] < mu[1];
+}
+
+/* The quiet frames (quiet[t]) that lie in a stretch of quiet: at least
+ * `share` of the frames within `context` frames on either side (the take's
+ * ends cut the window) quiet too, added to mark.  A lead-in of noise
+ * quieter than the line is such a stretch; a closure, a pause too short
+ * for the first pass to call it one, or a sentence's weak last morae
+ * (a devoiced "su", a falling "ta") are a few quiet frames among loud
+ * ones, and taken as noise they taught the end silence the line's own end
+ * (the "end-cut" of bench-noise: the end silence over the last words). */
+static void quiet_stretches(const bool *quiet, size_t nframes, int context, double share, bool *mark)
+{
+	size_t w = context > 0 ? (size_t)context : 0, inside = 0, from = 0, to = 0;
+	for (size_t t = 0; t < nframes; t++) {
+		/* inside: the quiet frames of [from, to) = [t - w, t + w + 1) cut to the take */
+		size_t a = t > w ? t - w : 0, b = t + w + 1 < nframes ? t + w + 1 : nframes;
+		for (; to < b; to++)
+			inside += quiet[to];
+		for (; from < a; from++)
+			inside -= quiet[from];
+		if (quiet[t] && (double)inside >= share * (double)(b - a))
 			mark[t] = true;
+	}
 }
 
 /* Whether the frames [from, to) are loud: the energy classes are apart
@@ -152,7 +177,10 @@ static size_t noise_frames(const struct hmm_set *set, const float *energy, size_
 {
 	silence_frames(set, nframes, r, mark);
 	struct energy_split es;
-	quiet_frames(energy, nframes, opt->energy_split, mark, &es);
+	bool *quiet = xmalloc(nframes * sizeof *quiet);
+	quiet_frames(energy, nframes, opt->energy_split, quiet, &es);
+	quiet_stretches(quiet, nframes, opt->quiet_context, opt->quiet_share, mark);
+	free(quiet);
 	size_t edge = opt->edge_frames > 0 ? (size_t)opt->edge_frames : 0;
 	if (edge > nframes)
 		edge = nframes;

@@ -13,7 +13,10 @@
  *      its mean energy there is in the loud class: speech to the first or
  *      last sample), and, when a two-class model of the frames' log energy finds
  *      a quiet class well apart from the loud one (`energy_split` pooled
- *      standard deviations), the frames of the quiet class;
+ *      standard deviations), the frames of the quiet class that lie in a
+ *      stretch of quiet (`quiet_share` of the frames within `quiet_context`
+ *      frames on either side quiet too: not a closure or a weak last mora
+ *      among the line's loud frames);
  *   2. a Gaussian mixture (`components` diagonal Gaussians, EM, the
  *      features the model decodes: cepstra, deltas, delta energy) fitted to
  *      them, each variance at least `var_share` of those frames' variance
@@ -67,6 +70,11 @@
  * many standard deviations apart */
 #define NOISE_ADAPT_ENERGY_SPLIT 1.0
 #define NOISE_ADAPT_ENERGY_SPLIT_OFF 1e9
+/* ... those of them, that is, that lie in a stretch of quiet: at least this
+ * share of the frames within this many frames (10 ms: 250 ms) on either
+ * side quiet too (scripts/bench-noise, doc/benchmarks.md issue 16 "end-cut") */
+#define NOISE_ADAPT_QUIET_CONTEXT 25
+#define NOISE_ADAPT_QUIET_SHARE 0.9
 /* noise_adapt_plausible: frames a round may turn into silence unchecked,
  * and how much quieter than the phones' frames they must be (0.5: 2.2 dB) */
 #define NOISE_ADAPT_MAX_LOUD_FRAMES 20
@@ -87,6 +95,8 @@ struct noise_adapt_options {
 	double var_share;
 	double energy_weight;
 	double energy_split;    /* NOISE_ADAPT_ENERGY_SPLIT; NOISE_ADAPT_ENERGY_SPLIT_OFF: no quiet-class frames */
+	int quiet_context;      /* NOISE_ADAPT_QUIET_CONTEXT */
+	double quiet_share;     /* NOISE_ADAPT_QUIET_SHARE (0: every quiet frame) */
 	bool pauses;            /* the short pause (sp) adapted too, not only silB/silE (default: not) */
 };
 
