@@ -67,6 +67,22 @@ static const char usage[] =
 "                        (default 1)\n"
 "      --noise-pauses    adapt the short pause (sp) too, not only the begin\n"
 "                        and end silences\n"
+"      --no-speech-span  no speech-span prior (by default, in forced\n"
+"                        alignment, phones pay W a frame outside the span\n"
+"                        where the take's level envelope puts the line and\n"
+"                        its margins, silB/silE pay W on the line's loud\n"
+"                        frames)\n"
+"      --speech-span-weight W\n"
+"                        the prior's cost per frame (default 30; 0: none)\n"
+"      --speech-span-level A\n"
+"                        loud frames: A of the way from the noise level to\n"
+"                        the line's peak (default 0.5)\n"
+"      --speech-span-margins LEAD,TAIL\n"
+"                        seconds before and after the loud frames where\n"
+"                        phones cost nothing (default 0.25,0.4)\n"
+"      --speech-span-edge E\n"
+"                        silB/silE's cost on a loud frame, times W\n"
+"                        (default 1; 0: none)\n"
 "      --duration-prior R\n"
 "                        a phone state's stay costs 2 (log) per frame past R\n"
 "                        times the utterance's mean frames per state (at\n"
@@ -102,7 +118,8 @@ int main(int argc, char **argv)
 	       OPT_FREE, OPT_BIGRAM, OPT_LM_WEIGHT, OPT_PENALTY, OPT_VOWEL_PENALTY, OPT_STAY_CAP, OPT_EXACT_CONTEXTS, OPT_PSEUDO_CONTEXTS,
 	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING,
 	       OPT_NOISE_ADAPT, OPT_NO_NOISE_ADAPT, OPT_NOISE_WEIGHT, OPT_NOISE_COMPONENTS, OPT_NOISE_ROUNDS,
-	       OPT_NOISE_ENERGY, OPT_NOISE_SPLIT, OPT_NOISE_PAUSES };
+	       OPT_NOISE_ENERGY, OPT_NOISE_SPLIT, OPT_NOISE_PAUSES, OPT_NO_SPEECH_SPAN, OPT_SPEECH_SPAN_WEIGHT,
+	       OPT_SPEECH_SPAN_LEVEL, OPT_SPEECH_SPAN_MARGINS, OPT_SPEECH_SPAN_EDGE };
 	static const struct option options[] = {
 		{ "text-file", required_argument, 0, 't' },
 		{ "text", required_argument, 0, OPT_TEXT },
@@ -134,6 +151,11 @@ int main(int argc, char **argv)
 		{ "noise-energy", required_argument, 0, OPT_NOISE_ENERGY },
 		{ "noise-split", required_argument, 0, OPT_NOISE_SPLIT },
 		{ "noise-pauses", no_argument, 0, OPT_NOISE_PAUSES },
+		{ "no-speech-span", no_argument, 0, OPT_NO_SPEECH_SPAN },
+		{ "speech-span-weight", required_argument, 0, OPT_SPEECH_SPAN_WEIGHT },
+		{ "speech-span-level", required_argument, 0, OPT_SPEECH_SPAN_LEVEL },
+		{ "speech-span-margins", required_argument, 0, OPT_SPEECH_SPAN_MARGINS },
+		{ "speech-span-edge", required_argument, 0, OPT_SPEECH_SPAN_EDGE },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, OPT_INFO },
@@ -181,6 +203,18 @@ int main(int argc, char **argv)
 		case OPT_NOISE_ENERGY: req.noise_opt.energy_weight = cli_number("--noise-energy", optarg, 0, 10); break;
 		case OPT_NOISE_SPLIT: req.noise_opt.energy_split = cli_number("--noise-split", optarg, 0, 1e9); break;
 		case OPT_NOISE_PAUSES: req.noise_opt.pauses = true; break;
+		case OPT_NO_SPEECH_SPAN: req.span_opt.weight = 0; break;
+		case OPT_SPEECH_SPAN_WEIGHT: req.span_opt.weight = cli_number("--speech-span-weight", optarg, 0, 100); break;
+		case OPT_SPEECH_SPAN_EDGE: req.span_opt.edge_weight = cli_number("--speech-span-edge", optarg, 0, 100); break;
+		case OPT_SPEECH_SPAN_LEVEL: req.span_opt.level = cli_number("--speech-span-level", optarg, 0, 1); break;
+		case OPT_SPEECH_SPAN_MARGINS: {
+			double m[2];
+			if (cli_number_list("--speech-span-margins", optarg, 0, 60, m, 2) != 2)
+				die_usage("--speech-span-margins: give LEAD,TAIL (seconds), e.g. 0.3,0.6");
+			req.span_opt.lead_margin = m[0];
+			req.span_opt.tail_margin = m[1];
+			break;
+		}
 		case 'f':
 			if (!phone_format_parse(optarg, &fmt))
 				die_usage("unknown --format '%s' (phonemes, lab, textgrid, json, htk)", optarg);

@@ -368,6 +368,8 @@ struct viterbi {
 	int S;
 	double beam;
 	int cap;                     /* duration prior's cap (0: none) */
+	const float *phone_cost;     /* per frame, for phone states (align_options), or NULL */
+	const float *edge_cost;      /* per frame, for begin and end silence states, or NULL */
 	double *cur, *nxt;
 	/* frames that the survivor of each state has spent in it (the
 	 * duration prior, align.h) */
@@ -381,13 +383,15 @@ struct viterbi {
 };
 
 static void viterbi_init(struct viterbi *vt, const struct hmm_set *set, const struct graph *g, size_t T,
-                         double beam, int cap)
+                         double beam, int cap, const struct align_options *opt)
 {
 	memset(vt, 0, sizeof *vt);
 	int S = vt->S = g->nstates;
 	vt->g = g;
 	vt->beam = beam;
 	vt->cap = cap;
+	vt->phone_cost = opt ? opt->phone_cost : NULL;
+	vt->edge_cost = opt ? opt->edge_cost : NULL;
 	vt->cur = xmalloc(sizeof(double) * (size_t)S);
 	vt->nxt = xmalloc(sizeof(double) * (size_t)S);
 	vt->dcur = xcalloc((size_t)S, sizeof(int));
@@ -400,6 +404,17 @@ static void viterbi_init(struct viterbi *vt, const struct hmm_set *set, const st
 	hmm_scorer_init(&vt->sc, set);
 }
 
+/* The speech-span prior's cost of state v at frame t (align_options). */
+static double prior_cost(const struct viterbi *vt, int v, size_t t)
+{
+	enum slot_kind k = vt->g->slots[vt->g->state_slot[v]].kind;
+	if (k == SLOT_PHONE)
+		return vt->phone_cost ? vt->phone_cost[t] : 0;
+	if (k == SLOT_BEGIN || k == SLOT_END)
+		return vt->edge_cost ? vt->edge_cost[t] : 0;
+	return 0;
+}
+
 /* Frame 0: the initial states, scored. */
 static void viterbi_start(struct viterbi *vt, const float *x)
 {
@@ -410,7 +425,7 @@ static void viterbi_start(struct viterbi *vt, const float *x)
 	vt->best = -INFINITY;
 	for (int v = 0; v < vt->S; v++)
 		if (g->init[v] > -INFINITY) {
-			vt->cur[v] = g->init[v] + hmm_scorer_state(&vt->sc, g->state_hmm[v]);
+			vt->cur[v] = g->init[v] + hmm_scorer_state(&vt->sc, g->state_hmm[v]) - prior_cost(vt, v, 0);
 			vt->dcur[v] = 1;
 			if (v < vt->lo) vt->lo = v;
 			if (v > vt->hi) vt->hi = v;
@@ -447,7 +462,7 @@ static double viterbi_expand(struct viterbi *vt, size_t t, int nlo, int nhi)
 		bp[v - nlo] = (uint8_t)arg;
 		vt->dnxt[v] = b > -INFINITY && g->pred[g->pred_start[v] + arg].u == v ? vt->dcur[v] + 1 : 1;
 		if (b > -INFINITY && b >= vt->best - vt->beam) {
-			b += hmm_scorer_state(&vt->sc, g->state_hmm[v]);
+			b += hmm_scorer_state(&vt->sc, g->state_hmm[v]) - prior_cost(vt, v, t);
 			if (b > fbest) fbest = b;
 		} else {
 			b = -INFINITY;
@@ -520,10 +535,10 @@ static void viterbi_free(struct viterbi *vt)
 
 /* One Viterbi pass with a given beam; false if no path reached the end. */
 static bool viterbi(const struct hmm_set *set, const struct graph *g, const float *frames, size_t T,
-                    double beam, int cap, int *path, size_t *peak)
+                    double beam, int cap, const struct align_options *opt, int *path, size_t *peak)
 {
 	struct viterbi vt;
-	viterbi_init(&vt, set, g, T, beam, cap);
+	viterbi_init(&vt, set, g, T, beam, cap, opt);
 	viterbi_start(&vt, frames);
 	bool ok = vt.hi >= 0;
 	for (size_t t = 1; t < T && ok; t++) {
@@ -592,7 +607,7 @@ void align_run(const struct hmm_set *set, const float *frames, size_t nframes,
 	bool ok = false;
 	for (int r = 0; r <= retries && !ok && nframes > 0; r++, beam *= 2) {
 		size_t peak = 0;
-		ok = viterbi(set, &g, frames, nframes, beam, cap, path, &peak);
+		ok = viterbi(set, &g, frames, nframes, beam, cap, opt, path, &peak);
 		if (peak > out->peak_bytes) out->peak_bytes = peak;
 		out->beam_used = beam;
 	}

@@ -87,6 +87,14 @@ struct align_options {
 	int retries;         /* beam doublings before the fallback (default 3) */
 	double duration;     /* the duration prior's rate: 0 the default
 	                      * (ALIGN_DEFAULT_DURATION), < 0 none */
+	const float *phone_cost;   /* per frame (nframes of them), subtracted from
+	                            * every phone state's score at that frame while
+	                            * searching (silences and pauses pay nothing):
+	                            * the speech-span prior (speechspan.h); NULL:
+	                            * none.  The result's scores are the path's
+	                            * acoustic and transition scores without it. */
+	const float *edge_cost;    /* the same for the begin and end silences (not
+	                            * the pauses), or NULL */
 };
 
 /* True when name is one the graph gives the silence it adds at the

@@ -52,6 +52,7 @@ void align_request_init(struct align_request *req)
 	req->adapt = ALIGN_ADAPT_DEFAULT;
 	noise_adapt_options_default(&req->noise_opt);
 	req->noise_adapt = ALIGN_ADAPT_DEFAULT;
+	speech_span_options_default(&req->span_opt);
 }
 
 void align_request_free_mode(struct align_request *req)
@@ -507,6 +508,7 @@ struct align_work {
 	size_t njobs;
 	struct audio_stream stream;       /* the audio, read block by block */
 	float **energy;                   /* per model: per frame, at its rate */
+	struct speech_span *spans;        /* per model: the speech-span prior (forced alignment) */
 	double duration;                  /* of the audio, seconds */
 	bool silent;                      /* free mode and nothing louder than -60 dBFS */
 	double *jac, *cmp;                /* per job: VTLN log-Jacobian, compared score */
@@ -631,12 +633,16 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 	w->njobs = req->nmodels * (size_t)req->nwarps;
 	w->jobs = xcalloc(w->njobs, sizeof *w->jobs);
 	w->energy = xcalloc(req->nmodels, sizeof *w->energy);
+	w->spans = xcalloc(req->nmodels, sizeof *w->spans);
 	for (size_t m = 0, k = 0; m < req->nmodels; m++) {
 		struct mfcc_config base;
 		mfcc_config_for_model(&base, &req->models[m]);
 		/* all warps of the model in one pass (one spectrum per frame) */
 		struct mfcc_features *feat = model_features(req, w, &base, m);
 		check_audio(req, w, &base, m, w->energy[m], feat[0].nframes);
+		if (!req->free_mode)
+			speech_span_find(w->energy[m], feat[0].nframes, (double)base.rate / base.shift, &req->span_opt,
+			                 &w->spans[m]);
 		for (int v = 0; v < req->nwarps; v++, k++) {
 			struct job *j = &w->jobs[k];
 			j->set = &req->models[m];
@@ -650,6 +656,8 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 			j->energy = w->energy[m];
 			j->opt.beam = req->beam;
 			j->opt.duration = req->duration;
+			j->opt.phone_cost = w->spans[m].cost;
+			j->opt.edge_cost = w->spans[m].edge_cost;
 			j->net = req->free_mode ? w->nets[m] : NULL;
 			j->free_opt = req->free_opt;
 			if (req->beam > 0)
@@ -830,6 +838,9 @@ static void align_work_free(const struct align_request *req, struct align_work *
 	for (size_t m = 0; w->energy && m < req->nmodels; m++)
 		free(w->energy[m]);
 	free(w->energy);
+	for (size_t m = 0; w->spans && m < req->nmodels; m++)
+		speech_span_free(&w->spans[m]);
+	free(w->spans);
 }
 
 void align_request_run(struct align_request *req, struct phone_seq *seq)

@@ -24,6 +24,7 @@
 #include "asr/hmm.h"
 #include "asr/mllr.h"
 #include "asr/noiseadapt.h"
+#include "asr/speechspan.h"
 #include "streams/phonemes.h"
 
 #define ALIGN_CHILD_WARPS "1.0,0.94,0.88,0.82"
@@ -68,6 +69,9 @@ struct align_request {
 	 * --no-noise-adapt, ALIGN_ADAPT_DEFAULT: in forced alignment only */
 	int noise_adapt;
 	struct noise_adapt_options noise_opt;
+	/* the speech-span prior from the take's level envelope
+	 * (speechspan.h), in forced alignment; --no-speech-span: weight 0 */
+	struct speech_span_options span_opt;
 
 	char *default_model;          /* the installed model's path, when none was named */
 	char **owned_paths;           /* the installed models' paths that -m named (tri, mono) */
