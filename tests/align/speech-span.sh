@@ -9,9 +9,9 @@
 # too) no vowel is off by more than 250 ms, on two takes (the babble from
 # 0 and from 0.5 s into each talker's recording: the second spread into the
 # tail without the prior).  Also: the clean line aligns the same with and
-# without it (every vowel within 10 ms); bad input (babble alone, silence,
-# speech from the first sample, a take padded with 12 s of digital silence)
-# gives a valid stream or one line, never a crash.
+# without it (every vowel within 10 ms); bad input (babble alone, speech
+# from the first sample, a take padded with 12 s of digital silence) gives
+# a valid stream, never a crash.
 [ -n "$SHARED" ] || { echo "needs ../shared"; exit 77; }
 command -v sox >/dev/null || { echo "needs sox"; exit 77; }
 set -e
@@ -59,16 +59,11 @@ echo "without the prior, babble from 0.5 s: $(gross "$TMP/off-0.5") gross"
 "$BIN/iface-align" -q --no-speech-span -p "$ph" "$TMP/line.wav" >"$TMP/clean-off"
 "$BIN/iface-syncscore" -d "$TMP/clean-off" "$TMP/clean-on" |
 	awk 'NF == 4 && $1 != "vowels" { e = $3 < 0 ? -$3 : $3; if ($3 == "-" || e > 10) bad = 1; n++ } END { exit bad || n != 13 }'
-# bad input: babble alone, silence, speech from the first sample, digital silence after the line
+# bad input: babble alone, speech from the first sample, digital silence
+# after the line (a silent take is refused before any prior: noise-adapt.sh)
 sox "$TMP/babble-0.wav" -b 16 "$TMP/noise-only.wav" trim 0 3
 "$BIN/iface-align" -q -p "$ph" "$TMP/noise-only.wav" >"$TMP/o1"
 grep -q '^0.000 ' "$TMP/o1"
-sox -n -r 16000 -c 1 -b 16 "$TMP/silent.wav" trim 0 3
-set +e
-"$BIN/iface-align" -q -p "$ph" "$TMP/silent.wav" >"$TMP/o2" 2>"$TMP/e2"
-s=$?
-set -e
-[ $s = 2 ] && [ "$(wc -l <"$TMP/e2")" = 1 ] && grep -q 'silent' "$TMP/e2"
 # (the line from its first phone's start in the clean alignment)
 from=$(awk '!/^#/ && $3 != "silB" { print $1 - 1.2; exit }' "$TMP/ref")
 sox "$TMP/cut.wav" "$TMP/first.wav" trim "$from"

@@ -6,7 +6,8 @@
  * within the margins and the weight beyond the ramp, rising in between;
  * a take whose line is as loud as its noise (0 dB), a silent one, a short
  * one and weight 0 get no prior; speech from the first frame costs
- * nothing there; a burst of noise as loud as the line widens the span. */
+ * nothing there; a burst of noise as loud as the line widens the span;
+ * digital silence after the noise is left out of the levels. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -92,6 +93,13 @@ int main(void)
 		e[t] = 14;
 	speech_span_find(e, T, RATE, &opt, &s);
 	CHECK("a burst as loud as the line widens the span", s.found && s.first <= 20 && s.cost[20] == 0);
+	speech_span_free(&s);
+	take(e, T, 4, FROM, TO);
+	for (size_t t = 350; t < T; t++)
+		e[t] = -5;   /* digital silence: every frame at the take's least energy */
+	speech_span_find(e, T, RATE, &opt, &s);
+	CHECK("digital silence is left out of the noise level", s.found && s.noise > 8.5);
+	CHECK("and the room tone before it is not the line", s.found && s.last <= TO);
 	speech_span_free(&s);
 	return CHECK_DONE();
 }
