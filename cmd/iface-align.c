@@ -70,8 +70,7 @@ static const char usage[] =
 "      --no-speech-span  no speech-span prior (by default, in forced\n"
 "                        alignment, phones pay W a frame outside the span\n"
 "                        where the take's level envelope puts the line and\n"
-"                        its margins, silB/silE pay W on the line's loud\n"
-"                        frames)\n"
+"                        its margins, silE pays W on the line's loud frames)\n"
 "      --speech-span-weight W\n"
 "                        the prior's cost per frame (default 30; 0: none)\n"
 "      --speech-span-level A\n"
@@ -80,8 +79,8 @@ static const char usage[] =
 "      --speech-span-margins LEAD,TAIL\n"
 "                        seconds before and after the loud frames where\n"
 "                        phones cost nothing (default 0.25,0.4)\n"
-"      --speech-span-edge E\n"
-"                        silB/silE's cost on a loud frame, times W\n"
+"      --speech-span-end E\n"
+"                        silE's cost on the line's loud frames, times W\n"
 "                        (default 1; 0: none)\n"
 "      --duration-prior R\n"
 "                        a phone state's stay costs 2 (log) per frame past R\n"
@@ -119,7 +118,7 @@ int main(int argc, char **argv)
 	       OPT_ADAPT, OPT_NO_ADAPT, OPT_ADAPT_ITERATIONS, OPT_INFO, OPT_TIMING,
 	       OPT_NOISE_ADAPT, OPT_NO_NOISE_ADAPT, OPT_NOISE_WEIGHT, OPT_NOISE_COMPONENTS, OPT_NOISE_ROUNDS,
 	       OPT_NOISE_ENERGY, OPT_NOISE_SPLIT, OPT_NOISE_PAUSES, OPT_NO_SPEECH_SPAN, OPT_SPEECH_SPAN_WEIGHT,
-	       OPT_SPEECH_SPAN_LEVEL, OPT_SPEECH_SPAN_MARGINS, OPT_SPEECH_SPAN_EDGE };
+	       OPT_SPEECH_SPAN_LEVEL, OPT_SPEECH_SPAN_MARGINS, OPT_SPEECH_SPAN_END };
 	static const struct option options[] = {
 		{ "text-file", required_argument, 0, 't' },
 		{ "text", required_argument, 0, OPT_TEXT },
@@ -155,7 +154,7 @@ int main(int argc, char **argv)
 		{ "speech-span-weight", required_argument, 0, OPT_SPEECH_SPAN_WEIGHT },
 		{ "speech-span-level", required_argument, 0, OPT_SPEECH_SPAN_LEVEL },
 		{ "speech-span-margins", required_argument, 0, OPT_SPEECH_SPAN_MARGINS },
-		{ "speech-span-edge", required_argument, 0, OPT_SPEECH_SPAN_EDGE },
+		{ "speech-span-end", required_argument, 0, OPT_SPEECH_SPAN_END },
 		{ "format", required_argument, 0, 'f' },
 		{ "output", required_argument, 0, 'o' },
 		{ "info", no_argument, 0, OPT_INFO },
@@ -205,7 +204,7 @@ int main(int argc, char **argv)
 		case OPT_NOISE_PAUSES: req.noise_opt.pauses = true; break;
 		case OPT_NO_SPEECH_SPAN: req.span_opt.weight = 0; break;
 		case OPT_SPEECH_SPAN_WEIGHT: req.span_opt.weight = cli_number("--speech-span-weight", optarg, 0, 100); break;
-		case OPT_SPEECH_SPAN_EDGE: req.span_opt.edge_weight = cli_number("--speech-span-edge", optarg, 0, 100); break;
+		case OPT_SPEECH_SPAN_END: req.span_opt.end_weight = cli_number("--speech-span-end", optarg, 0, 100); break;
 		case OPT_SPEECH_SPAN_LEVEL: req.span_opt.level = cli_number("--speech-span-level", optarg, 0, 1); break;
 		case OPT_SPEECH_SPAN_MARGINS: {
 			double m[2];

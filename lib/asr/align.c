@@ -369,7 +369,7 @@ struct viterbi {
 	double beam;
 	int cap;                     /* duration prior's cap (0: none) */
 	const float *phone_cost;     /* per frame, for phone states (align_options), or NULL */
-	const float *edge_cost;      /* per frame, for begin and end silence states, or NULL */
+	const float *end_cost;       /* per frame, for end silence states, or NULL */
 	double *cur, *nxt;
 	/* frames that the survivor of each state has spent in it (the
 	 * duration prior, align.h) */
@@ -391,7 +391,7 @@ static void viterbi_init(struct viterbi *vt, const struct hmm_set *set, const st
 	vt->beam = beam;
 	vt->cap = cap;
 	vt->phone_cost = opt ? opt->phone_cost : NULL;
-	vt->edge_cost = opt ? opt->edge_cost : NULL;
+	vt->end_cost = opt ? opt->end_cost : NULL;
 	vt->cur = xmalloc(sizeof(double) * (size_t)S);
 	vt->nxt = xmalloc(sizeof(double) * (size_t)S);
 	vt->dcur = xcalloc((size_t)S, sizeof(int));
@@ -410,8 +410,8 @@ static double prior_cost(const struct viterbi *vt, int v, size_t t)
 	enum slot_kind k = vt->g->slots[vt->g->state_slot[v]].kind;
 	if (k == SLOT_PHONE)
 		return vt->phone_cost ? vt->phone_cost[t] : 0;
-	if (k == SLOT_BEGIN || k == SLOT_END)
-		return vt->edge_cost ? vt->edge_cost[t] : 0;
+	if (k == SLOT_END)
+		return vt->end_cost ? vt->end_cost[t] : 0;
 	return 0;
 }
 

@@ -93,8 +93,8 @@ struct align_options {
 	                            * the speech-span prior (speechspan.h); NULL:
 	                            * none.  The result's scores are the path's
 	                            * acoustic and transition scores without it. */
-	const float *edge_cost;    /* the same for the begin and end silences (not
-	                            * the pauses), or NULL */
+	const float *end_cost;     /* the same for the end silence (not silB,
+	                            * not the pauses), or NULL */
 };
 
 /* True when name is one the graph gives the silence it adds at the

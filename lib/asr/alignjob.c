@@ -657,7 +657,7 @@ static void prepare_jobs(struct align_request *req, struct align_work *w)
 			j->opt.beam = req->beam;
 			j->opt.duration = req->duration;
 			j->opt.phone_cost = w->spans[m].cost;
-			j->opt.edge_cost = w->spans[m].edge_cost;
+			j->opt.end_cost = w->spans[m].end_cost;
 			j->net = req->free_mode ? w->nets[m] : NULL;
 			j->free_opt = req->free_opt;
 			if (req->beam > 0)

@@ -17,7 +17,7 @@ void speech_span_options_default(struct speech_span_options *opt)
 	opt->lead_margin = SPEECH_SPAN_LEAD_MARGIN;
 	opt->tail_margin = SPEECH_SPAN_TAIL_MARGIN;
 	opt->ramp = SPEECH_SPAN_RAMP;
-	opt->edge_weight = SPEECH_SPAN_EDGE_WEIGHT;
+	opt->end_weight = SPEECH_SPAN_END_WEIGHT;
 }
 
 static int cmp_float(const void *a, const void *b)
@@ -145,13 +145,13 @@ void speech_span_find(const float *energy, size_t nframes, double frame_rate, co
 	size_t first, last, core_from, core_to;
 	loud_span(env, nframes, threshold, (size_t)lround(SPEECH_SPAN_GAP * frame_rate), &first, &last, &core_from,
 	          &core_to);
-	out->edge_cost = xcalloc(nframes, sizeof(float));
+	out->end_cost = xcalloc(nframes, sizeof(float));
 	/* the envelope spreads a loud frame over `smooth` frames either side:
 	 * the silence right after the line's last frame is not loud unless
 	 * its own energy is */
 	for (size_t t = core_from; t <= core_to; t++)
 		if (env[t] >= threshold && energy[t] >= threshold)
-			out->edge_cost[t] = (float)(opt->edge_weight * opt->weight);
+			out->end_cost[t] = (float)(opt->end_weight * opt->weight);
 	free(env);
 	out->found = true;
 	out->first = first;
@@ -173,6 +173,6 @@ void speech_span_find(const float *energy, size_t nframes, double frame_rate, co
 void speech_span_free(struct speech_span *s)
 {
 	free(s->cost);
-	free(s->edge_cost);
+	free(s->end_cost);
 	memset(s, 0, sizeof *s);
 }

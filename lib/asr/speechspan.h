@@ -30,14 +30,16 @@
  *      first and last morae are often no louder than the babble: a
  *      devoiced "su", a weak "i"), rising linearly over `ramp` seconds to
  *      `weight` (natural log, per frame) beyond.
- *   5. the cost of a begin or end silence (silB, silE) frame: `edge_weight`
- *      x `weight` on a loud frame of the core (its envelope and its own
- *      energy over the level), else 0: the line's loud frames are not the
- *      take's silence (the noise-adapted silences otherwise took in a
- *      sentence's last words).
- * The decoder (align_options.phone_cost, edge_cost) subtracts the costs
- * from the score of the phone and edge-silence states at that frame;
- * pauses (sp) pay nothing.
+ *   5. the cost of an end silence (silE) frame: `end_weight` x `weight` on
+ *      a loud frame of the core (its envelope and its own energy over the
+ *      level), else 0: the line's loud frames are not the take's silence
+ *      (the noise-adapted end silence otherwise took in a sentence's last
+ *      words).  The begin silence pays nothing: a loud sound effect in the
+ *      lead-in, as loud as the line, then pulled the phones into it, and
+ *      the line's start was rarely cut.
+ * The decoder (align_options.phone_cost, end_cost) subtracts the costs
+ * from the score of the phone and end-silence states at that frame;
+ * silB and the pauses (sp) pay nothing.
  * Where the noise is as loud as the line (0 dB) the contrast is small and
  * no prior is made; on a clean take the span covers the speech with room to
  * spare, so the alignment does not move.
@@ -56,7 +58,7 @@
 #define SPEECH_SPAN_LEAD_MARGIN 0.25
 #define SPEECH_SPAN_TAIL_MARGIN 0.4
 #define SPEECH_SPAN_RAMP 0.2
-#define SPEECH_SPAN_EDGE_WEIGHT 1.0
+#define SPEECH_SPAN_END_WEIGHT 1.0
 /* loud frames are at most this far under the peak (30 dB), whatever the
  * noise level */
 #define SPEECH_SPAN_MAX_DEPTH 6.907755
@@ -80,7 +82,7 @@ struct speech_span_options {
 	int smooth;             /* frames each side of the envelope's mean */
 	double min_contrast;    /* peak - noise needed for a prior (natural log of power) */
 	double lead_margin, tail_margin, ramp;   /* seconds */
-	double edge_weight;     /* the begin and end silences' cost on a loud frame, x weight */
+	double end_weight;      /* the end silence's cost on a loud frame of the core, x weight */
 };
 
 void speech_span_options_default(struct speech_span_options *opt);
@@ -91,7 +93,7 @@ struct speech_span {
 	size_t core_from, core_to;   /* the line's core [core_from, core_to] */
 	double noise, peak;     /* N and P (natural log of power) */
 	float *cost;            /* per phone frame, >= 0; NULL when !found */
-	float *edge_cost;       /* per begin/end silence frame, >= 0; NULL when !found */
+	float *end_cost;        /* per end silence frame, >= 0; NULL when !found */
 };
 
 /* The span and its costs from the nframes frames' log energies (energy:
