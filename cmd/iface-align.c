@@ -78,7 +78,7 @@ static const char usage[] =
 "                        the line's peak (default 0.5)\n"
 "      --speech-span-margins LEAD,TAIL\n"
 "                        seconds before and after the loud frames where\n"
-"                        phones cost nothing (default 0.25,0.4)\n"
+"                        phones cost nothing (default 0.25,0.8)\n"
 "      --speech-span-end E\n"
 "                        silE's cost on the line's loud frames, times W\n"
 "                        (default 1; 0: none)\n"

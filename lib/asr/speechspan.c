@@ -18,6 +18,7 @@ void speech_span_options_default(struct speech_span_options *opt)
 	opt->tail_margin = SPEECH_SPAN_TAIL_MARGIN;
 	opt->ramp = SPEECH_SPAN_RAMP;
 	opt->end_weight = SPEECH_SPAN_END_WEIGHT;
+	opt->end_level = SPEECH_SPAN_END_LEVEL;
 }
 
 static int cmp_float(const void *a, const void *b)
@@ -141,16 +142,19 @@ void speech_span_find(const float *energy, size_t nframes, double frame_rate, co
 		free(env);
 		return;
 	}
-	double threshold = fmax(out->noise + opt->level * (out->peak - out->noise), out->peak - SPEECH_SPAN_MAX_DEPTH);
-	size_t first, last, core_from, core_to;
-	loud_span(env, nframes, threshold, (size_t)lround(SPEECH_SPAN_GAP * frame_rate), &first, &last, &core_from,
-	          &core_to);
+	/* the span's level, and the core's (the end silence's cost) */
+	double depth = out->peak - SPEECH_SPAN_MAX_DEPTH;
+	double level = fmax(out->noise + opt->level * (out->peak - out->noise), depth);
+	double end_level = fmax(out->noise + opt->end_level * (out->peak - out->noise), depth);
+	size_t gap = (size_t)lround(SPEECH_SPAN_GAP * frame_rate), first, last, core_from, core_to, unused[2];
+	loud_span(env, nframes, level, gap, &first, &last, &unused[0], &unused[1]);
+	loud_span(env, nframes, end_level, gap, &unused[0], &unused[1], &core_from, &core_to);
 	out->end_cost = xcalloc(nframes, sizeof(float));
 	/* the envelope spreads a loud frame over `smooth` frames either side:
 	 * the silence right after the line's last frame is not loud unless
 	 * its own energy is */
 	for (size_t t = core_from; t <= core_to; t++)
-		if (env[t] >= threshold && energy[t] >= threshold)
+		if (env[t] >= end_level && energy[t] >= end_level)
 			out->end_cost[t] = (float)(opt->end_weight * opt->weight);
 	free(env);
 	out->found = true;

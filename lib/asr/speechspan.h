@@ -16,7 +16,8 @@
  *      frames that are not digital silence);
  *   3. when P - N is at least `min_contrast` (natural log of power), the
  *      loud frames are those whose envelope is at least `level` of the way
- *      from N to P and at most SPEECH_SPAN_MAX_DEPTH under P, and the span
+ *      from N to P (`end_level` for the core below) and at most
+ *      SPEECH_SPAN_MAX_DEPTH under P, and the span
  *      runs from the first loud frame to the last (a burst of babble as
  *      loud widens it: the phones' prior then does less, never more); the
  *      line's core: the runs of loud frames (runs less than
@@ -52,11 +53,12 @@
 
 #define SPEECH_SPAN_WEIGHT 30.0
 #define SPEECH_SPAN_LEVEL 0.5
+#define SPEECH_SPAN_END_LEVEL 0.5
 #define SPEECH_SPAN_SMOOTH 2
 /* 10 dB as a natural log of power */
 #define SPEECH_SPAN_MIN_CONTRAST 2.302585
 #define SPEECH_SPAN_LEAD_MARGIN 0.25
-#define SPEECH_SPAN_TAIL_MARGIN 0.4
+#define SPEECH_SPAN_TAIL_MARGIN 0.8
 #define SPEECH_SPAN_RAMP 0.2
 #define SPEECH_SPAN_END_WEIGHT 1.0
 /* loud frames are at most this far under the peak (30 dB), whatever the
@@ -83,6 +85,7 @@ struct speech_span_options {
 	double min_contrast;    /* peak - noise needed for a prior (natural log of power) */
 	double lead_margin, tail_margin, ramp;   /* seconds */
 	double end_weight;      /* the end silence's cost on a loud frame of the core, x weight */
+	double end_level;       /* the core's loud frames: this share of the way from noise to peak */
 };
 
 void speech_span_options_default(struct speech_span_options *opt);
