@@ -80,9 +80,11 @@
 #define NOISE_ADAPT_MAX_LOUD_FRAMES 20
 #define NOISE_ADAPT_LOUD_MARGIN 0.5
 /* ... nor squeeze the phones to more than 18 a second (10 ms frames) and
- * 1.5 times the rate before (the clean recordings: 7-20 a second) */
+ * 1.3 times the rate before (the clean recordings: 7-20 a second; 1.5 let
+ * a denoised fan-noise take's round squeeze a right first pass 1.45 times,
+ * to 25.7 a second: tests/unit/noiseadapt_plausible.c, doc/benchmarks.md) */
 #define NOISE_ADAPT_MAX_RATE 18.0
-#define NOISE_ADAPT_MAX_SQUEEZE 1.5
+#define NOISE_ADAPT_MAX_SQUEEZE 1.3
 /* the smallest variance of a log-energy Gaussian (natural log of power) */
 #define NOISE_ADAPT_ENERGY_VAR_MIN 0.25
 
