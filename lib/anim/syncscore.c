@@ -30,8 +30,6 @@ static bool in_window(double err_ms)
 	return err_ms >= -SYNC_LEAD_MS - 1e-6 && err_ms <= SYNC_LAG_MS + 1e-6;
 }
 
-/* The paper's errors (syncscore.h): a minimum-cost edit alignment of the
- * vowel sequences, a pair costing 0 when its vowel and onset are right. */
 /* The phone before p in seq, or "-" at its start. */
 static const char *phone_before(const struct phone_seq *seq, const struct phone *p)
 {
@@ -51,6 +49,9 @@ static void print_edit(FILE *out, char op, const struct phone_seq *ref, const st
 	        ej ? phone_before(est, ej) : "-");
 }
 
+/* The paper's errors (syncscore.h): a minimum-cost edit alignment of the
+ * vowel sequences, a pair costing 0 when its vowel and onset are right;
+ * each edit printed on errors when it is not NULL. */
 static void count_errors(const struct phone **r, size_t nr, const struct phone **e, size_t ne, struct sync_stats *acc,
                          const struct phone_seq *ref, const struct phone_seq *est, FILE *errors)
 {

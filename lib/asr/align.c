@@ -368,8 +368,10 @@ struct viterbi {
 	int S;
 	double beam;
 	int cap;                     /* duration prior's cap (0: none) */
-	const float *phone_cost;     /* per frame, for phone states (align_options), or NULL */
-	const float *end_cost;       /* per frame, for end silence states, or NULL */
+	/* per state: the speech-span prior's costs per frame (align_options'
+	 * phone_cost or end_cost by the state's slot), or NULL; NULL as a
+	 * whole when there is no prior */
+	const float **cost;
 	double *cur, *nxt;
 	/* frames that the survivor of each state has spent in it (the
 	 * duration prior, align.h) */
@@ -390,8 +392,13 @@ static void viterbi_init(struct viterbi *vt, const struct hmm_set *set, const st
 	vt->g = g;
 	vt->beam = beam;
 	vt->cap = cap;
-	vt->phone_cost = opt ? opt->phone_cost : NULL;
-	vt->end_cost = opt ? opt->end_cost : NULL;
+	if (opt && (opt->phone_cost || opt->end_cost)) {
+		vt->cost = xmalloc(sizeof *vt->cost * (size_t)S);
+		for (int v = 0; v < S; v++) {
+			enum slot_kind k = g->slots[g->state_slot[v]].kind;
+			vt->cost[v] = k == SLOT_PHONE ? opt->phone_cost : k == SLOT_END ? opt->end_cost : NULL;
+		}
+	}
 	vt->cur = xmalloc(sizeof(double) * (size_t)S);
 	vt->nxt = xmalloc(sizeof(double) * (size_t)S);
 	vt->dcur = xcalloc((size_t)S, sizeof(int));
@@ -407,12 +414,7 @@ static void viterbi_init(struct viterbi *vt, const struct hmm_set *set, const st
 /* The speech-span prior's cost of state v at frame t (align_options). */
 static double prior_cost(const struct viterbi *vt, int v, size_t t)
 {
-	enum slot_kind k = vt->g->slots[vt->g->state_slot[v]].kind;
-	if (k == SLOT_PHONE)
-		return vt->phone_cost ? vt->phone_cost[t] : 0;
-	if (k == SLOT_END)
-		return vt->end_cost ? vt->end_cost[t] : 0;
-	return 0;
+	return vt->cost && vt->cost[v] ? vt->cost[v][t] : 0;
 }
 
 /* Frame 0: the initial states, scored. */
@@ -531,6 +533,7 @@ static void viterbi_free(struct viterbi *vt)
 	free(vt->band_n);
 	bp_free(&vt->pool);
 	free(vt->band);
+	free(vt->cost);
 }
 
 /* One Viterbi pass with a given beam; false if no path reached the end. */

@@ -19,6 +19,7 @@
 #include "text/g2p.h"
 #include "asr/mfcc.h"
 #include "text/phonemap.h"
+#include "util/sortnum.h"
 #include "util/textin.h"
 
 /* a phone this far (natural log per frame) below the median phone is reported */
@@ -341,12 +342,6 @@ static const char *base_name(const char *path)
  * typical phone (the median, by more than ALIGN_BAD_MARGIN or three robust
  * standard deviations, whichever is more): named on stderr so that a user
  * can check them. */
-static int cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return x < y ? -1 : x > y;
-}
-
 static void report_bad(const struct align_result *r, const struct mfcc_config *cfg)
 {
 	size_t n = r->count;
@@ -355,11 +350,11 @@ static void report_bad(const struct align_result *r, const struct mfcc_config *c
 	double *s = xmalloc(sizeof(double) * n);
 	for (size_t i = 0; i < n; i++)
 		s[i] = r->segs[i].score;
-	qsort(s, n, sizeof *s, cmp_double);
+	sort_doubles(s, n);
 	double median = s[n / 2];
 	for (size_t i = 0; i < n; i++)
 		s[i] = fabs(s[i] - median);
-	qsort(s, n, sizeof *s, cmp_double);
+	sort_doubles(s, n);
 	double margin = 3 * 1.4826 * s[n / 2];
 	if (margin < ALIGN_BAD_MARGIN)
 		margin = ALIGN_BAD_MARGIN;

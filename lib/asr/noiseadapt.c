@@ -8,6 +8,7 @@
 
 #include "denoise/gmm.h"
 #include "util/die.h"
+#include "util/sortnum.h"
 
 /* the widest feature vector adapted (Julius': 25, Sphinx': 39) */
 #define NOISE_ADAPT_MAX_DIM 128
@@ -49,12 +50,6 @@ static bool silence_model(const struct hmm_set *set, const char *logical)
 	return false;
 }
 
-static int cmp_float(const void *a, const void *b)
-{
-	float x = *(const float *)a, y = *(const float *)b;
-	return x < y ? -1 : x > y;
-}
-
 /* The frames (quiet[t]) that a two-class model of the log energy puts in its quiet
  * class, when the take's loud and quiet frames are apart (their means at
  * least `split` pooled standard deviations): where the
@@ -80,7 +75,7 @@ static void quiet_frames(const float *energy, size_t nframes, double split, bool
 		return;
 	float *e = xmalloc(sizeof(float) * nframes);
 	memcpy(e, energy, sizeof(float) * nframes);
-	qsort(e, nframes, sizeof *e, cmp_float);
+	sort_floats(e, nframes);
 	double mu[2] = { e[nframes / 10], e[nframes - 1 - nframes / 10] };
 	double var0 = fmax((mu[1] - mu[0]) * (mu[1] - mu[0]) / 16, NOISE_ADAPT_ENERGY_VAR_MIN);
 	double var[2] = { var0, var0 }, w[2] = { 0.5, 0.5 };

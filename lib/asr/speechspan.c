@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "util/die.h"
+#include "util/sortnum.h"
 
 void speech_span_options_default(struct speech_span_options *opt)
 {
@@ -19,12 +20,6 @@ void speech_span_options_default(struct speech_span_options *opt)
 	opt->ramp = SPEECH_SPAN_RAMP;
 	opt->end_weight = SPEECH_SPAN_END_WEIGHT;
 	opt->end_level = SPEECH_SPAN_END_LEVEL;
-}
-
-static int cmp_float(const void *a, const void *b)
-{
-	float x = *(const float *)a, y = *(const float *)b;
-	return x < y ? -1 : x > y;
 }
 
 /* Step 1: env[t] = log of the mean power of frames [t - smooth, t + smooth]
@@ -59,46 +54,46 @@ static float quantile(const float *sorted, size_t n, double q)
 	return sorted[i < n ? i : n - 1];
 }
 
-/* Step 3: the loud frames (env >= threshold): [*first, *last] from the
- * first to the last, and [*core_from, *core_to] the line's core: the runs
- * of loud frames (runs less than gap frames apart merged into one) are
- * weighed by their loudness over the threshold (the sum of env -
- * threshold), and the core runs from the first to the last run with at
- * least SPEECH_SPAN_CORE_SHARE of the loudest run's. */
-static void loud_span(const float *env, size_t nframes, double threshold, size_t gap, size_t *first, size_t *last,
-                      size_t *core_from, size_t *core_to)
+/* Step 3: the runs of loud frames (env >= threshold; runs less than gap
+ * frames apart merged into one), each with its loudness over the
+ * threshold (the sum of env - threshold); *nruns of them, to be freed. */
+struct loud_run { size_t from, to; double mass; };
+
+static struct loud_run *loud_runs(const float *env, size_t nframes, double threshold, size_t gap, size_t *nruns)
 {
-	struct run { size_t from, to; double mass; } *runs = NULL;
-	size_t nruns = 0, cap = 0;
+	struct loud_run *runs = NULL;
+	size_t n = 0, cap = 0;
 	for (size_t t = 0; t < nframes; t++) {
 		if (env[t] < threshold)
 			continue;
-		if (nruns == 0 || t > runs[nruns - 1].to + gap) {
-			GROW(runs, cap, nruns + 1);
-			runs[nruns++] = (struct run){ t, t, 0 };
+		if (n == 0 || t > runs[n - 1].to + gap) {
+			GROW(runs, cap, n + 1);
+			runs[n++] = (struct loud_run){ t, t, 0 };
 		}
-		runs[nruns - 1].to = t;
-		runs[nruns - 1].mass += env[t] - threshold;
+		runs[n - 1].to = t;
+		runs[n - 1].mass += env[t] - threshold;
 	}
-	*first = *last = *core_from = *core_to = 0;
-	if (nruns == 0) {   /* cannot happen: the peak is a frame's envelope */
-		free(runs);
-		return;
-	}
-	*first = runs[0].from;
-	*last = runs[nruns - 1].to;
+	*nruns = n;
+	return runs;
+}
+
+/* The line's core: from the first to the last run with at least
+ * SPEECH_SPAN_CORE_SHARE of the loudest run's loudness (its phrases, not
+ * the short bursts of babble around them); false without runs. */
+static bool core_of(const struct loud_run *runs, size_t n, size_t *from, size_t *to)
+{
 	double top = 0;
-	for (size_t k = 0; k < nruns; k++)
+	for (size_t k = 0; k < n; k++)
 		top = fmax(top, runs[k].mass);
 	bool any = false;
-	for (size_t k = 0; k < nruns; k++)
+	for (size_t k = 0; k < n; k++)
 		if (runs[k].mass >= SPEECH_SPAN_CORE_SHARE * top) {
 			if (!any)
-				*core_from = runs[k].from;
-			*core_to = runs[k].to;
+				*from = runs[k].from;
+			*to = runs[k].to;
 			any = true;
 		}
-	free(runs);
+	return any;
 }
 
 /* Step 4: a frame's distance (frames) outside [from, to], into the cost. */
@@ -134,7 +129,7 @@ void speech_span_find(const float *energy, size_t nframes, double frame_rate, co
 		free(sorted);
 		return;
 	}
-	qsort(sorted, n, sizeof *sorted, cmp_float);
+	sort_floats(sorted, n);
 	out->noise = quantile(sorted, n, SPEECH_SPAN_NOISE_QUANTILE);
 	out->peak = quantile(sorted, n, SPEECH_SPAN_PEAK_QUANTILE);
 	free(sorted);
@@ -146,14 +141,20 @@ void speech_span_find(const float *energy, size_t nframes, double frame_rate, co
 	double depth = out->peak - SPEECH_SPAN_MAX_DEPTH;
 	double level = fmax(out->noise + opt->level * (out->peak - out->noise), depth);
 	double end_level = fmax(out->noise + opt->end_level * (out->peak - out->noise), depth);
-	size_t gap = (size_t)lround(SPEECH_SPAN_GAP * frame_rate), first, last, core_from, core_to, unused[2];
-	loud_span(env, nframes, level, gap, &first, &last, &unused[0], &unused[1]);
-	loud_span(env, nframes, end_level, gap, &unused[0], &unused[1], &core_from, &core_to);
+	size_t gap = (size_t)lround(SPEECH_SPAN_GAP * frame_rate), nspan, ncore, core_from = 0, core_to = 0;
+	/* neither is empty: the peak is a frame's envelope, and both levels
+	 * are at most the peak */
+	struct loud_run *span = loud_runs(env, nframes, level, gap, &nspan);
+	struct loud_run *core = loud_runs(env, nframes, end_level, gap, &ncore);
+	size_t first = nspan ? span[0].from : 0, last = nspan ? span[nspan - 1].to : 0;
+	bool has_core = core_of(core, ncore, &core_from, &core_to);
+	free(span);
+	free(core);
 	out->end_cost = xcalloc(nframes, sizeof(float));
 	/* the envelope spreads a loud frame over `smooth` frames either side:
 	 * the silence right after the line's last frame is not loud unless
 	 * its own energy is */
-	for (size_t t = core_from; t <= core_to; t++)
+	for (size_t t = core_from; has_core && t <= core_to; t++)
 		if (env[t] >= end_level && energy[t] >= end_level)
 			out->end_cost[t] = (float)(opt->end_weight * opt->weight);
 	free(env);
